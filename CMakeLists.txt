@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.16)
+project(cirrt VERSION 0.1.0 LANGUAGES CXX)
+
+# cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CIRRT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CIRRT_BUILD_BENCHMARKS "Build the Google Benchmark micro benchmarks" ON)
+option(CIRRT_BUILD_DEMOS "Build the demos" ON)
+option(BUILD_SHARED_LIBS "Build cirrt as a shared library" ON)
+option(CIRRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+
+# OMPL 1.5.2 (Debian's libompl-dev) exports variables only, no imported target.
+find_package(ompl REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
+if(CIRRT_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_library(cirrt
+    src/primitive/MinimumJerkPrimitive.cpp
+    src/primitive/InputFeasibilityChecker.cpp
+    src/primitive/PolynomialRoots.cpp
+    src/spaces/MulticopterStateSpace.cpp
+)
+add_library(cirrt::cirrt ALIAS cirrt)
+target_include_directories(cirrt
+    PUBLIC
+        $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+        $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+)
+# OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
+target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen)
+target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS})
+set_target_properties(cirrt PROPERTIES
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME cirrt)
+
+if(CIRRT_BUILD_DEMOS)
+    add_subdirectory(demos)
+endif()
+
+if(CIRRT_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+
+# ---- install and package config: find_package(cirrt) + cirrt::cirrt ----
+include(CMakePackageConfigHelpers)
+install(TARGETS cirrt EXPORT cirrtTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(CIRRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cirrt)
+install(EXPORT cirrtTargets NAMESPACE cirrt:: DESTINATION ${CIRRT_CMAKE_DIR})
+configure_package_config_file(cmake/cirrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cirrtConfig.cmake
+    INSTALL_DESTINATION ${CIRRT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cirrtConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cirrtConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cirrtConfigVersion.cmake
+    DESTINATION ${CIRRT_CMAKE_DIR})

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs the Debian packages cirrt needs to build, test and draw its demos.
+# Idempotent: packages already installed are left alone, and `apt-get update` runs only when
+# something is missing. Works as root, or as a normal user with sudo.
+set -euo pipefail
+
+packages=(
+    # toolchain
+    g++ make cmake ninja-build pkg-config
+    # libraries
+    libompl-dev libeigen3-dev libboost-dev
+    # OMPL 1.5.2's CMake config links these but its package does not depend on them
+    libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    # tests and micro benchmarks
+    libgtest-dev libbenchmark-dev
+    # plots (Debian's /usr/bin/python3 with matplotlib)
+    python3 python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+    exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+    as_root=()
+elif command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo)
+else
+    echo "install-deps: missing packages (${missing[*]}) and neither root nor sudo is available" >&2
+    exit 1
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+"${as_root[@]}" apt-get update -q
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,211 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/primitive/MinimumJerkPrimitive.h"
+
+#include "cirrt/primitive/PolynomialRoots.h"
+
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+    bool allFinite(const Eigen::Vector3d &v)
+    {
+        return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+    }
+
+    [[noreturn]] void throwBadInput(const char *what, const Eigen::Vector3d &value)
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive: " << what << " must be finite, got (" << value[0] << ", " << value[1] << ", "
+          << value[2] << ")";
+        throw ompl::Exception(s.str());
+    }
+}  // namespace
+
+const char *cirrt::toString(EndStateConstraint constraint)
+{
+    switch (constraint)
+    {
+        case EndStateConstraint::PositionVelocityAcceleration:
+            return "position-velocity-acceleration";
+        case EndStateConstraint::PositionVelocity:
+            return "position-velocity";
+        case EndStateConstraint::PositionAcceleration:
+            return "position-acceleration";
+        case EndStateConstraint::Position:
+            return "position";
+        case EndStateConstraint::VelocityAcceleration:
+            return "velocity-acceleration";
+        case EndStateConstraint::Velocity:
+            return "velocity";
+        case EndStateConstraint::Acceleration:
+            return "acceleration";
+    }
+    return "unknown";
+}
+
+cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0,
+                                                  const Vector3 &pf, const Vector3 &vf, const Vector3 &af,
+                                                  double duration, EndStateConstraint constraint)
+  : p0_(p0), v0_(v0), a0_(a0), T_(duration), constraint_(constraint)
+{
+    if (!(duration > 0.0) || !std::isfinite(duration))
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive: duration must be positive and finite, got " << duration;
+        throw ompl::Exception(s.str());
+    }
+    if (!allFinite(p0))
+        throwBadInput("start position", p0);
+    if (!allFinite(v0))
+        throwBadInput("start velocity", v0);
+    if (!allFinite(a0))
+        throwBadInput("start acceleration", a0);
+
+    using C = EndStateConstraint;
+    const bool usesPosition = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
+                              constraint == C::PositionAcceleration || constraint == C::Position;
+    const bool usesVelocity = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
+                              constraint == C::VelocityAcceleration || constraint == C::Velocity;
+    const bool usesAcceleration = constraint == C::PositionVelocityAcceleration ||
+                                  constraint == C::PositionAcceleration || constraint == C::VelocityAcceleration ||
+                                  constraint == C::Acceleration;
+    if (usesPosition && !allFinite(pf))
+        throwBadInput("end position", pf);
+    if (usesVelocity && !allFinite(vf))
+        throwBadInput("end velocity", vf);
+    if (usesAcceleration && !allFinite(af))
+        throwBadInput("end acceleration", af);
+
+    // End-state error of the zero-jerk motion (T-RO 2015): what the jerk must make up.
+    const double T = duration;
+    const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
+    const Vector3 dp = usesPosition ? Vector3(pf - p0 - v0 * T - a0 * (T2 / 2)) : Vector3::Zero();
+    const Vector3 dv = usesVelocity ? Vector3(vf - v0 - a0 * T) : Vector3::Zero();
+    const Vector3 da = usesAcceleration ? Vector3(af - a0) : Vector3::Zero();
+
+    // alpha, beta, gamma per end-state variant (T-RO 2015, closed-form solutions; free end components have
+    // vanishing costates at T).
+    switch (constraint)
+    {
+        case C::PositionVelocityAcceleration:
+            alpha_ = (720 * dp - 360 * T * dv + 60 * T2 * da) / T5;
+            beta_ = (-360 * T * dp + 168 * T2 * dv - 24 * T3 * da) / T5;
+            gamma_ = (60 * T2 * dp - 24 * T3 * dv + 3 * T4 * da) / T5;
+            break;
+        case C::PositionVelocity:
+            alpha_ = (320 * dp - 120 * T * dv) / T5;
+            beta_ = (-200 * T * dp + 72 * T2 * dv) / T5;
+            gamma_ = (40 * T2 * dp - 12 * T3 * dv) / T5;
+            break;
+        case C::PositionAcceleration:
+            alpha_ = (90 * dp - 15 * T2 * da) / (2 * T5);
+            beta_ = (-90 * T * dp + 15 * T3 * da) / (2 * T5);
+            gamma_ = (30 * T2 * dp - 3 * T4 * da) / (2 * T5);
+            break;
+        case C::Position:
+            alpha_ = 20 * dp / T5;
+            beta_ = -20 * dp / T4;
+            gamma_ = 10 * dp / T3;
+            break;
+        case C::VelocityAcceleration:
+            alpha_.setZero();
+            beta_ = (6 * T * da - 12 * dv) / T3;
+            gamma_ = (-2 * T2 * da + 6 * T * dv) / T3;
+            break;
+        case C::Velocity:
+            alpha_.setZero();
+            beta_ = -3 * dv / T3;
+            gamma_ = 3 * dv / T2;
+            break;
+        case C::Acceleration:
+            alpha_.setZero();
+            beta_.setZero();
+            gamma_ = da / T;
+            break;
+    }
+
+    if (!allFinite(alpha_) || !allFinite(beta_) || !allFinite(gamma_))
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive: duration " << duration << " s is too short: the coefficients overflow";
+        throw ompl::Exception(s.str());
+    }
+}
+
+cirrt::MinimumJerkPrimitive::Coefficients cirrt::MinimumJerkPrimitive::getPositionCoefficients() const
+{
+    Coefficients c;
+    c.col(0) = p0_;
+    c.col(1) = v0_;
+    c.col(2) = a0_ / 2;
+    c.col(3) = gamma_ / 6;
+    c.col(4) = beta_ / 24;
+    c.col(5) = alpha_ / 120;
+    return c;
+}
+
+double cirrt::MinimumJerkPrimitive::getCost() const
+{
+    // Seed paper Eq. (1): J = int_0^T ||j||^2 dt with j = gamma + beta t + alpha t^2 / 2, per axis
+    // T (gamma^2 + beta gamma T + beta^2 T^2/3 + alpha gamma T^2/3 + alpha beta T^3/4 + alpha^2 T^4/20).
+    const double T = T_;
+    const double T2 = T * T;
+    return T * (gamma_.squaredNorm() + beta_.dot(gamma_) * T + (beta_.squaredNorm() + alpha_.dot(gamma_)) * T2 / 3 +
+                alpha_.dot(beta_) * T2 * T / 4 + alpha_.squaredNorm() * T2 * T2 / 20);
+}
+
+double cirrt::MinimumJerkPrimitive::bodyRate(double t, const Vector3 &gravity) const
+{
+    // omega = ||j x z|| / f with z = u / f, u = a - g, f = ||u||: ||j x u|| / ||u||^2.
+    const Vector3 u = thrustVector(t, gravity);
+    const double f2 = u.squaredNorm();
+    if (f2 == 0.0)
+        return std::numeric_limits<double>::infinity();
+    return jerk(t).cross(u).norm() / f2;
+}
+
+double cirrt::MinimumJerkPrimitive::bodyRateBound(double t, const Vector3 &gravity) const
+{
+    const double f = thrust(t, gravity);
+    if (f == 0.0)
+        return std::numeric_limits<double>::infinity();
+    return jerk(t).norm() / f;
+}
+
+cirrt::MinimumJerkPrimitive::PlaneDistance cirrt::MinimumJerkPrimitive::minimumPlaneDistance(const Vector3 &point,
+                                                                                          const Vector3 &normal,
+                                                                                          double t1, double t2) const
+{
+    if (!(t1 <= t2))
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive::minimumPlaneDistance: section [" << t1 << ", " << t2 << "] is empty";
+        throw ompl::Exception(s.str());
+    }
+    // d(t) = n . (p(t) - q), a quintic; its critical points are the roots of the quartic n . v(t) = 0.
+    const double d[6] = {normal.dot(p0_ - point), normal.dot(v0_),        normal.dot(a0_) / 2,
+                         normal.dot(gamma_) / 6,  normal.dot(beta_) / 24, normal.dot(alpha_) / 120};
+    const double dDot[5] = {d[1], 2 * d[2], 3 * d[3], 4 * d[4], 5 * d[5]};
+
+    PlaneDistance best{evaluatePolynomial(d, 5, t1), t1};
+    const double atEnd = evaluatePolynomial(d, 5, t2);
+    if (atEnd < best.distance)
+        best = {atEnd, t2};
+    double critical[4];
+    const int count = realRootsInInterval(dDot, 4, t1, t2, critical);
+    for (int i = 0; i < count; ++i)
+    {
+        const double value = evaluatePolynomial(d, 5, critical[i]);
+        if (value < best.distance)
+            best = {value, critical[i]};
+    }
+    return best;
+}

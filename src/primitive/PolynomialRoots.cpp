@@ -1,0 +1,121 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/primitive/PolynomialRoots.h"
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+    /** The one root of a polynomial that is monotone on [a, b] and changes sign there (fa = p(a)). */
+    double solveBracketed(const double *c, int n, double a, double b, double fa)
+    {
+        double x = 0.5 * (a + b);
+        for (int iteration = 0; iteration < 100; ++iteration)
+        {
+            // p(x) and p'(x) by Horner's scheme
+            double f = c[n];
+            double df = 0.0;
+            for (int k = n - 1; k >= 0; --k)
+            {
+                df = df * x + f;
+                f = f * x + c[k];
+            }
+            if (f == 0.0)
+                return x;
+            if ((f < 0.0) == (fa < 0.0))
+            {
+                a = x;
+                fa = f;
+            }
+            else
+                b = x;
+            double next = x - f / df;
+            if (!(next > a && next < b))  // Newton left the bracket (or df = 0): bisect
+                next = 0.5 * (a + b);
+            const double scale = std::max(1.0, std::abs(next));
+            if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * scale ||
+                b - a <= 4.0 * std::numeric_limits<double>::epsilon() * scale)
+                return next;
+            x = next;
+        }
+        return x;
+    }
+}  // namespace
+
+int cirrt::realRootsInInterval(const double *c, int degree, double lo, double hi, double *roots)
+{
+    if (degree > 5)
+        throw ompl::Exception("realRootsInInterval", "degree above 5 is not supported");
+    int n = degree;
+    while (n > 0 && c[n] == 0.0)
+        --n;
+    if (n <= 0 || !(lo < hi))
+        return 0;
+
+    if (n == 1)
+    {
+        const double r = -c[0] / c[1];
+        if (r > lo && r < hi)
+        {
+            roots[0] = r;
+            return 1;
+        }
+        return 0;
+    }
+
+    if (n == 2)
+    {
+        // numerically stable quadratic formula
+        const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
+        if (disc < 0.0)
+            return 0;
+        const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
+        double r1, r2;
+        if (q == 0.0)  // c1 = 0 and c0 = 0: double root at zero
+            r1 = r2 = 0.0;
+        else
+        {
+            r1 = q / c[2];
+            r2 = c[0] / q;
+        }
+        if (r1 > r2)
+            std::swap(r1, r2);
+        int count = 0;
+        if (r1 > lo && r1 < hi)
+            roots[count++] = r1;
+        if (r2 > lo && r2 < hi && (count == 0 || r2 != roots[0]))
+            roots[count++] = r2;
+        return count;
+    }
+
+    // The critical points split (lo, hi) into intervals on which p is monotone.
+    double derivative[5];
+    for (int k = 0; k < n; ++k)
+        derivative[k] = (k + 1) * c[k + 1];
+    double points[7];
+    points[0] = lo;
+    const int criticalCount = realRootsInInterval(derivative, n - 1, lo, hi, points + 1);
+    points[criticalCount + 1] = hi;
+
+    int count = 0;
+    double fa = evaluatePolynomial(c, n, lo);
+    for (int i = 0; i <= criticalCount; ++i)
+    {
+        const double a = points[i];
+        const double b = points[i + 1];
+        const double fb = evaluatePolynomial(c, n, b);
+        if (i > 0 && fa == 0.0)
+            roots[count++] = a;  // an interior critical point that is itself a root
+        else if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
+            roots[count++] = solveBracketed(c, n, a, b, fa);
+        fa = fb;
+    }
+    return count;
+}

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(CIRRT_TEST_SOURCES
+    test_minimum_jerk_primitive.cpp
+    test_input_feasibility.cpp
+    test_polynomial_roots.cpp
+    test_multicopter_state_space.cpp
+    main.cpp
+)
+add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})
+find_package(Threads REQUIRED)
+target_link_libraries(cirrt_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Threads)
+target_compile_options(cirrt_tests PRIVATE ${CIRRT_WARNINGS})
+gtest_discover_tests(cirrt_tests DISCOVERY_TIMEOUT 60)
+
+if(CIRRT_BUILD_BENCHMARKS)
+    add_subdirectory(perf)
+endif()
+
+# An outside project links the installed cirrt::cirrt (not with sanitizers: their runtime is not exported).
+if(NOT CIRRT_SANITIZE)
+    add_test(NAME ConsumerProject.FindPackageAndLink
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumer)
+endif()

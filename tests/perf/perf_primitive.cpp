@@ -1,0 +1,84 @@
+// Micro benchmarks of the primitive: generation + cost, and the input feasibility test, over the random
+// cases (start at the origin; start velocity and acceleration and the whole end state uniform in [-4, 4] per
+// axis; T uniform in [0.2, 4] s; thrust in [5, 30] m/s^2, body rate <= 20 rad/s, minimum section 2 ms; 3D).
+#include "../TestUtilities.h"
+
+#include "cirrt/primitive/InputFeasibilityChecker.h"
+
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+namespace
+{
+    const std::vector<cirrt_test::RandomCase> &cases()
+    {
+        static const std::vector<cirrt_test::RandomCase> c = []
+        {
+            std::mt19937_64 rng(2015);
+            std::vector<cirrt_test::RandomCase> v;
+            for (int i = 0; i < 4096; ++i)
+                v.push_back(cirrt_test::randomCase(rng));
+            return v;
+        }();
+        return c;
+    }
+
+    void BM_GenerationAndCost(benchmark::State &state)
+    {
+        const auto &c = cases();
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const auto &k = c[i++ & 4095];
+            const cirrt::MinimumJerkPrimitive p(k.p0, k.v0, k.a0, k.pf, k.vf, k.af, k.T);
+            benchmark::DoNotOptimize(p.getCost());
+        }
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_GenerationAndCost);
+
+    void BM_InputFeasibility(benchmark::State &state)
+    {
+        const auto &c = cases();
+        std::vector<cirrt::MinimumJerkPrimitive> primitives;
+        for (const auto &k : c)
+            primitives.push_back(k.primitive());
+        const cirrt::InputFeasibilityChecker checker(5.0, 30.0, 20.0, 0.002);
+        std::size_t i = 0;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(checker.check(primitives[i++ & 4095]));
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_InputFeasibility);
+
+    void BM_GenerationCostAndFeasibility(benchmark::State &state)
+    {
+        const auto &c = cases();
+        const cirrt::InputFeasibilityChecker checker(5.0, 30.0, 20.0, 0.002);
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const auto &k = c[i++ & 4095];
+            const cirrt::MinimumJerkPrimitive p(k.p0, k.v0, k.a0, k.pf, k.vf, k.af, k.T);
+            benchmark::DoNotOptimize(p.getCost());
+            benchmark::DoNotOptimize(checker.check(p));
+        }
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_GenerationCostAndFeasibility);
+
+    void BM_HalfSpaceTest(benchmark::State &state)
+    {
+        const auto &c = cases();
+        std::vector<cirrt::MinimumJerkPrimitive> primitives;
+        for (const auto &k : c)
+            primitives.push_back(k.primitive());
+        const Eigen::Vector3d q(1.0, 0.5, -0.5), n = Eigen::Vector3d(1.0, 2.0, 0.5).normalized();
+        std::size_t i = 0;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(primitives[i++ & 4095].staysInHalfSpace(q, n));
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_HalfSpaceTest);
+}  // namespace
