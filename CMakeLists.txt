@@ -51,13 +51,13 @@ set_target_properties(cirrt PROPERTIES
     POSITION_INDEPENDENT_CODE ON
     EXPORT_NAME cirrt)
 
-if(CIRRT_BUILD_DEMOS)
-    add_subdirectory(demos)
-endif()
-
 if(CIRRT_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+
+if(CIRRT_BUILD_DEMOS)
+    add_subdirectory(demos)
 endif()
 
 # ---- install and package config: find_package(cirrt) + cirrt::cirrt ----
