@@ -46,8 +46,8 @@ namespace
             values.push_back(v);
         }
         if (values.size() != count)
-            throw BadInput{option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" +
-                           text + "'"};
+            throw BadInput{option + ": expected " + std::to_string(count) + " comma-separated numbers, got '" + text +
+                           "'"};
         return values;
     }
 
@@ -156,8 +156,8 @@ int main(int argc, char **argv)
                 const double t = std::min(p.getDuration(), k * step);
                 const V x = p.position(t), v = p.velocity(t), a = p.acceleration(t);
                 out << t << ',' << x[0] << ',' << x[1] << ',' << x[2] << ',' << v[0] << ',' << v[1] << ',' << v[2]
-                    << ',' << a[0] << ',' << a[1] << ',' << a[2] << ',' << p.thrust(t, g) << ','
-                    << p.bodyRate(t, g) << ',' << p.bodyRateBound(t, g) << '\n';
+                    << ',' << a[0] << ',' << a[1] << ',' << a[2] << ',' << p.thrust(t, g) << ',' << p.bodyRate(t, g)
+                    << ',' << p.bodyRateBound(t, g) << '\n';
             }
             std::cout << "samples       " << csv << "\n";
         }

@@ -12,6 +12,11 @@ add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})
 find_package(Threads REQUIRED)
 target_link_libraries(cirrt_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Threads)
 target_compile_options(cirrt_tests PRIVATE ${CIRRT_WARNINGS})
+if(CIRRT_SANITIZE)
+    # Sanitizer builds check memory and undefined behaviour, not statistics: the 10^5-case sampling test runs
+    # a tenth of its cases there (it takes 6 minutes in full under ASan).
+    target_compile_definitions(cirrt_tests PRIVATE CIRRT_SANITIZED_BUILD=1)
+endif()
 gtest_discover_tests(cirrt_tests DISCOVERY_TIMEOUT 60)
 
 if(CIRRT_BUILD_BENCHMARKS)

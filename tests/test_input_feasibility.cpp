@@ -9,10 +9,10 @@
 
 #include <atomic>
 #include <cmath>
-#include <thread>
-#include <vector>
 #include <iostream>
 #include <limits>
+#include <thread>
+#include <vector>
 
 using cirrt::InputFeasibility;
 using cirrt::InputFeasibilityChecker;
@@ -86,7 +86,11 @@ TEST(InputFeasibility, AgreesWithDenseSamplingOnRandomPrimitives)
     const InputFeasibilityChecker checker = standardChecker();
     const Vector3 g = checker.getGravity();
     std::mt19937_64 rng(21);
+#ifdef CIRRT_SANITIZED_BUILD
+    const int cases = 10000;
+#else
     const int cases = 100000;
+#endif
     std::vector<cirrt_test::RandomCase> randomCases;
     std::vector<InputFeasibility> verdicts;
     int counts[5] = {0, 0, 0, 0, 0};
@@ -137,8 +141,8 @@ TEST(InputFeasibility, AgreesWithDenseSamplingOnRandomPrimitives)
     EXPECT_EQ(unconfirmedInfeasible.load(), 0);
     const double indeterminate = static_cast<double>(counts[4]) / cases;
     std::cout << "[ stats    ] " << cases << " random primitives: feasible " << counts[0] << ", thrust too high "
-              << counts[1] << ", thrust too low " << counts[2] << ", rate too high " << counts[3]
-              << ", indeterminate " << counts[4] << " (" << 100.0 * indeterminate << " %)" << std::endl;
+              << counts[1] << ", thrust too low " << counts[2] << ", rate too high " << counts[3] << ", indeterminate "
+              << counts[4] << " (" << 100.0 * indeterminate << " %)" << std::endl;
     ::testing::Test::RecordProperty("indeterminate_fraction", std::to_string(indeterminate));
     // every verdict occurs in this distribution, and indeterminate ones are rare
     for (int k = 0; k < 4; ++k)
@@ -194,7 +198,8 @@ TEST(InputFeasibility, IndeterminateWhenTheBoundIsTangent)
     // The section bound adds the per-axis maxima and so exceeds fmax near the peak until the sections are far
     // shorter than the minimum duration, while no evaluated thrust exceeds it: neither verdict is provable.
     const Vector3 z = Vector3::Zero();
-    const MinimumJerkPrimitive p(z, Vector3(-1.5, 0, 0), z, Vector3(1.0, 0, 1.5), Vector3(0, 0, 0), Vector3(0, 0, 0), 1.2);
+    const MinimumJerkPrimitive p(z, Vector3(-1.5, 0, 0), z, Vector3(1.0, 0, 1.5), Vector3(0, 0, 0), Vector3(0, 0, 0),
+                                 1.2);
     const Vector3 g(0, 0, -9.81);
     // true peak thrust by dense sampling refined with golden-section search
     double best = 0.0, bestT = 0.0;

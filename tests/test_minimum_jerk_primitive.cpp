@@ -20,11 +20,13 @@ using cirrt_test::Vector3;
 
 namespace
 {
-    const std::array<EndStateConstraint, 7> allConstraints = {
-        EndStateConstraint::PositionVelocityAcceleration, EndStateConstraint::PositionVelocity,
-        EndStateConstraint::PositionAcceleration,         EndStateConstraint::Position,
-        EndStateConstraint::VelocityAcceleration,         EndStateConstraint::Velocity,
-        EndStateConstraint::Acceleration};
+    const std::array<EndStateConstraint, 7> allConstraints = {EndStateConstraint::PositionVelocityAcceleration,
+                                                              EndStateConstraint::PositionVelocity,
+                                                              EndStateConstraint::PositionAcceleration,
+                                                              EndStateConstraint::Position,
+                                                              EndStateConstraint::VelocityAcceleration,
+                                                              EndStateConstraint::Velocity,
+                                                              EndStateConstraint::Acceleration};
 
     struct Fixed
     {
@@ -175,10 +177,10 @@ TEST(MinimumJerkPrimitive, CostIsAdditiveNotNormalised)
         const auto c = cirrt_test::randomCase(rng);
         const MinimumJerkPrimitive whole = c.primitive();
         const double m = 0.5 * c.T;
-        const MinimumJerkPrimitive first(c.p0, c.v0, c.a0, whole.position(m), whole.velocity(m),
-                                         whole.acceleration(m), m);
-        const MinimumJerkPrimitive second(whole.position(m), whole.velocity(m), whole.acceleration(m), c.pf, c.vf,
-                                          c.af, c.T - m);
+        const MinimumJerkPrimitive first(c.p0, c.v0, c.a0, whole.position(m), whole.velocity(m), whole.acceleration(m),
+                                         m);
+        const MinimumJerkPrimitive second(whole.position(m), whole.velocity(m), whole.acceleration(m), c.pf, c.vf, c.af,
+                                          c.T - m);
         EXPECT_NEAR(first.getCost() + second.getCost(), whole.getCost(), 1e-8 * std::max(1.0, whole.getCost()));
         EXPECT_LT(relativeError(second.position(0.25 * c.T), whole.position(0.75 * c.T)), 1e-9);
     }

@@ -216,7 +216,7 @@ TEST(MulticopterStateSpace, RejectsBadConfiguration)
     EXPECT_THROW(MulticopterStateSpace(3, 0.0), ompl::Exception);
     EXPECT_THROW(MulticopterStateSpace(3, std::numeric_limits<double>::infinity()), ompl::Exception);
     MulticopterStateSpace space(3);
-    EXPECT_THROW(space.setup(), ompl::Exception);  // no position bounds yet
+    EXPECT_THROW(space.setup(), ompl::Exception);                                             // no position bounds yet
     EXPECT_THROW(space.setPositionBounds(ompl::base::RealVectorBounds(2)), ompl::Exception);  // wrong size
     ompl::base::RealVectorBounds reversed(3);
     reversed.setLow(1.0);

@@ -39,7 +39,7 @@ struct cirrt::InputFeasibilityChecker::Roots
 
 cirrt::InputFeasibilityChecker::InputFeasibilityChecker(double minThrust, double maxThrust, double maxBodyRate,
                                                         double minSectionDuration, const Vector3 &gravity)
-  : fmin_(minThrust), fmax_(maxThrust), wmax_(maxBodyRate), minSection_(minSectionDuration), gravity_(gravity)
+    : fmin_(minThrust), fmax_(maxThrust), wmax_(maxBodyRate), minSection_(minSectionDuration), gravity_(gravity)
 {
     std::ostringstream s;
     if (!(minThrust >= 0.0) || !std::isfinite(minThrust))
@@ -62,7 +62,7 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
 }
 
 cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkPrimitive &primitive, double t1,
-                                                             double t2) const
+                                                              double t2) const
 {
     if (!(t1 >= 0.0 && t1 < t2 && t2 <= primitive.getDuration()))
     {
@@ -103,7 +103,7 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
 }
 
 cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const MinimumJerkPrimitive &primitive,
-                                                                    const Roots &roots, double t1, double t2) const
+                                                                     const Roots &roots, double t1, double t2) const
 {
     // 1. Thrust at the section ends.
     const Vector3 u1 = primitive.thrustVector(t1, gravity_);

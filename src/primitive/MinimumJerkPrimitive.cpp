@@ -54,7 +54,7 @@ const char *cirrt::toString(EndStateConstraint constraint)
 cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0,
                                                   const Vector3 &pf, const Vector3 &vf, const Vector3 &af,
                                                   double duration, EndStateConstraint constraint)
-  : p0_(p0), v0_(v0), a0_(a0), T_(duration), constraint_(constraint)
+    : p0_(p0), v0_(v0), a0_(a0), T_(duration), constraint_(constraint)
 {
     if (!(duration > 0.0) || !std::isfinite(duration))
     {
@@ -181,8 +181,8 @@ double cirrt::MinimumJerkPrimitive::bodyRateBound(double t, const Vector3 &gravi
 }
 
 cirrt::MinimumJerkPrimitive::PlaneDistance cirrt::MinimumJerkPrimitive::minimumPlaneDistance(const Vector3 &point,
-                                                                                          const Vector3 &normal,
-                                                                                          double t1, double t2) const
+                                                                                             const Vector3 &normal,
+                                                                                             double t1, double t2) const
 {
     if (!(t1 <= t2))
     {

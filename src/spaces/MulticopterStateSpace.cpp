@@ -29,7 +29,7 @@ namespace
     {
     public:
         explicit PositionProjection(const cirrt::MulticopterStateSpace *space)
-          : ompl::base::ProjectionEvaluator(space), multicopterSpace_(space)
+            : ompl::base::ProjectionEvaluator(space), multicopterSpace_(space)
         {
         }
 
@@ -76,8 +76,7 @@ namespace
     }
 }  // namespace
 
-cirrt::MulticopterStateSpace::MulticopterStateSpace(unsigned int dimension, double timeHorizon)
-  : dimension_(dimension)
+cirrt::MulticopterStateSpace::MulticopterStateSpace(unsigned int dimension, double timeHorizon) : dimension_(dimension)
 {
     if (dimension != 2 && dimension != 3)
         throw ompl::Exception("MulticopterStateSpace: dimension must be 2 (planar) or 3, got " +
@@ -173,7 +172,7 @@ void cirrt::MulticopterStateSpace::setBackwardTimeFactor(double factor)
 }
 
 cirrt::MinimumJerkPrimitive cirrt::MulticopterStateSpace::primitive(const ompl::base::State *from,
-                                                                   const ompl::base::State *to) const
+                                                                    const ompl::base::State *to) const
 {
     const auto *a = from->as<StateType>();
     const auto *b = to->as<StateType>();
@@ -181,11 +180,10 @@ cirrt::MinimumJerkPrimitive cirrt::MulticopterStateSpace::primitive(const ompl::
     if (!(duration > 0.0))
     {
         std::ostringstream s;
-        s << "MulticopterStateSpace::primitive: time must increase, got " << a->getTime() << " -> "
-          << b->getTime();
+        s << "MulticopterStateSpace::primitive: time must increase, got " << a->getTime() << " -> " << b->getTime();
         throw ompl::Exception(s.str());
     }
-    return {a->position3(), a->velocity3(), a->acceleration3(), b->position3(), b->velocity3(),
+    return {a->position3(),     a->velocity3(), a->acceleration3(), b->position3(), b->velocity3(),
             b->acceleration3(), duration};
 }
 

@@ -53,8 +53,8 @@ namespace cirrt
 
         which is the seed paper's Eq. (2) with \f$a_0 = \alpha/120\f$, \f$a_1 = \beta/24\f$,
         \f$a_2 = \gamma/6\f$. The coefficients \f$\alpha, \beta, \gamma\f$ are linear in the end-state error
-        (see MinimumJerkPrimitive.cpp for the table of every end-state variant). The time \f$t\f$ of every method runs from 0 at the start of the
-        primitive to \f$T\f$ at its end.
+        (see MinimumJerkPrimitive.cpp for the table of every end-state variant). The time \f$t\f$ of every method runs
+       from 0 at the start of the primitive to \f$T\f$ at its end.
 
         The primitive is a small value type (about 200 bytes, no heap memory) that is cheap to copy and is
         immutable once built: all methods are \c const and thread-safe. It always has three axes; a planar
@@ -202,8 +202,8 @@ namespace cirrt
             (no sampling). \e normal need not be unit length; d then scales with its norm. */
         PlaneDistance minimumPlaneDistance(const Vector3 &point, const Vector3 &normal, double t1, double t2) const;
 
-        /** \brief The position feasibility test of T-RO 2015 (staying on one side of a plane): true when the primitive stays on the
-            side \f$n \cdot (p(t) - q) \ge 0\f$ of the plane through \e point with normal \e normal for all
+        /** \brief The position feasibility test of T-RO 2015 (staying on one side of a plane): true when the primitive
+           stays on the side \f$n \cdot (p(t) - q) \ge 0\f$ of the plane through \e point with normal \e normal for all
             \f$t \in [t_1, t_2]\f$ (by default the whole primitive). */
         bool staysInHalfSpace(const Vector3 &point, const Vector3 &normal) const
         {

@@ -8,9 +8,9 @@
 
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
+#include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/TimeStateSpace.h>
-#include <ompl/base/StateSpace.h>
 
 #include <Eigen/Core>
 
@@ -53,9 +53,7 @@ namespace cirrt
             using Map = Eigen::Map<Eigen::VectorXd>;
             using ConstMap = Eigen::Map<const Eigen::VectorXd>;
 
-            explicit StateType(unsigned int dimension) : dimension_(dimension)
-            {
-            }
+            explicit StateType(unsigned int dimension) : dimension_(dimension) {}
 
             /** \brief Number of spatial dimensions, 2 or 3. */
             unsigned int getDimension() const
