@@ -5,10 +5,13 @@
 
 #include "cirrt/primitive/InputFeasibilityChecker.h"
 
+#include "cirrt/primitive/PolynomialRoots.h"
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 const char *cirrt::toString(InputFeasibility result)
@@ -29,12 +32,28 @@ const char *cirrt::toString(InputFeasibility result)
     return "unknown";
 }
 
-/** The roots of each jerk component j_i(t) = gamma_i + beta_i t + alpha_i t^2 / 2 in (0, T): the times of
-    the interior extrema of a_i. Computed once per check() call, never stored in the primitive. */
-struct cirrt::InputFeasibilityChecker::Roots
+/** What the recursion needs of the primitive, computed once per check() call and never stored in the
+    primitive or the checker: the polynomials u(t) = a(t) - g and j(t), and the roots of each jerk component
+    j_i(t) = gamma_i + beta_i t + alpha_i t^2 / 2 (the times of the interior extrema of a_i). */
+struct cirrt::InputFeasibilityChecker::Context
 {
-    double t[3][2];
-    int count[3];
+    Vector3 u0, alpha, beta, gamma;  // u(t) = u0 + gamma t + beta t^2/2 + alpha t^3/6
+    Vector3 halfBeta, sixthAlpha, halfAlpha;
+    double roots[3][2];  // roots of j_i inside the section, ascending
+    double rootU[3][2];  // u_i at those roots
+    int rootCount[3];
+    double vertex[3];     // time of the extremum of j_i (NaN if j_i is not quadratic)
+    double vertexJSq[3];  // j_i^2 there
+
+    Sample sample(double t) const
+    {
+        Sample s;
+        s.t = t;
+        s.u = u0 + t * (gamma + t * (halfBeta + t * sixthAlpha));
+        s.j = gamma + t * (beta + t * halfAlpha);
+        s.fSq = s.u.squaredNorm();
+        return s;
+    }
 };
 
 cirrt::InputFeasibilityChecker::InputFeasibilityChecker(double minThrust, double maxThrust, double maxBodyRate,
@@ -61,6 +80,21 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
     return check(primitive, 0.0, primitive.getDuration());
 }
 
+cirrt::InputFeasibility cirrt::InputFeasibilityChecker::thrustVerdict(const Sample &s) const
+{
+    if (s.fSq > fmax_ * fmax_)
+        return InputFeasibility::ThrustTooHigh;
+    if (s.fSq < fmin_ * fmin_)
+        return InputFeasibility::ThrustTooLow;
+    return InputFeasibility::Feasible;
+}
+
+bool cirrt::InputFeasibilityChecker::rateExceeded(const Sample &s) const
+{
+    // The exact roll-pitch rate ||j x u|| / ||u||^2 (MinimumJerkPrimitive::bodyRate) above wmax, squared.
+    return s.j.cross(s.u).squaredNorm() > wmax_ * wmax_ * s.fSq * s.fSq;
+}
+
 cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkPrimitive &primitive, double t1,
                                                               double t2) const
 {
@@ -71,78 +105,77 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
           << primitive.getDuration() << "]";
         throw ompl::Exception(s.str());
     }
-    Roots roots;
-    const Vector3 &alpha = primitive.alpha();
-    const Vector3 &beta = primitive.beta();
-    const Vector3 &gamma = primitive.gamma();
+    Context c;
+    c.u0 = primitive.getInitialAcceleration() - gravity_;
+    c.alpha = primitive.alpha();
+    c.beta = primitive.beta();
+    c.gamma = primitive.gamma();
+    c.halfBeta = c.beta / 2;
+    c.sixthAlpha = c.alpha / 6;
+    c.halfAlpha = c.alpha / 2;
+    // 1. Thrust and exact rate at the ends of the section (each later split point is checked once, in the
+    // section it splits).
+    const Sample s1 = c.sample(t1);
+    const Sample s2 = c.sample(t2);
+    for (const Sample *s : {&s1, &s2})
+    {
+        const InputFeasibility r = thrustVerdict(*s);
+        if (r != InputFeasibility::Feasible)
+            return r;
+    }
+    if (rateExceeded(s1) || rateExceeded(s2))
+        return InputFeasibility::RateTooHigh;
+
     for (int i = 0; i < 3; ++i)
     {
-        // j_i(t) = gamma + beta t + (alpha / 2) t^2 = 0
-        const double c[3] = {gamma[i], beta[i], alpha[i] / 2};
-        int n = 0;
-        if (c[2] != 0.0)
+        // interior extrema of a_i: the roots of j_i(t) = gamma + beta t + (alpha / 2) t^2 in (t1, t2)
+        const double k[3] = {c.gamma[i], c.beta[i], c.halfAlpha[i]};
+        const int n = realRootsInInterval(k, 2, t1, t2, c.roots[i]);
+        c.rootCount[i] = n;
+        for (int r = 0; r < n; ++r)
         {
-            const double disc = c[1] * c[1] - 4 * c[2] * c[0];
-            if (disc >= 0.0)
-            {
-                const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
-                if (q != 0.0)
-                {
-                    roots.t[i][n++] = q / c[2];
-                    roots.t[i][n++] = c[0] / q;
-                }
-                else
-                    roots.t[i][n++] = 0.0;
-            }
+            const double t = c.roots[i][r];
+            c.rootU[i][r] = c.u0[i] + t * (c.gamma[i] + t * (c.halfBeta[i] + t * c.sixthAlpha[i]));
         }
-        else if (c[1] != 0.0)
-            roots.t[i][n++] = -c[0] / c[1];
-        roots.count[i] = n;
+        if (c.alpha[i] != 0.0)
+        {
+            const double t = -c.beta[i] / c.alpha[i];
+            const double j = c.gamma[i] + t * (c.beta[i] + t * c.halfAlpha[i]);
+            c.vertex[i] = t;
+            c.vertexJSq[i] = j * j;
+        }
+        else
+        {
+            c.vertex[i] = std::numeric_limits<double>::quiet_NaN();  // never inside a section
+            c.vertexJSq[i] = 0.0;
+        }
     }
-    return checkSection(primitive, roots, t1, t2);
+
+    return checkSection(c, s1, s2);
 }
 
-cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const MinimumJerkPrimitive &primitive,
-                                                                     const Roots &roots, double t1, double t2) const
+cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const Context &c, const Sample &s1,
+                                                                     const Sample &s2) const
 {
-    // 1. Thrust at the section ends.
-    const Vector3 u1 = primitive.thrustVector(t1, gravity_);
-    const Vector3 u2 = primitive.thrustVector(t2, gravity_);
-    const double f1Sq = u1.squaredNorm();
-    const double f2Sq = u2.squaredNorm();
+    const double t1 = s1.t, t2 = s2.t;
     const double fminSq = fmin_ * fmin_;
     const double fmaxSq = fmax_ * fmax_;
-    if (f1Sq > fmaxSq)
-        return InputFeasibility::ThrustTooHigh;
-    if (f1Sq < fminSq)
-        return InputFeasibility::ThrustTooLow;
-    if (f2Sq > fmaxSq)
-        return InputFeasibility::ThrustTooHigh;
-    if (f2Sq < fminSq)
-        return InputFeasibility::ThrustTooLow;
 
     // 2. Per-axis bounds of u_i = a_i - g_i and of j_i over the section.
-    const Vector3 &alpha = primitive.alpha();
-    const Vector3 &beta = primitive.beta();
-    const Vector3 &gamma = primitive.gamma();
-    const Vector3 j1 = primitive.jerk(t1);
-    const Vector3 j2 = primitive.jerk(t2);
     double lowerSq = 0.0;  // lower bound of f^2
     double upperSq = 0.0;  // upper bound of f^2
     double jerkSq = 0.0;   // upper bound of ||j||^2
     for (int i = 0; i < 3; ++i)
     {
-        double uMin = std::min(u1[i], u2[i]);
-        double uMax = std::max(u1[i], u2[i]);
-        for (int k = 0; k < roots.count[i]; ++k)
+        double uMin = std::min(s1.u[i], s2.u[i]);
+        double uMax = std::max(s1.u[i], s2.u[i]);
+        for (int k = 0; k < c.rootCount[i]; ++k)
         {
-            const double t = roots.t[i][k];
+            const double t = c.roots[i][k];
             if (t > t1 && t < t2)
             {
-                const double u = primitive.getInitialAcceleration()[i] +
-                                 t * (gamma[i] + t * (beta[i] / 2 + t * alpha[i] / 6)) - gravity_[i];
-                uMin = std::min(uMin, u);
-                uMax = std::max(uMax, u);
+                uMin = std::min(uMin, c.rootU[i][k]);
+                uMax = std::max(uMax, c.rootU[i][k]);
             }
         }
         const double sqMax = std::max(uMin * uMin, uMax * uMax);
@@ -152,16 +185,9 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const Minim
             lowerSq += std::min(uMin * uMin, uMax * uMax);
         upperSq += sqMax;
 
-        double jSq = std::max(j1[i] * j1[i], j2[i] * j2[i]);
-        if (alpha[i] != 0.0)
-        {
-            const double tVertex = -beta[i] / alpha[i];
-            if (tVertex > t1 && tVertex < t2)
-            {
-                const double j = gamma[i] + tVertex * (beta[i] + tVertex * alpha[i] / 2);
-                jSq = std::max(jSq, j * j);
-            }
-        }
+        double jSq = std::max(s1.j[i] * s1.j[i], s2.j[i] * s2.j[i]);
+        if (c.vertex[i] > t1 && c.vertex[i] < t2)
+            jSq = std::max(jSq, c.vertexJSq[i]);
         jerkSq += jSq;
     }
 
@@ -177,23 +203,20 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const Minim
     if (thrustInside && rateInside)
         return InputFeasibility::Feasible;
 
-    const double tMid = 0.5 * (t1 + t2);
-    if (!rateInside)
-    {
-        // The bound failed: the exact rate where it is known proves a violation (the reference code never
-        // reports one).
-        if (primitive.bodyRate(t1, gravity_) > wmax_ || primitive.bodyRate(tMid, gravity_) > wmax_ ||
-            primitive.bodyRate(t2, gravity_) > wmax_)
-            return InputFeasibility::RateTooHigh;
-    }
-
-    // 5. Split, earlier half first.
+    // 5. Undecided: the split point may prove a violation (the exact rate there too, which the reference
+    // code never reports); else test both halves, the earlier first.
+    const Sample mid = c.sample(0.5 * (t1 + t2));
+    const InputFeasibility atMid = thrustVerdict(mid);
+    if (atMid != InputFeasibility::Feasible)
+        return atMid;
+    if (!rateInside && rateExceeded(mid))
+        return InputFeasibility::RateTooHigh;
     if (t2 - t1 < minSection_)
         return InputFeasibility::Indeterminate;
-    const InputFeasibility first = checkSection(primitive, roots, t1, tMid);
+    const InputFeasibility first = checkSection(c, s1, mid);
     if (first != InputFeasibility::Feasible && first != InputFeasibility::Indeterminate)
         return first;
-    const InputFeasibility second = checkSection(primitive, roots, tMid, t2);
+    const InputFeasibility second = checkSection(c, mid, s2);
     if (first == InputFeasibility::Indeterminate && second == InputFeasibility::Feasible)
         return InputFeasibility::Indeterminate;
     return second;

@@ -56,6 +56,84 @@ cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vecto
                                                   double duration, EndStateConstraint constraint)
     : p0_(p0), v0_(v0), a0_(a0), T_(duration), constraint_(constraint)
 {
+    using C = EndStateConstraint;
+    const bool usesPosition = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
+                              constraint == C::PositionAcceleration || constraint == C::Position;
+    const bool usesVelocity = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
+                              constraint == C::VelocityAcceleration || constraint == C::Velocity;
+    const bool usesAcceleration = constraint == C::PositionVelocityAcceleration ||
+                                  constraint == C::PositionAcceleration || constraint == C::VelocityAcceleration ||
+                                  constraint == C::Acceleration;
+
+    // One test for all inputs on the fast path: a NaN or infinity anywhere makes the sum non-finite.
+    const double sum = p0.sum() + v0.sum() + a0.sum() + (usesPosition ? pf.sum() : 0.0) +
+                       (usesVelocity ? vf.sum() : 0.0) + (usesAcceleration ? af.sum() : 0.0);
+    if (!(duration > 0.0) || !std::isfinite(duration) || !std::isfinite(sum))
+        validateInput(p0, v0, a0, usesPosition ? &pf : nullptr, usesVelocity ? &vf : nullptr,
+                      usesAcceleration ? &af : nullptr, duration);
+
+    // End-state error of the zero-jerk motion (T-RO 2015): what the jerk must make up.
+    const double T = duration;
+    const double T2 = T * T;
+    const Vector3 dp = usesPosition ? Vector3(pf - p0 - v0 * T - a0 * (T2 / 2)) : Vector3::Zero();
+    const Vector3 dv = usesVelocity ? Vector3(vf - v0 - a0 * T) : Vector3::Zero();
+    const Vector3 da = usesAcceleration ? Vector3(af - a0) : Vector3::Zero();
+
+    // alpha, beta, gamma per end-state variant (T-RO 2015, closed-form solutions; free end components have
+    // vanishing costates at T). Written with powers of 1/T: one division instead of nine.
+    const double i1 = 1.0 / T;
+    const double i2 = i1 * i1, i3 = i2 * i1, i4 = i3 * i1, i5 = i4 * i1;
+    switch (constraint)
+    {
+        case C::PositionVelocityAcceleration:
+            alpha_ = 720 * i5 * dp - 360 * i4 * dv + 60 * i3 * da;
+            beta_ = -360 * i4 * dp + 168 * i3 * dv - 24 * i2 * da;
+            gamma_ = 60 * i3 * dp - 24 * i2 * dv + 3 * i1 * da;
+            break;
+        case C::PositionVelocity:
+            alpha_ = 320 * i5 * dp - 120 * i4 * dv;
+            beta_ = -200 * i4 * dp + 72 * i3 * dv;
+            gamma_ = 40 * i3 * dp - 12 * i2 * dv;
+            break;
+        case C::PositionAcceleration:
+            alpha_ = 45 * i5 * dp - 7.5 * i3 * da;
+            beta_ = -45 * i4 * dp + 7.5 * i2 * da;
+            gamma_ = 15 * i3 * dp - 1.5 * i1 * da;
+            break;
+        case C::Position:
+            alpha_ = 20 * i5 * dp;
+            beta_ = -20 * i4 * dp;
+            gamma_ = 10 * i3 * dp;
+            break;
+        case C::VelocityAcceleration:
+            alpha_.setZero();
+            beta_ = 6 * i2 * da - 12 * i3 * dv;
+            gamma_ = -2 * i1 * da + 6 * i2 * dv;
+            break;
+        case C::Velocity:
+            alpha_.setZero();
+            beta_ = -3 * i3 * dv;
+            gamma_ = 3 * i2 * dv;
+            break;
+        case C::Acceleration:
+            alpha_.setZero();
+            beta_.setZero();
+            gamma_ = i1 * da;
+            break;
+    }
+
+    if (!std::isfinite(alpha_.sum() + beta_.sum() + gamma_.sum()))
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive: duration " << duration << " s is too short: the coefficients overflow";
+        throw ompl::Exception(s.str());
+    }
+}
+
+void cirrt::MinimumJerkPrimitive::validateInput(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0,
+                                                const Vector3 *pf, const Vector3 *vf, const Vector3 *af,
+                                                double duration)
+{
     if (!(duration > 0.0) || !std::isfinite(duration))
     {
         std::ostringstream s;
@@ -68,76 +146,13 @@ cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vecto
         throwBadInput("start velocity", v0);
     if (!allFinite(a0))
         throwBadInput("start acceleration", a0);
-
-    using C = EndStateConstraint;
-    const bool usesPosition = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
-                              constraint == C::PositionAcceleration || constraint == C::Position;
-    const bool usesVelocity = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
-                              constraint == C::VelocityAcceleration || constraint == C::Velocity;
-    const bool usesAcceleration = constraint == C::PositionVelocityAcceleration ||
-                                  constraint == C::PositionAcceleration || constraint == C::VelocityAcceleration ||
-                                  constraint == C::Acceleration;
-    if (usesPosition && !allFinite(pf))
-        throwBadInput("end position", pf);
-    if (usesVelocity && !allFinite(vf))
-        throwBadInput("end velocity", vf);
-    if (usesAcceleration && !allFinite(af))
-        throwBadInput("end acceleration", af);
-
-    // End-state error of the zero-jerk motion (T-RO 2015): what the jerk must make up.
-    const double T = duration;
-    const double T2 = T * T, T3 = T2 * T, T4 = T3 * T, T5 = T4 * T;
-    const Vector3 dp = usesPosition ? Vector3(pf - p0 - v0 * T - a0 * (T2 / 2)) : Vector3::Zero();
-    const Vector3 dv = usesVelocity ? Vector3(vf - v0 - a0 * T) : Vector3::Zero();
-    const Vector3 da = usesAcceleration ? Vector3(af - a0) : Vector3::Zero();
-
-    // alpha, beta, gamma per end-state variant (T-RO 2015, closed-form solutions; free end components have
-    // vanishing costates at T).
-    switch (constraint)
-    {
-        case C::PositionVelocityAcceleration:
-            alpha_ = (720 * dp - 360 * T * dv + 60 * T2 * da) / T5;
-            beta_ = (-360 * T * dp + 168 * T2 * dv - 24 * T3 * da) / T5;
-            gamma_ = (60 * T2 * dp - 24 * T3 * dv + 3 * T4 * da) / T5;
-            break;
-        case C::PositionVelocity:
-            alpha_ = (320 * dp - 120 * T * dv) / T5;
-            beta_ = (-200 * T * dp + 72 * T2 * dv) / T5;
-            gamma_ = (40 * T2 * dp - 12 * T3 * dv) / T5;
-            break;
-        case C::PositionAcceleration:
-            alpha_ = (90 * dp - 15 * T2 * da) / (2 * T5);
-            beta_ = (-90 * T * dp + 15 * T3 * da) / (2 * T5);
-            gamma_ = (30 * T2 * dp - 3 * T4 * da) / (2 * T5);
-            break;
-        case C::Position:
-            alpha_ = 20 * dp / T5;
-            beta_ = -20 * dp / T4;
-            gamma_ = 10 * dp / T3;
-            break;
-        case C::VelocityAcceleration:
-            alpha_.setZero();
-            beta_ = (6 * T * da - 12 * dv) / T3;
-            gamma_ = (-2 * T2 * da + 6 * T * dv) / T3;
-            break;
-        case C::Velocity:
-            alpha_.setZero();
-            beta_ = -3 * dv / T3;
-            gamma_ = 3 * dv / T2;
-            break;
-        case C::Acceleration:
-            alpha_.setZero();
-            beta_.setZero();
-            gamma_ = da / T;
-            break;
-    }
-
-    if (!allFinite(alpha_) || !allFinite(beta_) || !allFinite(gamma_))
-    {
-        std::ostringstream s;
-        s << "MinimumJerkPrimitive: duration " << duration << " s is too short: the coefficients overflow";
-        throw ompl::Exception(s.str());
-    }
+    if (pf && !allFinite(*pf))
+        throwBadInput("end position", *pf);
+    if (vf && !allFinite(*vf))
+        throwBadInput("end velocity", *vf);
+    if (af && !allFinite(*af))
+        throwBadInput("end acceleration", *af);
+    // all finite: only their sum overflowed, which the coefficient check below catches if it matters
 }
 
 cirrt::MinimumJerkPrimitive::Coefficients cirrt::MinimumJerkPrimitive::getPositionCoefficients() const

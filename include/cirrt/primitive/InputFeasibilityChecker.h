@@ -102,9 +102,19 @@ namespace cirrt
         }
 
     private:
-        struct Roots;
-        InputFeasibility checkSection(const MinimumJerkPrimitive &primitive, const Roots &roots, double t1,
-                                      double t2) const;
+        /** \brief Thrust vector u = a - g, jerk and squared thrust at one time. */
+        struct Sample
+        {
+            double t;
+            Vector3 u;
+            Vector3 j;
+            double fSq;
+        };
+        struct Context;
+
+        InputFeasibility thrustVerdict(const Sample &s) const;
+        bool rateExceeded(const Sample &s) const;
+        InputFeasibility checkSection(const Context &context, const Sample &s1, const Sample &s2) const;
 
         double fmin_;
         double fmax_;

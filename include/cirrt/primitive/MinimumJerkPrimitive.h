@@ -217,6 +217,10 @@ namespace cirrt
         }
 
     private:
+        /** Throws the exception that names the offending input; returns if every input is in fact valid. */
+        static void validateInput(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0, const Vector3 *pf,
+                                  const Vector3 *vf, const Vector3 *af, double duration);
+
         Vector3 p0_, v0_, a0_;
         Vector3 alpha_, beta_, gamma_;
         double T_;
