@@ -44,7 +44,8 @@ target_include_directories(cirrt
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen)
-target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS})
+# errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
+target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
 set_target_properties(cirrt PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}

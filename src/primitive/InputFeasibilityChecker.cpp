@@ -128,9 +128,8 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
 
     for (int i = 0; i < 3; ++i)
     {
-        // interior extrema of a_i: the roots of j_i(t) = gamma + beta t + (alpha / 2) t^2 in (t1, t2)
-        const double k[3] = {c.gamma[i], c.beta[i], c.halfAlpha[i]};
-        const int n = realRootsInInterval(k, 2, t1, t2, c.roots[i]);
+        // extrema of a_i: the roots of j_i(t) = gamma + beta t + (alpha / 2) t^2 (those inside a section count)
+        const int n = quadraticRoots(c.gamma[i], c.beta[i], c.halfAlpha[i], c.roots[i]);
         c.rootCount[i] = n;
         for (int r = 0; r < n; ++r)
         {

@@ -59,39 +59,14 @@ int cirrt::realRootsInInterval(const double *c, int degree, double lo, double hi
     if (n <= 0 || !(lo < hi))
         return 0;
 
-    if (n == 1)
+    if (n <= 2)
     {
-        const double r = -c[0] / c[1];
-        if (r > lo && r < hi)
-        {
-            roots[0] = r;
-            return 1;
-        }
-        return 0;
-    }
-
-    if (n == 2)
-    {
-        // numerically stable quadratic formula
-        const double disc = c[1] * c[1] - 4.0 * c[2] * c[0];
-        if (disc < 0.0)
-            return 0;
-        const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
-        double r1, r2;
-        if (q == 0.0)  // c1 = 0 and c0 = 0: double root at zero
-            r1 = r2 = 0.0;
-        else
-        {
-            r1 = q / c[2];
-            r2 = c[0] / q;
-        }
-        if (r1 > r2)
-            std::swap(r1, r2);
+        double all[2];
+        const int found = quadraticRoots(c[0], c[1], n == 2 ? c[2] : 0.0, all);
         int count = 0;
-        if (r1 > lo && r1 < hi)
-            roots[count++] = r1;
-        if (r2 > lo && r2 < hi && (count == 0 || r2 != roots[0]))
-            roots[count++] = r2;
+        for (int k = 0; k < found; ++k)
+            if (all[k] > lo && all[k] < hi)
+                roots[count++] = all[k];
         return count;
     }
 

@@ -7,10 +7,17 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace
 {
+    // The machine is shared: besides mean and median, report the fastest repetition, the least disturbed.
+    double minimum(const std::vector<double> &v)
+    {
+        return *std::min_element(v.begin(), v.end());
+    }
+
     const std::vector<cirrt_test::RandomCase> &cases()
     {
         static const std::vector<cirrt_test::RandomCase> c = []
@@ -36,7 +43,7 @@ namespace
         }
         state.SetItemsProcessed(state.iterations());
     }
-    BENCHMARK(BM_GenerationAndCost);
+    BENCHMARK(BM_GenerationAndCost)->ComputeStatistics("min", minimum);
 
     void BM_InputFeasibility(benchmark::State &state)
     {
@@ -50,7 +57,7 @@ namespace
             benchmark::DoNotOptimize(checker.check(primitives[i++ & 4095]));
         state.SetItemsProcessed(state.iterations());
     }
-    BENCHMARK(BM_InputFeasibility);
+    BENCHMARK(BM_InputFeasibility)->ComputeStatistics("min", minimum);
 
     void BM_GenerationCostAndFeasibility(benchmark::State &state)
     {
@@ -66,7 +73,7 @@ namespace
         }
         state.SetItemsProcessed(state.iterations());
     }
-    BENCHMARK(BM_GenerationCostAndFeasibility);
+    BENCHMARK(BM_GenerationCostAndFeasibility)->ComputeStatistics("min", minimum);
 
     void BM_HalfSpaceTest(benchmark::State &state)
     {
@@ -80,5 +87,5 @@ namespace
             benchmark::DoNotOptimize(primitives[i++ & 4095].staysInHalfSpace(q, n));
         state.SetItemsProcessed(state.iterations());
     }
-    BENCHMARK(BM_HalfSpaceTest);
+    BENCHMARK(BM_HalfSpaceTest)->ComputeStatistics("min", minimum);
 }  // namespace

@@ -6,6 +6,9 @@
 #ifndef CIRRT_PRIMITIVE_POLYNOMIAL_ROOTS_
 #define CIRRT_PRIMITIVE_POLYNOMIAL_ROOTS_
 
+#include <cmath>
+#include <utility>
+
 namespace cirrt
 {
     /** \brief Value of the polynomial \f$\sum_{k=0}^{n} c_k t^k\f$ (Horner's scheme). */
@@ -15,6 +18,38 @@ namespace cirrt
         for (int k = degree - 1; k >= 0; --k)
             r = r * t + c[k];
         return r;
+    }
+
+    /** \brief All real roots of \f$c_0 + c_1 t + c_2 t^2\f$ in ascending order (a double root once); returns
+        how many (0 to 2). Linear when \f$c_2 = 0\f$; none when the polynomial is constant. Uses the
+        numerically stable form of the quadratic formula (no cancellation). Inline: the feasibility test calls
+        it on its hot path. */
+    inline int quadraticRoots(double c0, double c1, double c2, double *roots)
+    {
+        if (c2 == 0.0)
+        {
+            if (c1 == 0.0)
+                return 0;
+            roots[0] = -c0 / c1;
+            return 1;
+        }
+        const double disc = c1 * c1 - 4.0 * c2 * c0;
+        if (disc < 0.0)
+            return 0;
+        const double q = -0.5 * (c1 + std::copysign(std::sqrt(disc), c1));
+        if (q == 0.0)  // c1 = 0 and c0 = 0: double root at zero
+        {
+            roots[0] = 0.0;
+            return 1;
+        }
+        double r1 = q / c2, r2 = c0 / q;
+        if (r1 > r2)
+            std::swap(r1, r2);
+        roots[0] = r1;
+        if (r2 == r1)
+            return 1;
+        roots[1] = r2;
+        return 2;
     }
 
     /** \brief The real roots of \f$p(t) = \sum_{k=0}^{n} c_k t^k\f$, \f$n \le 5\f$, that lie strictly
