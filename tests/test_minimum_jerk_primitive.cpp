@@ -317,6 +317,7 @@ TEST(MinimumJerkPrimitive, MinimumPlaneDistanceAgreesWithDenseSampling)
         EXPECT_LE(sampled, result.distance + 1e-6);   // and the minimum found is where sampling converges
         const bool free = p.staysInHalfSpace(q, n, t1, t2);
         EXPECT_EQ(free, result.distance >= 0.0);
+        EXPECT_EQ(p.staysInHalfSpace(q, n), p.minimumPlaneDistance(q, n, 0.0, c.T).distance >= 0.0);
         if (!free)
             ++crossings;
     }
@@ -343,6 +344,7 @@ TEST(MinimumJerkPrimitive, RejectsBadInput)
     EXPECT_THROW(MinimumJerkPrimitive(z, z, z, one, z, Vector3(0, 0, -inf), 1.0), ompl::Exception);
     const MinimumJerkPrimitive p(z, z, z, one, z, z, 1.0);
     EXPECT_THROW(p.minimumPlaneDistance(z, one, 0.8, 0.2), ompl::Exception);
+    EXPECT_THROW(p.staysInHalfSpace(z, one, 0.8, 0.2), ompl::Exception);
     try
     {
         MinimumJerkPrimitive(z, z, z, one, z, z, -2.0);
@@ -353,4 +355,22 @@ TEST(MinimumJerkPrimitive, RejectsBadInput)
         EXPECT_NE(std::string(e.what()).find("duration"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("-2"), std::string::npos) << e.what();
     }
+}
+
+TEST(MinimumJerkPrimitive, HalfSpaceTestNearATangentPlane)
+{
+    // A dip below z = 0 and back: the lowest point is interior, so both ends are far above a plane just
+    // under (or over) it and only the exact minimum decides.
+    const MinimumJerkPrimitive p(Vector3(0, 0, 1), Vector3(1, 0, -3), Vector3::Zero(), Vector3(2, 0, 1),
+                                 Vector3(1, 0, 3), Vector3::Zero(), 2.0);
+    const auto lowest = p.minimumPlaneDistance(Vector3::Zero(), Vector3(0, 0, 1), 0.0, 2.0);
+    ASSERT_GT(lowest.time, 0.1);
+    ASSERT_LT(lowest.time, 1.9);
+    const Vector3 up(0, 0, 1);
+    EXPECT_TRUE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance - 1e-9), up));
+    EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance + 1e-9), up));
+    EXPECT_TRUE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance - 1.0), up));  // far: decided by the hull
+    EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, 1.5), up));                   // an end is below
+    // and the lower side of the plane, seen from below
+    EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance + 0.5), -up));
 }

@@ -224,3 +224,35 @@ cirrt::MinimumJerkPrimitive::PlaneDistance cirrt::MinimumJerkPrimitive::minimumP
     }
     return best;
 }
+
+bool cirrt::MinimumJerkPrimitive::staysInHalfSpace(const Vector3 &point, const Vector3 &normal, double t1,
+                                                   double t2) const
+{
+    if (!(t1 <= t2))
+    {
+        std::ostringstream s;
+        s << "MinimumJerkPrimitive::staysInHalfSpace: section [" << t1 << ", " << t2 << "] is empty";
+        throw ompl::Exception(s.str());
+    }
+    // d(t1 + h s) = sum_k e_k s^k with e_k = h^k d^(k)(t1) / k!: the Taylor coefficients at t1, from the
+    // state there and the jerk coefficients.
+    const double h = t2 - t1;
+    const double e0 = normal.dot(position(t1) - point);
+    const double e1 = h * normal.dot(velocity(t1));
+    const double e2 = h * h / 2 * normal.dot(acceleration(t1));
+    const double e3 = h * h * h / 6 * normal.dot(jerk(t1));
+    const double e4 = h * h * h * h / 24 * normal.dot(beta_ + t1 * alpha_);
+    const double e5 = h * h * h * h * h / 120 * normal.dot(alpha_);
+    // Bernstein coefficients on [0, 1]: b_i = sum_{k <= i} C(i, k) / C(5, k) e_k.
+    const double b0 = e0;
+    const double b5 = e0 + e1 + e2 + e3 + e4 + e5;
+    if (b0 < 0.0 || b5 < 0.0)
+        return false;  // an end of the section is on the wrong side
+    const double b1 = e0 + e1 / 5;
+    const double b2 = e0 + 2 * e1 / 5 + e2 / 10;
+    const double b3 = e0 + 3 * e1 / 5 + 3 * e2 / 10 + e3 / 10;
+    const double b4 = e0 + 4 * e1 / 5 + 6 * e2 / 10 + 4 * e3 / 10 + e4 / 5;
+    if (b1 >= 0.0 && b2 >= 0.0 && b3 >= 0.0 && b4 >= 0.0)
+        return true;  // the curve lies in the convex hull of its non-negative control points
+    return minimumPlaneDistance(point, normal, t1, t2).distance >= 0.0;
+}

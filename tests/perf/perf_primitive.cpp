@@ -75,17 +75,58 @@ namespace
     }
     BENCHMARK(BM_GenerationCostAndFeasibility)->ComputeStatistics("min", minimum);
 
+    /** Planes of the half-space benchmarks: a point uniform in [-3, 3]^3 and a uniform random direction, one
+        per case. */
+    struct Plane
+    {
+        Eigen::Vector3d point, normal;
+    };
+
+    const std::vector<Plane> &planes()
+    {
+        static const std::vector<Plane> p = []
+        {
+            std::mt19937_64 rng(2019);
+            std::vector<Plane> v;
+            for (int i = 0; i < 4096; ++i)
+                v.push_back({cirrt_test::uniformVector(rng, 3), cirrt_test::uniformVector(rng, 1).normalized()});
+            return v;
+        }();
+        return p;
+    }
+
     void BM_HalfSpaceTest(benchmark::State &state)
     {
         const auto &c = cases();
+        const auto &pl = planes();
         std::vector<cirrt::MinimumJerkPrimitive> primitives;
         for (const auto &k : c)
             primitives.push_back(k.primitive());
-        const Eigen::Vector3d q(1.0, 0.5, -0.5), n = Eigen::Vector3d(1.0, 2.0, 0.5).normalized();
         std::size_t i = 0;
         for (auto _ : state)
-            benchmark::DoNotOptimize(primitives[i++ & 4095].staysInHalfSpace(q, n));
+        {
+            const std::size_t k = i++ & 4095;
+            benchmark::DoNotOptimize(primitives[k].staysInHalfSpace(pl[k].point, pl[k].normal));
+        }
         state.SetItemsProcessed(state.iterations());
     }
     BENCHMARK(BM_HalfSpaceTest)->ComputeStatistics("min", minimum);
+
+    void BM_MinimumPlaneDistance(benchmark::State &state)
+    {
+        const auto &c = cases();
+        const auto &pl = planes();
+        std::vector<cirrt::MinimumJerkPrimitive> primitives;
+        for (const auto &k : c)
+            primitives.push_back(k.primitive());
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const std::size_t k = i++ & 4095;
+            benchmark::DoNotOptimize(
+                primitives[k].minimumPlaneDistance(pl[k].point, pl[k].normal, 0.0, primitives[k].getDuration()));
+        }
+        state.SetItemsProcessed(state.iterations());
+    }
+    BENCHMARK(BM_MinimumPlaneDistance)->ComputeStatistics("min", minimum);
 }  // namespace

@@ -202,19 +202,21 @@ namespace cirrt
             (no sampling). \e normal need not be unit length; d then scales with its norm. */
         PlaneDistance minimumPlaneDistance(const Vector3 &point, const Vector3 &normal, double t1, double t2) const;
 
-        /** \brief The position feasibility test of T-RO 2015 (staying on one side of a plane): true when the primitive
-           stays on the side \f$n \cdot (p(t) - q) \ge 0\f$ of the plane through \e point with normal \e normal for all
-            \f$t \in [t_1, t_2]\f$ (by default the whole primitive). */
+        /** \brief The position feasibility test of T-RO 2015 (staying on one side of a plane): true when the
+            primitive stays on the side \f$n \cdot (p(t) - q) \ge 0\f$ of the plane through \e point with normal
+            \e normal for all \f$t \in [t_1, t_2]\f$ (by default the whole primitive).
+
+            Same answer as minimumPlaneDistance() >= 0, found faster in the common cases: the quintic is written
+            in the Bernstein basis of the section, whose coefficients bound it (convex hull property). All of
+            them non-negative proves the answer true, a negative one at either end proves it false, and only
+            the remaining cases need the roots of the quartic. */
         bool staysInHalfSpace(const Vector3 &point, const Vector3 &normal) const
         {
-            return minimumPlaneDistance(point, normal, 0.0, T_).distance >= 0.0;
+            return staysInHalfSpace(point, normal, 0.0, T_);
         }
 
         /** \copydoc staysInHalfSpace(const Vector3 &, const Vector3 &) const */
-        bool staysInHalfSpace(const Vector3 &point, const Vector3 &normal, double t1, double t2) const
-        {
-            return minimumPlaneDistance(point, normal, t1, t2).distance >= 0.0;
-        }
+        bool staysInHalfSpace(const Vector3 &point, const Vector3 &normal, double t1, double t2) const;
 
     private:
         /** Throws the exception that names the offending input; returns if every input is in fact valid. */
