@@ -31,6 +31,19 @@ namespace
         return c;
     }
 
+    /** The primitives of cases(), built once. */
+    const std::vector<cirrt::MinimumJerkPrimitive> &builtPrimitives()
+    {
+        static const std::vector<cirrt::MinimumJerkPrimitive> p = []
+        {
+            std::vector<cirrt::MinimumJerkPrimitive> v;
+            for (const auto &k : cases())
+                v.push_back(k.primitive());
+            return v;
+        }();
+        return p;
+    }
+
     void BM_GenerationAndCost(benchmark::State &state)
     {
         const auto &c = cases();
@@ -47,10 +60,7 @@ namespace
 
     void BM_InputFeasibility(benchmark::State &state)
     {
-        const auto &c = cases();
-        std::vector<cirrt::MinimumJerkPrimitive> primitives;
-        for (const auto &k : c)
-            primitives.push_back(k.primitive());
+        const auto &primitives = builtPrimitives();
         const cirrt::InputFeasibilityChecker checker(5.0, 30.0, 20.0, 0.002);
         std::size_t i = 0;
         for (auto _ : state)
@@ -97,11 +107,8 @@ namespace
 
     void BM_HalfSpaceTest(benchmark::State &state)
     {
-        const auto &c = cases();
+        const auto &primitives = builtPrimitives();
         const auto &pl = planes();
-        std::vector<cirrt::MinimumJerkPrimitive> primitives;
-        for (const auto &k : c)
-            primitives.push_back(k.primitive());
         std::size_t i = 0;
         for (auto _ : state)
         {
@@ -114,11 +121,8 @@ namespace
 
     void BM_MinimumPlaneDistance(benchmark::State &state)
     {
-        const auto &c = cases();
+        const auto &primitives = builtPrimitives();
         const auto &pl = planes();
-        std::vector<cirrt::MinimumJerkPrimitive> primitives;
-        for (const auto &k : c)
-            primitives.push_back(k.primitive());
         std::size_t i = 0;
         for (auto _ : state)
         {
