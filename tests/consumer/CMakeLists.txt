@@ -5,3 +5,9 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(cirrt REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE cirrt::cirrt)
+
+# The README's C++ example, extracted by run.sh, must compile and run against the installed tree too.
+if(CIRRT_README_EXAMPLE)
+    add_executable(readme_example ${CIRRT_README_EXAMPLE})
+    target_link_libraries(readme_example PRIVATE cirrt::cirrt)
+endif()
