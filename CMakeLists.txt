@@ -34,6 +34,7 @@ add_library(cirrt
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp
     src/spaces/MulticopterStateSpace.cpp
+    src/collision/RestitutionCollisionModel.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt
