@@ -13,10 +13,12 @@
 
 namespace
 {
-    /** The one root of a polynomial that is monotone on [a, b] and changes sign there (fa = p(a)). */
-    double solveBracketed(const double *c, int n, double a, double b, double fa)
+    /** The one root of a polynomial that is monotone on [a, b] and changes sign there (fa = p(a), fb = p(b)). */
+    double solveBracketed(const double *c, int n, double a, double b, double fa, double fb)
     {
-        double x = 0.5 * (a + b);
+        double x = a + (b - a) * (fa / (fa - fb));  // regula falsi start: near the root when p is near linear
+        if (!(x > a && x < b))
+            x = 0.5 * (a + b);
         for (int iteration = 0; iteration < 100; ++iteration)
         {
             // p(x) and p'(x) by Horner's scheme
@@ -37,11 +39,16 @@ namespace
             else
                 b = x;
             double next = x - f / df;
-            if (!(next > a && next < b))  // Newton left the bracket (or df = 0): bisect
+            const double scale = std::max(1.0, std::abs(x));
+            if (next > a && next < b)
+            {
+                // Newton converges quadratically: after a step below 1e-10 the error is of order 1e-20.
+                if (std::abs(next - x) <= 1e-10 * scale)
+                    return next;
+            }
+            else  // Newton left the bracket (or df = 0): bisect
                 next = 0.5 * (a + b);
-            const double scale = std::max(1.0, std::abs(next));
-            if (std::abs(next - x) <= 4.0 * std::numeric_limits<double>::epsilon() * scale ||
-                b - a <= 4.0 * std::numeric_limits<double>::epsilon() * scale)
+            if (b - a <= 4.0 * std::numeric_limits<double>::epsilon() * scale)
                 return next;
             x = next;
         }
@@ -89,7 +96,7 @@ int cirrt::realRootsInInterval(const double *c, int degree, double lo, double hi
         if (i > 0 && fa == 0.0)
             roots[count++] = a;  // an interior critical point that is itself a root
         else if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
-            roots[count++] = solveBracketed(c, n, a, b, fa);
+            roots[count++] = solveBracketed(c, n, a, b, fa, fb);
         fa = fb;
     }
     return count;
