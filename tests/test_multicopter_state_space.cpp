@@ -134,6 +134,9 @@ TEST_P(MulticopterStateSpaceTest, InterpolationFollowsThePrimitive)
         EXPECT_TRUE(space->equalStates(s.get(), a.get()));
         space->interpolate(a.get(), b.get(), 1.0, s.get());
         EXPECT_TRUE(space->equalStates(s.get(), b.get()));
+        space->copyState(prev.get(), a.get());
+        space->interpolate(a.get(), b.get(), 0.0, a.get());  // output aliases the start
+        EXPECT_TRUE(space->equalStates(prev.get(), a.get()));
         const cirrt::MinimumJerkPrimitive p = space->primitive(a.get(), b.get());
         double lastTime = a->getTime();
         for (double t : {0.1, 0.25, 0.5, 0.75, 0.9})

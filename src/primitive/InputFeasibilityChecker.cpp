@@ -39,7 +39,7 @@ struct cirrt::InputFeasibilityChecker::Context
 {
     Vector3 u0, alpha, beta, gamma;  // u(t) = u0 + gamma t + beta t^2/2 + alpha t^3/6
     Vector3 halfBeta, sixthAlpha, halfAlpha;
-    double roots[3][2];  // roots of j_i inside the section, ascending
+    double roots[3][2];  // real roots of j_i, ascending (a section uses those inside it)
     double rootU[3][2];  // u_i at those roots
     int rootCount[3];
     double vertex[3];     // time of the extremum of j_i (NaN if j_i is not quadratic)

@@ -217,14 +217,11 @@ double cirrt::MulticopterStateSpace::getMaximumExtent() const
 void cirrt::MulticopterStateSpace::interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                                                ompl::base::State *state) const
 {
-    if (t == 0.0)
+    if (t == 0.0 || t == 1.0)
     {
-        copyState(state, from);
-        return;
-    }
-    if (t == 1.0)
-    {
-        copyState(state, to);
+        const ompl::base::State *end = t == 0.0 ? from : to;
+        if (state != end)  // OMPL's copies use memcpy, which must not alias
+            copyState(state, end);
         return;
     }
     const auto *a = from->as<StateType>();
