@@ -288,3 +288,19 @@ TEST(InputFeasibility, RejectsBadLimits)
         EXPECT_NE(std::string(e.what()).find("maximum thrust"), std::string::npos) << e.what();
     }
 }
+
+TEST(InputFeasibility, TerminatesWithTinyMinimumSections)
+{
+    // A body-rate bound tangent at t = 0: with a minimum section far below the spacing of doubles the
+    // bisection reaches adjacent doubles, where the midpoint equals an end; it must stop there.
+    const Vector3 z = Vector3::Zero();
+    const MinimumJerkPrimitive p(z, z, z, Vector3(0, 0, 0.3), z, z, 1.0);
+    const double w = p.jerk(0.0).norm() / p.thrust(0.0);
+    for (double minSection : {1e-15, 1e-16, 1e-20})
+    {
+        const InputFeasibilityChecker checker(1.0, 100.0, w, minSection);
+        const InputFeasibility r = checker.check(p, 0.5, 1.0);
+        EXPECT_NE(r, InputFeasibility::Feasible) << minSection;  // the rate at t = 1 equals w (tangent)
+        EXPECT_NO_THROW(checker.check(p));
+    }
+}

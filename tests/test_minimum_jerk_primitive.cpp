@@ -369,8 +369,40 @@ TEST(MinimumJerkPrimitive, HalfSpaceTestNearATangentPlane)
     const Vector3 up(0, 0, 1);
     EXPECT_TRUE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance - 1e-9), up));
     EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance + 1e-9), up));
-    EXPECT_TRUE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance - 1.0), up));  // far: decided by the hull
+    EXPECT_TRUE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance - 1.0), up));  // far below
     EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, 1.5), up));                   // an end is below
     // and the lower side of the plane, seen from below
     EXPECT_FALSE(p.staysInHalfSpace(Vector3(0, 0, lowest.distance + 0.5), -up));
+}
+
+TEST(MinimumJerkPrimitive, HalfSpaceTestAgreesWithTheMinimumOnTouchingPlanes)
+{
+    // Planes through an end of the section or tangent at the minimum: the Bernstein shortcut must give the
+    // same answer as minimumPlaneDistance() >= 0 although the distance is zero up to rounding.
+    std::mt19937_64 rng(10);
+    int disagreements = 0;
+    for (int i = 0; i < 30000; ++i)
+    {
+        const auto c = cirrt_test::randomCase(rng);
+        const MinimumJerkPrimitive p = c.primitive();
+        const Vector3 n = cirrt_test::uniformVector(rng, 1).normalized();
+        const double t1 = std::uniform_real_distribution<double>(0, 0.5)(rng) * c.T;
+        const double t2 = std::uniform_real_distribution<double>(0.5, 1)(rng) * c.T;
+        Vector3 q;
+        switch (i % 3)
+        {
+            case 0:
+                q = p.position(t1);
+                break;
+            case 1:
+                q = p.position(t2);
+                break;
+            default:
+                q = p.position(p.minimumPlaneDistance(Vector3::Zero(), n, t1, t2).time);
+                break;
+        }
+        if (p.staysInHalfSpace(q, n, t1, t2) != (p.minimumPlaneDistance(q, n, t1, t2).distance >= 0.0))
+            ++disagreements;
+    }
+    EXPECT_EQ(disagreements, 0);
 }

@@ -136,3 +136,25 @@ TEST(PolynomialRoots, EverySampledSignChangeIsFound)
         }
     }
 }
+
+TEST(PolynomialRoots, ARootAtTheIntervalEndIsNotInside)
+{
+    // p(lo) is then zero only up to rounding, and its sign may bracket a "root" at lo itself.
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 20000; ++i)
+    {
+        const double r = u(rng);
+        const auto c = fromRoots({r, u(rng) + 3.0, u(rng) - 3.0, u(rng) + 6.0}, 1.0 + u(rng) * 0.5);
+        double found[5];
+        const int n = cirrt::realRootsInInterval(c.data(), 4, r, r + 1.0, found);
+        for (int k = 0; k < n; ++k)
+        {
+            EXPECT_GT(found[k], r);
+            EXPECT_LT(found[k], r + 1.0);
+        }
+        const int m = cirrt::realRootsInInterval(c.data(), 4, r - 1.0, r, found);
+        for (int k = 0; k < m; ++k)
+            EXPECT_LT(found[k], r);
+    }
+}

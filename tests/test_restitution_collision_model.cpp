@@ -152,4 +152,7 @@ TEST(RestitutionCollisionModel, RejectsBadParameters)
     const RestitutionCollisionModel model;
     EXPECT_THROW(model.postCollisionState(KinematicState{}, Vector3::Zero()), ompl::Exception);
     EXPECT_THROW(model.postCollisionState(KinematicState{}, Vector3(nan, 0, 1)), ompl::Exception);
+    EXPECT_THROW(
+        model.postCollisionState(state(Vector3::Zero(), Vector3(nan, -1, 0), Vector3::Zero()), Vector3(0, 1, 0)),
+        ompl::Exception);
 }

@@ -36,6 +36,8 @@ std::optional<cirrt::KinematicState> cirrt::RestitutionCollisionModel::postColli
           << normal[1] << ", " << normal[2] << ")";
         throw ompl::Exception(s.str());
     }
+    if (!pre.position.allFinite() || !pre.velocity.allFinite() || !pre.acceleration.allFinite())
+        throw ompl::Exception("RestitutionCollisionModel: the pre-collision state must be finite");
     const Eigen::Vector3d n = normal / length;
     const Eigen::Vector3d &v = pre.velocity;
     const double vn = v.dot(n);  // negative when moving into the surface

@@ -210,7 +210,7 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::checkSection(const Conte
         return atMid;
     if (!rateInside && rateExceeded(mid))
         return InputFeasibility::RateTooHigh;
-    if (t2 - t1 < minSection_)
+    if (t2 - t1 < minSection_ || !(mid.t > t1 && mid.t < t2))  // (the second: t1 and t2 adjacent doubles)
         return InputFeasibility::Indeterminate;
     const InputFeasibility first = checkSection(c, s1, mid);
     if (first != InputFeasibility::Feasible && first != InputFeasibility::Indeterminate)

@@ -9,6 +9,7 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -125,7 +126,8 @@ cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vecto
     if (!std::isfinite(alpha_.sum() + beta_.sum() + gamma_.sum()))
     {
         std::ostringstream s;
-        s << "MinimumJerkPrimitive: duration " << duration << " s is too short: the coefficients overflow";
+        s << "MinimumJerkPrimitive: the coefficients overflow (duration " << duration
+          << " s too short, or inputs too large)";
         throw ompl::Exception(s.str());
     }
 }
@@ -243,16 +245,20 @@ bool cirrt::MinimumJerkPrimitive::staysInHalfSpace(const Vector3 &point, const V
     const double e3 = h * h * h / 6 * normal.dot(jerk(t1));
     const double e4 = h * h * h * h / 24 * normal.dot(beta_ + t1 * alpha_);
     const double e5 = h * h * h * h * h / 120 * normal.dot(alpha_);
-    // Bernstein coefficients on [0, 1]: b_i = sum_{k <= i} C(i, k) / C(5, k) e_k.
+    // Bernstein coefficients on [0, 1]: b_i = sum_{k <= i} C(i, k) / C(5, k) e_k. They decide only with a
+    // margin above their rounding error, so that the answer is always that of minimumPlaneDistance() >= 0
+    // (which decides the close cases, e.g. a plane through an end of the section).
+    const double margin =
+        1e-12 * (std::abs(e0) + std::abs(e1) + std::abs(e2) + std::abs(e3) + std::abs(e4) + std::abs(e5));
     const double b0 = e0;
     const double b5 = e0 + e1 + e2 + e3 + e4 + e5;
-    if (b0 < 0.0 || b5 < 0.0)
+    if (b0 < -margin || b5 < -margin)
         return false;  // an end of the section is on the wrong side
     const double b1 = e0 + e1 / 5;
     const double b2 = e0 + 2 * e1 / 5 + e2 / 10;
     const double b3 = e0 + 3 * e1 / 5 + 3 * e2 / 10 + e3 / 10;
     const double b4 = e0 + 4 * e1 / 5 + 6 * e2 / 10 + 4 * e3 / 10 + e4 / 5;
-    if (b1 >= 0.0 && b2 >= 0.0 && b3 >= 0.0 && b4 >= 0.0)
-        return true;  // the curve lies in the convex hull of its non-negative control points
+    if (std::min({b0, b1, b2, b3, b4, b5}) > margin)
+        return true;  // the curve lies in the convex hull of its positive control points
     return minimumPlaneDistance(point, normal, t1, t2).distance >= 0.0;
 }

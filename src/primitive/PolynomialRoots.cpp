@@ -96,7 +96,12 @@ int cirrt::realRootsInInterval(const double *c, int degree, double lo, double hi
         if (i > 0 && fa == 0.0)
             roots[count++] = a;  // an interior critical point that is itself a root
         else if ((fa < 0.0 && fb > 0.0) || (fa > 0.0 && fb < 0.0))
-            roots[count++] = solveBracketed(c, n, a, b, fa, fb);
+        {
+            // p(lo) or p(hi) may be a rounding-level value of a root at the interval end: keep it outside
+            const double r = solveBracketed(c, n, a, b, fa, fb);
+            if (r > lo && r < hi)
+                roots[count++] = r;
+        }
         fa = fb;
     }
     return count;

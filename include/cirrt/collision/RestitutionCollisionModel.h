@@ -37,7 +37,8 @@ namespace cirrt
         explicit RestitutionCollisionModel(double restitution = 0.43, double kappa = 0.20, double maxImpactSpeed = 6.5);
 
         /** \copydoc CollisionModel::postCollisionState()
-            \throws ompl::Exception if \e normal is zero or not finite (it is normalised otherwise). */
+            \throws ompl::Exception if \e normal is zero or not finite (it is normalised otherwise), or if the
+            state is not finite. */
         std::optional<KinematicState> postCollisionState(const KinematicState &pre,
                                                          const Eigen::Vector3d &normal) const override;
 

@@ -43,7 +43,9 @@ namespace cirrt
         -# bounds inside \f$[f_{min}, f_{max}]\f$ and \f$\|j\|_{max} / f_{lower} \le \omega_{max}\f$ prove
            feasibility;
         -# otherwise the section is split at its midpoint and the earlier half tested first.
-        A section that stays undecided while shorter than the minimum section duration is Indeterminate.
+        A section that stays undecided while shorter than the minimum section duration is Indeterminate. The
+        work is at most of the order of T / minimum section duration sections (when the bounds stay loose
+        everywhere), so very small minimum durations can be slow; 1 to 2 ms is the usual choice.
 
         Two defects of the widely used reference implementation are avoided. It never reports a rate
         violation (such primitives end Indeterminate); here the exact body rate (MinimumJerkPrimitive::bodyRate)

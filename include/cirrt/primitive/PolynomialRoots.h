@@ -59,10 +59,11 @@ namespace cirrt
         (T-RO 2015; Bucki and Mueller, IROS 2019). It isolates the roots by the roots of the derivative,
         found recursively (closed form for degree 2): between two consecutive critical points the polynomial
         is monotone, so a sign change brackets exactly one root, which safeguarded Newton iteration then
-        finds to machine precision. Unlike the closed-form quartic it loses no accuracy on clustered roots,
-        and unlike sampling it misses no sign change. Leading zero coefficients lower the degree. Roots of
-        even multiplicity that are not exactly representable (the polynomial touches zero without changing
-        sign) are not reported; they are never extrema of the antiderivative, which is what callers look
+        finds to within 1e-10 max(1, |t|)
+        (after the last Newton step the error is far smaller where the root is simple). Unlike the closed-form quartic
+       it loses no accuracy on clustered roots, and unlike sampling it misses no sign change. Leading zero coefficients
+       lower the degree. Roots of even multiplicity that are not exactly representable (the polynomial touches zero
+       without changing sign) are not reported; they are never extrema of the antiderivative, which is what callers look
         for. \e roots must have room for \e degree values. */
     int realRootsInInterval(const double *c, int degree, double lo, double hi, double *roots);
 }  // namespace cirrt
