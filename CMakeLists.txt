@@ -22,6 +22,9 @@ include(GNUInstallDirs)
 # OMPL 1.5.2 (Debian's libompl-dev) exports variables only, no imported target.
 find_package(ompl REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.6 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Qhull REQUIRED)
 
 set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
 if(CIRRT_SANITIZE)
@@ -35,6 +38,9 @@ add_library(cirrt
     src/primitive/PolynomialRoots.cpp
     src/spaces/MulticopterStateSpace.cpp
     src/collision/RestitutionCollisionModel.cpp
+    src/collision/ConvexObstacle.cpp
+    src/collision/World.cpp
+    src/collision/RapidCollisionDetector.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt
@@ -44,7 +50,7 @@ target_include_directories(cirrt
 )
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl PRIVATE yaml-cpp Qhull::qhull_r)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
 target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
 set_target_properties(cirrt PROPERTIES

@@ -11,6 +11,8 @@ packages=(
     libompl-dev libeigen3-dev libboost-dev
     # OMPL 1.5.2's CMake config links these but its package does not depend on them
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+    # worlds: geometry back end, world files, convex hulls
+    libfcl-dev libyaml-cpp-dev libqhull-dev
     # tests and micro benchmarks
     libgtest-dev libbenchmark-dev
     # plots (Debian's /usr/bin/python3 with matplotlib)

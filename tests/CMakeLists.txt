@@ -7,6 +7,7 @@ set(CIRRT_TEST_SOURCES
     test_polynomial_roots.cpp
     test_multicopter_state_space.cpp
     test_restitution_collision_model.cpp
+    test_world.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

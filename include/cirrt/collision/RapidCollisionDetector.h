@@ -1,0 +1,139 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#ifndef CIRRT_COLLISION_RAPID_COLLISION_DETECTOR_
+#define CIRRT_COLLISION_RAPID_COLLISION_DETECTOR_
+
+#include "cirrt/collision/World.h"
+#include "cirrt/primitive/KinematicState.h"
+#include "cirrt/primitive/MinimumJerkPrimitive.h"
+
+#include <atomic>
+#include <cstdint>
+
+namespace cirrt
+{
+    /** \brief Outcome of a first-contact query. */
+    enum class CollisionStatus : unsigned char
+    {
+        /** \brief No contact with any obstacle over the primitive (proven). */
+        Free,
+        /** \brief A first contact was found (see Contact). */
+        Contact,
+        /** \brief Neither proven: the primitive grazes an obstacle closer than the resolution can decide. */
+        Indeterminate
+    };
+
+    /** \brief Return the name of a status ("free", "contact", "indeterminate"). */
+    const char *toString(CollisionStatus status);
+
+    /** \brief The first contact of a primitive with the obstacles. */
+    struct Contact
+    {
+        /** \brief Contact time t_c: the start of the last section, at most the time tolerance before the true
+            first contact and never after it. */
+        double time{0.0};
+        /** \brief Index of the obstacle hit (World::getObstacle()). */
+        std::size_t obstacle{0};
+        /** \brief The point of the obstacle surface closest to the vehicle at t_c. */
+        Eigen::Vector3d point{Eigen::Vector3d::Zero()};
+        /** \brief Outward unit surface normal there (from the obstacle towards the vehicle). */
+        Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
+        /** \brief The primitive's state at t_c, just outside the obstacle inflated by the vehicle radius (inside
+            only when the primitive starts in contact). */
+        KinematicState preContact;
+    };
+
+    /** \brief Result of RapidCollisionDetector::firstContact(). */
+    struct CollisionResult
+    {
+        CollisionStatus status{CollisionStatus::Free};
+        /** \brief Valid when status is Contact. */
+        Contact contact;
+    };
+
+    /** \brief Rapid collision detection of minimum-jerk primitives against convex obstacles, with the first
+        contact in time: \f$\mathrm{CollisionFree}(\pi)\f$ and \f$\mathrm{CollisionTime}(\pi)\f$ of the seed paper
+        (Zha and Mueller, ICRA 2021, Sec. II-B), built on Bucki and Mueller, "Rapid collision detection for
+        multicopter trajectories", IROS 2019.
+
+        The vehicle is a sphere of radius r; obstacles are inflated by r. For a section \f$[t_s, t_f]\f$ and one
+        obstacle: the position at the midpoint \f$m\f$ inside the inflated obstacle means a contact no later than
+        \f$m\f$; otherwise the closest obstacle point \f$c\f$ to \f$p(m)\f$ gives the normal
+        \f$n = (p(m) - c) / \|p(m) - c\|\f$ of a separating plane \f$n \cdot x = h(n) + r\f$, with the obstacle's
+        support function h (exact, so the plane separates even where the closest point is approximate). If the
+        section stays on the free side (MinimumJerkPrimitive::staysInHalfSpace, no sampling) it is free;
+        otherwise it is split and, unlike the original which searches the later half first and only
+        classifies, the earlier half is searched first. The search stops at the first section whose midpoint
+        is in contact once the section is shorter than twice the time tolerance (its start is the contact
+        time: all earlier sections are proven free), and reports Indeterminate when a section still crossing
+        its plane becomes shorter than 1/1000 of the tolerance without a confirmed contact.
+
+        Only obstacles whose bounding boxes meet the primitive's (from the exact per-axis extrema of the
+        position polynomial, grown by r) are searched, and each further obstacle only up to the earliest
+        contact found so far. The detector holds no per-query state: firstContact() is const and
+        thread-safe; its counters are atomic. */
+    class RapidCollisionDetector
+    {
+    public:
+        /** \throws ompl::Exception without a world, with a negative or non-finite vehicle radius, or a time
+            tolerance that is not positive and finite. */
+        RapidCollisionDetector(WorldPtr world, double vehicleRadius = 0.0, double timeTolerance = 1e-3);
+
+        /** \brief The first contact of the primitive over [0, T]. */
+        CollisionResult firstContact(const MinimumJerkPrimitive &primitive) const;
+
+        /** \brief The axis-aligned box that contains the position over [0, T] (exact per-axis extrema). */
+        static Eigen::AlignedBox3d boundingBox(const MinimumJerkPrimitive &primitive);
+
+        const WorldPtr &getWorld() const
+        {
+            return world_;
+        }
+
+        double getVehicleRadius() const
+        {
+            return radius_;
+        }
+
+        double getTimeTolerance() const
+        {
+            return tolerance_;
+        }
+
+        /** \brief Number of firstContact() calls. */
+        std::uint64_t getPrimitiveCheckCount() const
+        {
+            return primitiveChecks_.load(std::memory_order_relaxed);
+        }
+
+        /** \brief Number of obstacle searches (obstacles that passed the broad phase). */
+        std::uint64_t getObstacleCheckCount() const
+        {
+            return obstacleChecks_.load(std::memory_order_relaxed);
+        }
+
+        /** \brief Number of sections examined (closest-point queries). */
+        std::uint64_t getSectionCount() const
+        {
+            return sections_.load(std::memory_order_relaxed);
+        }
+
+        /** \brief Set the counters to zero. */
+        void resetCounters();
+
+    private:
+        struct Search;
+
+        WorldPtr world_;
+        double radius_;
+        double tolerance_;
+        mutable std::atomic<std::uint64_t> primitiveChecks_{0};
+        mutable std::atomic<std::uint64_t> obstacleChecks_{0};
+        mutable std::atomic<std::uint64_t> sections_{0};
+    };
+}  // namespace cirrt
+
+#endif

@@ -1,0 +1,292 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/collision/World.h"
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <ompl/util/Exception.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace
+{
+    /** An FCL object with the obstacle's tight bounding box: FCL bounds a rotated object by the cube around
+        its bounding sphere, which lets the broad phase report many rotated boxes that are far away. */
+    class TightObject : public fcl::CollisionObjectd
+    {
+    public:
+        TightObject(const cirrt::ConvexObstacle &o) : fcl::CollisionObjectd(o.getFclGeometry(), o.getFclTransform())
+        {
+            aabb = fcl::AABBd(o.getBoundingBox().min(), o.getBoundingBox().max());
+        }
+    };
+}  // namespace
+
+struct cirrt::World::Fcl
+{
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    fcl::DynamicAABBTreeCollisionManagerd manager;
+};
+
+cirrt::World::World() : fcl_(std::make_unique<Fcl>()) {}
+
+cirrt::World::~World() = default;
+
+std::size_t cirrt::World::addObstacle(ConvexObstacle obstacle)
+{
+    const std::size_t index = obstacles_.size();
+    auto object = std::make_unique<TightObject>(obstacle);
+    object->setUserData(reinterpret_cast<void *>(index));
+    fcl_->manager.registerObject(object.get());
+    fcl_->objects.push_back(std::move(object));
+    obstacles_.push_back(std::move(obstacle));
+    return index;
+}
+
+void cirrt::World::setBounds(const Eigen::AlignedBox3d &bounds)
+{
+    if (!bounds.min().allFinite() || !bounds.max().allFinite() || !(bounds.min().array() < bounds.max().array()).all())
+    {
+        std::ostringstream s;
+        s << "World: bounds must be finite with min < max on every axis, got min (" << bounds.min().transpose()
+          << ") max (" << bounds.max().transpose() << ")";
+        throw ompl::Exception(s.str());
+    }
+    bounds_ = bounds;
+}
+
+namespace
+{
+    using Node = fcl::detail::NodeBase<fcl::AABBd>;
+
+    void collect(const Node *node, const fcl::AABBd &box, std::vector<std::size_t> &indices)
+    {
+        if (node == nullptr || !node->bv.overlap(box))
+            return;
+        if (node->isLeaf())
+        {
+            const auto *object = static_cast<const fcl::CollisionObjectd *>(node->data);
+            indices.push_back(reinterpret_cast<std::size_t>(object->getUserData()));
+            return;
+        }
+        collect(node->children[0], box, indices);
+        collect(node->children[1], box, indices);
+    }
+}  // namespace
+
+void cirrt::World::queryBox(const Eigen::AlignedBox3d &box, std::vector<std::size_t> &indices) const
+{
+    // A read-only walk of FCL's dynamic AABB tree: no query object, no allocation beyond indices.
+    collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), indices);
+}
+
+// ---- YAML world files ----
+
+namespace
+{
+    /** Where a value sits in the file, for error messages: "tunnel.yaml: obstacle 2 (top_wall)". */
+    struct Where
+    {
+        std::string text;
+
+        [[noreturn]] void fail(const std::string &key, const std::string &what) const
+        {
+            throw ompl::Exception(text + ": key '" + key + "': " + what);
+        }
+    };
+
+    std::string describe(const YAML::Node &node)
+    {
+        if (!node.IsDefined() || node.IsNull())
+            return "nothing";
+        if (node.IsScalar())
+            return "'" + node.Scalar() + "'";
+        return node.IsSequence() ? "a list" : "a map";
+    }
+
+    double number(const YAML::Node &node, const Where &where, const std::string &key)
+    {
+        if (!node.IsDefined() || !node.IsScalar())
+            where.fail(key, "expected a number, got " + describe(node));
+        double value;
+        try
+        {
+            value = node.as<double>();
+        }
+        catch (const YAML::Exception &)
+        {
+            where.fail(key, "expected a number, got " + describe(node));
+        }
+        if (!std::isfinite(value))
+            where.fail(key, "expected a finite number, got " + describe(node));
+        return value;
+    }
+
+    Eigen::Vector3d vector3(const YAML::Node &node, const Where &where, const std::string &key)
+    {
+        if (!node.IsDefined() || !node.IsSequence() || node.size() != 3)
+            where.fail(key, "expected a list of 3 numbers, got " +
+                                (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
+        return {number(node[0], where, key + "[0]"), number(node[1], where, key + "[1]"),
+                number(node[2], where, key + "[2]")};
+    }
+
+    YAML::Node requireMap(const YAML::Node &node, const Where &where, const std::string &key)
+    {
+        if (!node.IsMap())
+            where.fail(key, "expected a map, got " + describe(node));
+        return node;
+    }
+
+    void onlyKeys(const YAML::Node &map, const std::set<std::string> &allowed, const Where &where,
+                  const std::string &prefix)
+    {
+        for (const auto &entry : map)
+        {
+            const std::string key = entry.first.as<std::string>();
+            if (!allowed.count(key))
+            {
+                std::string list;
+                for (const auto &a : allowed)
+                    list += (list.empty() ? "" : ", ") + a;
+                where.fail(prefix + key, "unknown key (expected one of: " + list + ")");
+            }
+        }
+    }
+
+    YAML::Node required(const YAML::Node &map, const std::string &name, const Where &where, const std::string &prefix)
+    {
+        const YAML::Node node = map[name];
+        if (!node.IsDefined())
+            where.fail(prefix + name, "missing");
+        return node;
+    }
+
+    cirrt::ConvexObstacle parseObstacle(const YAML::Node &item, std::size_t index, const std::string &source)
+    {
+        Where where{source + ": obstacle " + std::to_string(index)};
+        if (!item.IsMap())
+            where.fail("obstacles[" + std::to_string(index) + "]", "expected a map, got " + describe(item));
+        std::string name = "obstacle_" + std::to_string(index);
+        if (item["name"].IsDefined())
+        {
+            if (!item["name"].IsScalar())
+                where.fail("name", "expected a string, got " + describe(item["name"]));
+            name = item["name"].Scalar();
+        }
+        where.text += " (" + name + ")";
+        onlyKeys(item, {"name", "box", "sphere", "convex"}, where, "");
+        const int kinds = item["box"].IsDefined() + item["sphere"].IsDefined() + item["convex"].IsDefined();
+        if (kinds != 1)
+            where.fail("box|sphere|convex",
+                       kinds == 0 ? "missing: each obstacle needs one shape" : "more than one shape in one obstacle");
+        try
+        {
+            if (item["box"].IsDefined())
+            {
+                const YAML::Node box = requireMap(item["box"], where, "box");
+                onlyKeys(box, {"center", "size", "rpy"}, where, "box.");
+                const Eigen::Vector3d center = vector3(required(box, "center", where, "box."), where, "box.center");
+                const Eigen::Vector3d size = vector3(required(box, "size", where, "box."), where, "box.size");
+                for (int i = 0; i < 3; ++i)
+                    if (!(size[i] > 0.0))
+                        where.fail("box.size[" + std::to_string(i) + "]",
+                                   "must be positive, got " + std::to_string(size[i]));
+                const Eigen::Vector3d rpy =
+                    box["rpy"].IsDefined() ? vector3(box["rpy"], where, "box.rpy") : Eigen::Vector3d::Zero();
+                return cirrt::ConvexObstacle::box(name, center, size, rpy);
+            }
+            if (item["sphere"].IsDefined())
+            {
+                const YAML::Node sphere = requireMap(item["sphere"], where, "sphere");
+                onlyKeys(sphere, {"center", "radius"}, where, "sphere.");
+                const Eigen::Vector3d center =
+                    vector3(required(sphere, "center", where, "sphere."), where, "sphere.center");
+                const double radius = number(required(sphere, "radius", where, "sphere."), where, "sphere.radius");
+                if (!(radius > 0.0))
+                    where.fail("sphere.radius", "must be positive, got " + std::to_string(radius));
+                return cirrt::ConvexObstacle::sphere(name, center, radius);
+            }
+            const YAML::Node convex = requireMap(item["convex"], where, "convex");
+            onlyKeys(convex, {"vertices"}, where, "convex.");
+            const YAML::Node list = required(convex, "vertices", where, "convex.");
+            if (!list.IsSequence() || list.size() < 4)
+                where.fail("convex.vertices",
+                           "expected a list of at least 4 non-coplanar vertices, got " +
+                               (list.IsSequence() ? "a list of " + std::to_string(list.size()) : describe(list)));
+            std::vector<Eigen::Vector3d> vertices;
+            for (std::size_t k = 0; k < list.size(); ++k)
+                vertices.push_back(vector3(list[k], where, "convex.vertices[" + std::to_string(k) + "]"));
+            try
+            {
+                return cirrt::ConvexObstacle::hull(name, vertices);
+            }
+            catch (const ompl::Exception &e)
+            {
+                where.fail("convex.vertices", e.what());
+            }
+        }
+        catch (const YAML::Exception &e)
+        {
+            where.fail("?", std::string("malformed entry: ") + e.what());
+        }
+    }
+}  // namespace
+
+std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const std::string &source)
+{
+    YAML::Node root;
+    try
+    {
+        root = YAML::Load(yaml);
+    }
+    catch (const YAML::ParserException &e)
+    {
+        throw ompl::Exception(source + ": line " + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    }
+    const Where top{source};
+    if (!root.IsMap())
+        throw ompl::Exception(source + ": expected a map with the keys 'bounds' and 'obstacles', got " +
+                              describe(root));
+    onlyKeys(root, {"bounds", "obstacles"}, top, "");
+    auto world = std::make_shared<World>();
+    if (root["bounds"].IsDefined())
+    {
+        const YAML::Node bounds = requireMap(root["bounds"], top, "bounds");
+        onlyKeys(bounds, {"min", "max"}, top, "bounds.");
+        const Eigen::Vector3d lo = vector3(required(bounds, "min", top, "bounds."), top, "bounds.min");
+        const Eigen::Vector3d hi = vector3(required(bounds, "max", top, "bounds."), top, "bounds.max");
+        for (int i = 0; i < 3; ++i)
+            if (!(lo[i] < hi[i]))
+                top.fail("bounds", "min must be below max on every axis, axis " + std::to_string(i) + " has " +
+                                       std::to_string(lo[i]) + " >= " + std::to_string(hi[i]));
+        world->setBounds(Eigen::AlignedBox3d(lo, hi));
+    }
+    const YAML::Node obstacles = root["obstacles"];
+    if (obstacles.IsDefined() && !obstacles.IsNull())
+    {
+        if (!obstacles.IsSequence())
+            top.fail("obstacles", "expected a list, got " + describe(obstacles));
+        for (std::size_t i = 0; i < obstacles.size(); ++i)
+            world->addObstacle(parseObstacle(obstacles[i], i, source));
+    }
+    world->fcl_->manager.setup();
+    return world;
+}
+
+std::shared_ptr<cirrt::World> cirrt::World::load(const std::string &path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw ompl::Exception(path + ": cannot open the world file");
+    std::stringstream text;
+    text << in.rdbuf();
+    return parse(text.str(), path);
+}
