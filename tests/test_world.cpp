@@ -49,14 +49,15 @@ namespace
 
 namespace cirrt_test
 {
-    /** Distance from x to a hull or box by its triangles: a second method beside FCL's GJK. */
+    /** Signed distance from x to a hull by its triangles (outside) and facet planes (inside, negative): a
+        second method beside FCL's GJK. */
     double distanceByTriangles(const ConvexObstacle &o, const Vector3 &x)
     {
-        bool inside = true;
+        double plane = -std::numeric_limits<double>::infinity();
         for (const auto &p : o.getPlanes())
-            inside = inside && p.head<3>().dot(x) < p[3];
-        if (inside)
-            return 0.0;
+            plane = std::max(plane, p.head<3>().dot(x) - p[3]);
+        if (plane <= 0.0)
+            return plane;
         double best = std::numeric_limits<double>::infinity();
         const auto &v = o.getVertices();
         for (const auto &t : o.getTriangles())
@@ -78,12 +79,15 @@ TEST(ConvexObstacle, HullOfABoxMatchesTheBox)
         const Vector3 x = Vector3(1, 2, 3) + cirrt_test::uniformVector(rng, 3);
         const auto a = box.closestPoint(x);
         const auto b = hull.closestPoint(x);
-        EXPECT_EQ(a.inside, b.inside);
         EXPECT_NEAR(a.distance, b.distance, 1e-6);
         EXPECT_NEAR(a.distance, cirrt_test::distanceByTriangles(hull, x), 1e-12);
-        if (!a.inside)
+        EXPECT_LT((a.point - b.point).norm(), 1e-5);
+        EXPECT_LT((a.normal - b.normal).norm(), 1e-5);
+        EXPECT_NEAR(a.normal.norm(), 1.0, 1e-12);
+        EXPECT_NEAR(cirrt_test::distanceByTriangles(hull, a.point), 0.0, 1e-12);  // on the surface
+        if (a.distance > 0)
         {
-            EXPECT_LT((a.point - b.point).norm(), 1e-5);
+            EXPECT_LT((x - a.point - a.distance * a.normal).norm(), 1e-12);
         }
         const Vector3 n = cirrt_test::uniformVector(rng, 1).normalized();
         EXPECT_NEAR(box.support(n), hull.support(n), 1e-12);
@@ -94,12 +98,13 @@ TEST(ConvexObstacle, SphereClosestPointAndSupport)
 {
     const ConvexObstacle s = ConvexObstacle::sphere("s", Vector3(1, 0, 0), 0.5);
     auto p = s.closestPoint(Vector3(3, 0, 0));
-    EXPECT_FALSE(p.inside);
     EXPECT_DOUBLE_EQ(p.distance, 1.5);
     EXPECT_EQ(p.point, Vector3(1.5, 0, 0));
+    EXPECT_EQ(p.normal, Vector3(1, 0, 0));
     p = s.closestPoint(Vector3(1.1, 0.1, 0));
-    EXPECT_TRUE(p.inside);
-    EXPECT_EQ(p.distance, 0.0);
+    EXPECT_NEAR(p.distance, std::sqrt(0.02) - 0.5, 1e-15);  // inside: minus the depth
+    EXPECT_NEAR((p.point - Vector3(1, 0, 0)).norm(), 0.5, 1e-15);
+    EXPECT_LT((p.normal - Vector3(1, 1, 0).normalized()).norm(), 1e-15);
     EXPECT_DOUBLE_EQ(s.support(Vector3(0, 1, 0)), 0.5);
     EXPECT_DOUBLE_EQ(s.support(Vector3(-1, 0, 0)), -0.5);
     EXPECT_TRUE(s.contains(Vector3(1.7, 0, 0), 0.25));

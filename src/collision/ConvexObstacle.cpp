@@ -189,30 +189,50 @@ cirrt::ConvexObstacle::Proximity cirrt::ConvexObstacle::closestPoint(const Eigen
     {
         case Shape::Box:
         {
-            // In box coordinates the closest point clamps each coordinate to the half extents.
+            // In box coordinates the nearest outside point clamps each coordinate to the half extents; from
+            // inside (or on the surface) the nearest face is that of the smallest gap h_i - |q_i|.
             const Eigen::Vector3d q = rotation_.transpose() * (x - center_);
-            const Eigen::Vector3d clamped = q.cwiseMax(-half_).cwiseMin(half_);
-            const bool inside = (q.cwiseAbs().array() < half_.array()).all();
-            const Eigen::Vector3d point = center_ + rotation_ * clamped;
-            return {inside ? x : point, inside ? 0.0 : (x - point).norm(), inside};
+            const Eigen::Vector3d gap = half_ - q.cwiseAbs();
+            if (gap.minCoeff() < 0.0)
+            {
+                const Eigen::Vector3d outside = q - q.cwiseMax(-half_).cwiseMin(half_);  // in box coordinates
+                const double d = outside.norm();
+                return {x - rotation_ * outside, rotation_ * (outside / d), d};
+            }
+            int axis = 0;
+            gap.minCoeff(&axis);
+            Eigen::Vector3d face = q;
+            face[axis] = q[axis] >= 0.0 ? half_[axis] : -half_[axis];
+            Eigen::Vector3d n = Eigen::Vector3d::Zero();
+            n[axis] = q[axis] >= 0.0 ? 1.0 : -1.0;
+            return {center_ + rotation_ * face, rotation_ * n, -gap[axis]};
         }
         case Shape::Sphere:
         {
             const Eigen::Vector3d d = x - center_;
             const double r = d.norm();
-            if (r < half_[0])
-                return {x, 0.0, true};
-            return {center_ + d * (half_[0] / r), r - half_[0], false};
+            const Eigen::Vector3d n = r > 0.0 ? Eigen::Vector3d(d / r) : Eigen::Vector3d::UnitZ();
+            return {center_ + half_[0] * n, n, r - half_[0]};
         }
         case Shape::Hull:
         default:
         {
-            bool inside = true;
-            for (const auto &p : planes_)
-                inside = inside && p.head<3>().dot(x) < p[3];
-            if (inside)
-                return {x, 0.0, true};
-            // FCL's GJK distance between the hull and the point (a sphere of radius 0).
+            // Inside (or on the surface): the nearest facet plane, which is the nearest surface.
+            int nearest = 0;
+            double value = -std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < planes_.size(); ++i)
+            {
+                const double v = planes_[i].head<3>().dot(x) - planes_[i][3];
+                if (v > value)
+                {
+                    value = v;
+                    nearest = static_cast<int>(i);
+                }
+            }
+            const Eigen::Vector3d facetNormal = planes_[nearest].head<3>();
+            if (value <= 0.0)
+                return {x - value * facetNormal, facetNormal, value};
+            // Outside: FCL's GJK distance between the hull and the point (a sphere of radius 0).
             const fcl::Sphered point(0.0);
             fcl::DistanceRequestd request;
             request.enable_nearest_points = true;
@@ -221,7 +241,11 @@ cirrt::ConvexObstacle::Proximity cirrt::ConvexObstacle::closestPoint(const Eigen
             fcl::Transform3d pointPose = fcl::Transform3d::Identity();
             pointPose.translation() = x;
             fcl::distance(geometry_.get(), fcl::Transform3d::Identity(), &point, pointPose, request, result);
-            return {result.nearest_points[0], std::max(0.0, result.min_distance), false};
+            const Eigen::Vector3d c = result.nearest_points[0];
+            const double d = (x - c).norm();
+            if (d > 0.0)
+                return {c, (x - c) / d, d};
+            return {x, facetNormal, 0.0};
         }
     }
 }

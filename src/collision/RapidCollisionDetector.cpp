@@ -56,18 +56,25 @@ Eigen::AlignedBox3d cirrt::RapidCollisionDetector::boundingBox(const MinimumJerk
     for (int i = 0; i < 3; ++i)
     {
         // extrema of p_i: roots of v_i(t) = sum_k k c_k t^(k-1) inside (0, T)
-        const double v[5] = {c(i, 1), 2 * c(i, 2), 3 * c(i, 3), 4 * c(i, 4), 5 * c(i, 5)};
+        const double p[6] = {c(i, 0), c(i, 1), c(i, 2), c(i, 3), c(i, 4), c(i, 5)};
+        const double v[5] = {p[1], 2 * p[2], 3 * p[3], 4 * p[4], 5 * p[5]};
         double roots[4];
         const int n = realRootsInInterval(v, 4, 0.0, T, roots);
         for (int k = 0; k < n; ++k)
         {
-            const double x = evaluatePolynomial(c.row(i).data(), 5, roots[k]);
+            const double x = evaluatePolynomial(p, 5, roots[k]);
             box.min()[i] = std::min(box.min()[i], x);
             box.max()[i] = std::max(box.max()[i], x);
         }
     }
     return box;
 }
+
+namespace
+{
+    /** Penetrations of the inflated obstacle shallower than this are grazes, not contacts (1 nm). */
+    constexpr double contactDepth = 1e-9;
+}  // namespace
 
 /** The search of one primitive against one obstacle, earliest section first. */
 struct cirrt::RapidCollisionDetector::Search
@@ -76,12 +83,13 @@ struct cirrt::RapidCollisionDetector::Search
     const ConvexObstacle &obstacle;
     double radius;
     double tolerance;
-    double limit;  // sections starting at or after this time need no search (an earlier contact is known)
+    double limit;         // sections starting at or after this time need no search (an earlier contact is known)
+    double contactDepth;  // penetrations shallower than this (m) are not contacts
     std::uint64_t sections{0};
 
     bool inContact(const ConvexObstacle::Proximity &p) const
     {
-        return p.inside || p.distance < radius || p.distance == 0.0;
+        return p.distance < radius;
     }
 
     /** Free, or Contact with the contact time in \e time, or Indeterminate. */
@@ -110,12 +118,20 @@ struct cirrt::RapidCollisionDetector::Search
             return first;
         }
         // Separating plane n . y = h(n) + r with the normal towards p(m).
-        const Eigen::Vector3d n = (x - closest.point) / closest.distance;
+        const Eigen::Vector3d &n = closest.normal;
         const double offset = obstacle.support(n) + radius;
         if (primitive.staysInHalfSpace(offset * n, n, ts, tf))
             return CollisionStatus::Free;
-        if (tf - ts < 1e-3 * tolerance)
-            return CollisionStatus::Indeterminate;
+        if (tf - ts < tolerance)
+        {
+            // A short section that dips through its plane by less than the contact depth tolerance touches
+            // the inflated obstacle by less than that too: not a contact.
+            const auto lowest = primitive.minimumPlaneDistance(offset * n, n, ts, tf);
+            if (lowest.distance >= -contactDepth)
+                return CollisionStatus::Free;
+            if (tf - ts < 1e-3 * tolerance)
+                return CollisionStatus::Indeterminate;
+        }
         const CollisionStatus first = run(ts, m, time);
         if (first != CollisionStatus::Free)
             return first;
@@ -141,7 +157,7 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
     for (const std::size_t index : candidates)
     {
         const ConvexObstacle &obstacle = world_->getObstacle(index);
-        Search search{primitive, obstacle, radius_, tolerance_, best};
+        Search search{primitive, obstacle, radius_, tolerance_, best, contactDepth};
         double time = 0.0;
         const CollisionStatus status = search.run(0.0, T, time);
         sections += search.sections;
@@ -166,11 +182,7 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
         const ConvexObstacle &obstacle = world_->getObstacle(c.obstacle);
         const ConvexObstacle::Proximity closest = obstacle.closestPoint(c.preContact.position);
         c.point = closest.point;
-        const Eigen::Vector3d away = c.preContact.position - closest.point;
-        if (closest.distance > 0.0 && away.norm() > 0.0)
-            c.normal = away.normalized();
-        else  // starting inside: the direction from the centre is the best guess
-            c.normal = (c.preContact.position - obstacle.getCenter()).normalized();
+        c.normal = closest.normal;
         // An Indeterminate obstacle search may hide an earlier contact only before its own stop; a contact
         // found is still reported (the planner treats it as a contact no later than reported).
         result.status = CollisionStatus::Contact;

@@ -54,25 +54,27 @@ namespace cirrt
             vertices, non-finite values, or when all vertices are coplanar. */
         static ConvexObstacle hull(const std::string &name, const std::vector<Eigen::Vector3d> &vertices);
 
-        /** \brief Closest point of the obstacle to a position. */
+        /** \brief The obstacle surface nearest to a position. */
         struct Proximity
         {
-            /** \brief The closest point on the obstacle (the position itself when inside). */
+            /** \brief The nearest point of the obstacle's surface. */
             Eigen::Vector3d point;
-            /** \brief Distance from the position to the obstacle, 0 when inside. */
+            /** \brief The outward unit normal there: towards the position when it is outside; for a position
+                inside, the normal of the surface it is nearest to. */
+            Eigen::Vector3d normal;
+            /** \brief Signed distance from the surface: positive outside, negative (minus the penetration depth)
+                inside. */
             double distance;
-            /** \brief True when the position is strictly inside the obstacle. */
-            bool inside;
         };
 
-        /** \brief The closest point of the (not inflated) obstacle to \e x. */
+        /** \brief The surface point nearest to \e x (exact for boxes and spheres, FCL's GJK for hulls outside,
+            the nearest facet plane for hulls inside). */
         Proximity closestPoint(const Eigen::Vector3d &x) const;
 
         /** \brief True when \e x is strictly inside the obstacle inflated by \e radius. */
         bool contains(const Eigen::Vector3d &x, double radius) const
         {
-            const Proximity p = closestPoint(x);
-            return p.inside || p.distance < radius;
+            return closestPoint(x).distance < radius;
         }
 
         /** \brief The support function \f$h(n) = \max_{x \in O} n \cdot x\f$ (exact for every shape). */

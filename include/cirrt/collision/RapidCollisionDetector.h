@@ -68,8 +68,9 @@ namespace cirrt
         otherwise it is split and, unlike the original which searches the later half first and only
         classifies, the earlier half is searched first. The search stops at the first section whose midpoint
         is in contact once the section is shorter than twice the time tolerance (its start is the contact
-        time: all earlier sections are proven free), and reports Indeterminate when a section still crossing
-        its plane becomes shorter than 1/1000 of the tolerance without a confirmed contact.
+        time: all earlier sections are proven free). A section shorter than the tolerance that dips through its
+        plane by less than 1 nm is a graze, not a contact (free); one that dips deeper without a confirmed
+        contact until it is shorter than 1/1000 of the tolerance is Indeterminate.
 
         Only obstacles whose bounding boxes meet the primitive's (from the exact per-axis extrema of the
         position polynomial, grown by r) are searched, and each further obstacle only up to the earliest
