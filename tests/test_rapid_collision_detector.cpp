@@ -311,7 +311,7 @@ TEST(RapidCollisionDetector, EarliestOfSeveralObstaclesAndStartingInContact)
     EXPECT_EQ(detector.firstContact(away).status, CollisionStatus::Free);
 }
 
-TEST(RapidCollisionDetector, BoundingBoxIsTheExactExtent)
+TEST(RapidCollisionDetector, BoundingBoxesContainTheCurve)
 {
     std::mt19937_64 rng(62);
     for (int i = 0; i < 2000; ++i)
@@ -326,6 +326,9 @@ TEST(RapidCollisionDetector, BoundingBoxIsTheExactExtent)
         EXPECT_LT((sampled.max() - box.max()).maxCoeff(), 1e-12);
         EXPECT_LT((sampled.min() - box.min()).maxCoeff(), 1e-6);  // and not larger than the curve
         EXPECT_LT((box.max() - sampled.max()).maxCoeff(), 1e-6);
+        const Eigen::AlignedBox3d enclosing = RapidCollisionDetector::enclosingBox(p);
+        EXPECT_LT((enclosing.min() - box.min()).maxCoeff(), 1e-12);  // contains it (up to rounding)
+        EXPECT_LT((box.max() - enclosing.max()).maxCoeff(), 1e-12);
     }
 }
 

@@ -9,6 +9,8 @@
 
 #include <ompl/util/Exception.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -75,6 +77,24 @@ namespace
     /** Penetrations of the inflated obstacle shallower than this are grazes, not contacts (1 nm). */
     constexpr double contactDepth = 1e-9;
 }  // namespace
+
+Eigen::AlignedBox3d cirrt::RapidCollisionDetector::enclosingBox(const MinimumJerkPrimitive &primitive)
+{
+    // Bernstein coefficients of p on [0, T]: b_i = sum_{k <= i} C(i, k) / C(5, k) c_k T^k, with the Taylor
+    // coefficients c_k of the position. The curve lies in their convex hull.
+    const double T = primitive.getDuration();
+    const MinimumJerkPrimitive::Coefficients c = primitive.getPositionCoefficients();
+    const Eigen::Vector3d e1 = c.col(1) * T, e2 = c.col(2) * (T * T), e3 = c.col(3) * (T * T * T),
+                          e4 = c.col(4) * (T * T * T * T), e5 = c.col(5) * (T * T * T * T * T);
+    const Eigen::Vector3d &b0 = c.col(0);
+    Eigen::AlignedBox3d box(b0);
+    box.extend(Eigen::Vector3d(b0 + e1 / 5));
+    box.extend(Eigen::Vector3d(b0 + 2 * e1 / 5 + e2 / 10));
+    box.extend(Eigen::Vector3d(b0 + 3 * e1 / 5 + 3 * e2 / 10 + e3 / 10));
+    box.extend(Eigen::Vector3d(b0 + 4 * e1 / 5 + 6 * e2 / 10 + 4 * e3 / 10 + e4 / 5));
+    box.extend(Eigen::Vector3d(b0 + e1 + e2 + e3 + e4 + e5));
+    return box;
+}
 
 /** The search of one primitive against one obstacle, earliest section first. */
 struct cirrt::RapidCollisionDetector::Search
@@ -145,10 +165,10 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
     CollisionResult result;
     const double T = primitive.getDuration();
 
-    Eigen::AlignedBox3d box = boundingBox(primitive);
+    Eigen::AlignedBox3d box = enclosingBox(primitive);
     box.min().array() -= radius_;
     box.max().array() += radius_;
-    std::vector<std::size_t> candidates;
+    boost::container::small_vector<std::size_t, 16> candidates;
     world_->queryBox(box, candidates);
 
     double best = T + 1.0;  // later than any contact

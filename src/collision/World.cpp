@@ -66,25 +66,25 @@ namespace
 {
     using Node = fcl::detail::NodeBase<fcl::AABBd>;
 
-    void collect(const Node *node, const fcl::AABBd &box, std::vector<std::size_t> &indices)
+    void collect(const Node *node, const fcl::AABBd &box, const std::function<void(std::size_t)> &visit)
     {
         if (node == nullptr || !node->bv.overlap(box))
             return;
         if (node->isLeaf())
         {
             const auto *object = static_cast<const fcl::CollisionObjectd *>(node->data);
-            indices.push_back(reinterpret_cast<std::size_t>(object->getUserData()));
+            visit(reinterpret_cast<std::size_t>(object->getUserData()));
             return;
         }
-        collect(node->children[0], box, indices);
-        collect(node->children[1], box, indices);
+        collect(node->children[0], box, visit);
+        collect(node->children[1], box, visit);
     }
 }  // namespace
 
-void cirrt::World::queryBox(const Eigen::AlignedBox3d &box, std::vector<std::size_t> &indices) const
+void cirrt::World::visitBox(const Eigen::AlignedBox3d &box, const std::function<void(std::size_t)> &visit) const
 {
-    // A read-only walk of FCL's dynamic AABB tree: no query object, no allocation beyond indices.
-    collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), indices);
+    // A read-only walk of FCL's dynamic AABB tree: no query object, no allocation.
+    collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), visit);
 }
 
 // ---- YAML world files ----

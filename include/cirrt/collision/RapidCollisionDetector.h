@@ -72,8 +72,8 @@ namespace cirrt
         plane by less than 1 nm is a graze, not a contact (free); one that dips deeper without a confirmed
         contact until it is shorter than 1/1000 of the tolerance is Indeterminate.
 
-        Only obstacles whose bounding boxes meet the primitive's (from the exact per-axis extrema of the
-        position polynomial, grown by r) are searched, and each further obstacle only up to the earliest
+        Only obstacles whose bounding boxes meet the primitive's (enclosingBox(), a bound of the per-axis
+        extrema of the position polynomial, grown by r) are searched, and each further obstacle only up to the earliest
         contact found so far. The detector holds no per-query state: firstContact() is const and
         thread-safe; its counters are atomic. */
     class RapidCollisionDetector
@@ -86,8 +86,14 @@ namespace cirrt
         /** \brief The first contact of the primitive over [0, T]. */
         CollisionResult firstContact(const MinimumJerkPrimitive &primitive) const;
 
-        /** \brief The axis-aligned box that contains the position over [0, T] (exact per-axis extrema). */
+        /** \brief The smallest axis-aligned box that contains the position over [0, T] (exact per-axis extrema,
+            from the roots of the velocity). */
         static Eigen::AlignedBox3d boundingBox(const MinimumJerkPrimitive &primitive);
+
+        /** \brief A box that contains the position over [0, T]: the box of the Bernstein control points of the
+            position (convex hull property). Slightly larger than boundingBox() but about 20 times cheaper; the
+            broad phase uses it. */
+        static Eigen::AlignedBox3d enclosingBox(const MinimumJerkPrimitive &primitive);
 
         const WorldPtr &getWorld() const
         {

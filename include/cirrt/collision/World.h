@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,8 +73,16 @@ namespace cirrt
             return obstacles_[index];
         }
 
-        /** \brief Append to \e indices the obstacles whose bounding box meets \e box (FCL's dynamic AABB tree). */
-        void queryBox(const Eigen::AlignedBox3d &box, std::vector<std::size_t> &indices) const;
+        /** \brief Append to \e indices the obstacles whose bounding box meets \e box (FCL's dynamic AABB tree).
+            Any container with push_back (std::vector, boost::container::small_vector, ...). */
+        template <typename Container>
+        void queryBox(const Eigen::AlignedBox3d &box, Container &indices) const
+        {
+            visitBox(box, [&indices](std::size_t i) { indices.push_back(i); });
+        }
+
+        /** \brief Call \e visit with the index of each obstacle whose bounding box meets \e box. */
+        void visitBox(const Eigen::AlignedBox3d &box, const std::function<void(std::size_t)> &visit) const;
 
     private:
         struct Fcl;
