@@ -236,15 +236,16 @@ bool cirrt::MinimumJerkPrimitive::staysInHalfSpace(const Vector3 &point, const V
         s << "MinimumJerkPrimitive::staysInHalfSpace: section [" << t1 << ", " << t2 << "] is empty";
         throw ompl::Exception(s.str());
     }
-    // d(t1 + h s) = sum_k e_k s^k with e_k = h^k d^(k)(t1) / k!: the Taylor coefficients at t1, from the
-    // state there and the jerk coefficients.
+    // The scalar quintic d(t) = n . (p(t) - q) = sum_k d_k t^k, shifted to the section: d(t1 + h s) =
+    // sum_k e_k s^k with e_k = h^k d^(k)(t1) / k! (Taylor shift by repeated synthetic division).
     const double h = t2 - t1;
-    const double e0 = normal.dot(position(t1) - point);
-    const double e1 = h * normal.dot(velocity(t1));
-    const double e2 = h * h / 2 * normal.dot(acceleration(t1));
-    const double e3 = h * h * h / 6 * normal.dot(jerk(t1));
-    const double e4 = h * h * h * h / 24 * normal.dot(beta_ + t1 * alpha_);
-    const double e5 = h * h * h * h * h / 120 * normal.dot(alpha_);
+    double d[6] = {normal.dot(p0_ - point), normal.dot(v0_),        normal.dot(a0_) / 2,
+                   normal.dot(gamma_) / 6,  normal.dot(beta_) / 24, normal.dot(alpha_) / 120};
+    for (int k = 0; k < 5; ++k)
+        for (int j = 4; j >= k; --j)
+            d[j] += t1 * d[j + 1];
+    const double e0 = d[0], e1 = d[1] * h, e2 = d[2] * h * h, e3 = d[3] * h * h * h, e4 = d[4] * h * h * h * h,
+                 e5 = d[5] * h * h * h * h * h;
     // Bernstein coefficients on [0, 1]: b_i = sum_{k <= i} C(i, k) / C(5, k) e_k. They decide only with a
     // margin above their rounding error, so that the answer is always that of minimumPlaneDistance() >= 0
     // (which decides the close cases, e.g. a plane through an end of the section).

@@ -68,6 +68,10 @@ namespace
         }
         state.SetItemsProcessed(state.iterations());
         state.counters["contact fraction"] = static_cast<double>(contacts) / state.iterations();
+        state.counters["sections"] =
+            static_cast<double>(detector.getSectionCount()) / static_cast<double>(detector.getPrimitiveCheckCount());
+        state.counters["obstacles searched"] = static_cast<double>(detector.getObstacleCheckCount()) /
+                                               static_cast<double>(detector.getPrimitiveCheckCount());
     }
     BENCHMARK(BM_ForestFirstContact)->ComputeStatistics("min", minimum);
 
