@@ -41,6 +41,8 @@ add_library(cirrt
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp
     src/collision/RapidCollisionDetector.cpp
+    src/collision/MulticopterMotionValidator.cpp
+    src/collision/MulticopterStateValidityChecker.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt

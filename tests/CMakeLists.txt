@@ -9,6 +9,7 @@ set(CIRRT_TEST_SOURCES
     test_restitution_collision_model.cpp
     test_world.cpp
     test_rapid_collision_detector.cpp
+    test_validators.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

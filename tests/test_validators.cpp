@@ -1,0 +1,178 @@
+// Tests of the OMPL validators of the multicopter state space: motions through walls, out of the workspace, with
+// infeasible inputs and back in time; lastValid as OMPL documents it; the post-collision state; state validity.
+#include "TestUtilities.h"
+
+#include "cirrt/collision/MulticopterMotionValidator.h"
+#include "cirrt/collision/MulticopterStateValidityChecker.h"
+#include "cirrt/collision/RestitutionCollisionModel.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Exception.h>
+
+#include <memory>
+
+using cirrt::ConvexObstacle;
+using cirrt::MulticopterStateSpace;
+using cirrt_test::Vector3;
+
+namespace
+{
+    /** The planar tunnel world of the seed paper with its three walls, and a 2D space over it. */
+    struct Fixture
+    {
+        std::shared_ptr<cirrt::World> world;
+        std::shared_ptr<MulticopterStateSpace> space;
+        ompl::base::SpaceInformationPtr si;
+        std::shared_ptr<cirrt::MulticopterMotionValidator> motion;
+        std::shared_ptr<cirrt::MulticopterStateValidityChecker> validity;
+
+        explicit Fixture(double radius = 0.1)
+        {
+            world = cirrt::World::parse(R"(
+bounds: {min: [0, 0, -1], max: [6, 6, 1]}
+obstacles:
+  - name: back_wall
+    box: {center: [0.25, 2.0, 0.0], size: [0.5, 2.0, 2.0]}
+  - name: top_wall
+    box: {center: [2.5, 2.75, 0.0], size: [4.0, 0.5, 2.0]}
+  - name: bottom_wall
+    box: {center: [2.5, 1.25, 0.0], size: [4.0, 0.5, 2.0]}
+)",
+                                        "tunnel");
+            space = std::make_shared<MulticopterStateSpace>(2, 10.0);
+            ompl::base::RealVectorBounds b(2);
+            b.setLow(0.0);
+            b.setHigh(6.0);
+            space->setPositionBounds(b);
+            si = std::make_shared<ompl::base::SpaceInformation>(space);
+            const cirrt::InputFeasibilityChecker inputs(5.0, 30.0, 20.0, 0.002);
+            motion = std::make_shared<cirrt::MulticopterMotionValidator>(
+                si, std::make_shared<cirrt::RapidCollisionDetector>(world, radius, 1e-3), inputs,
+                std::make_shared<cirrt::RestitutionCollisionModel>());
+            validity = std::make_shared<cirrt::MulticopterStateValidityChecker>(si, world, radius, inputs);
+            si->setMotionValidator(motion);
+            si->setStateValidityChecker(validity);
+            si->setup();
+        }
+
+        ompl::base::ScopedState<MulticopterStateSpace> state(const Vector3 &p, const Vector3 &v, double t) const
+        {
+            ompl::base::ScopedState<MulticopterStateSpace> s(space);
+            s->setFromVectors(p, v, Vector3::Zero());
+            s->setTime(t);
+            return s;
+        }
+    };
+}  // namespace
+
+TEST(MulticopterMotionValidator, FreeMotionInsideTheTunnel)
+{
+    const Fixture f;
+    const auto a = f.state(Vector3(1.0, 2.0, 0), Vector3::Zero(), 0.0);
+    const auto b = f.state(Vector3(3.0, 2.0, 0), Vector3::Zero(), 2.0);
+    EXPECT_TRUE(f.si->checkMotion(a.get(), b.get()));
+    const auto check = f.motion->check(a.get(), b.get());
+    EXPECT_TRUE(check.valid);
+    EXPECT_EQ(check.inputs, cirrt::InputFeasibility::Feasible);
+    EXPECT_EQ(check.collision.status, cirrt::CollisionStatus::Free);
+    EXPECT_EQ(f.motion->getValidMotionCount(), 1u);
+}
+
+TEST(MulticopterMotionValidator, ThroughAWallGivesThePreContactStateAsLastValid)
+{
+    const Fixture f(0.1);
+    // from inside the tunnel straight up through the top wall (its face at y = 2.5, inflated to 2.4)
+    const auto a = f.state(Vector3(2.0, 2.0, 0), Vector3(0, 2, 0), 0.0);
+    const auto b = f.state(Vector3(2.0, 4.0, 0), Vector3(0, 2, 0), 1.0);
+    ompl::base::ScopedState<MulticopterStateSpace> last(f.space);
+    std::pair<ompl::base::State *, double> lastValid(last.get(), -1.0);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), b.get(), lastValid));
+    EXPECT_NEAR(lastValid.second, 0.2, 1e-3 + 1e-9);  // 0.4 m at 2 m/s of a 1 s motion
+    EXPECT_LE(last->position()[1], 2.4);
+    EXPECT_NEAR(last->position()[1], 2.4, 2 * 2e-3);
+    EXPECT_NEAR(last->getTime(), lastValid.second, 1e-12);
+    // the richer call: contact, normal, and the post-collision state of the paper's model
+    const auto check = f.motion->check(a.get(), b.get());
+    ASSERT_EQ(check.collision.status, cirrt::CollisionStatus::Contact);
+    EXPECT_EQ(f.world->getObstacle(check.collision.contact.obstacle).getName(), "top_wall");
+    EXPECT_LT((check.collision.contact.normal - Vector3(0, -1, 0)).norm(), 1e-9);
+    ASSERT_TRUE(check.survivable);
+    EXPECT_NEAR(check.postCollision->velocity.y(), -0.43 * check.collision.contact.preContact.velocity.y(), 1e-12);
+    EXPECT_EQ(check.postCollision->acceleration, Vector3::Zero());
+}
+
+TEST(MulticopterMotionValidator, HardImpactsAreNotSurvivable)
+{
+    const Fixture f(0.0);
+    const auto a = f.state(Vector3(2.0, 2.0, 0), Vector3(0, 8, 0), 0.0);
+    const auto b = f.state(Vector3(2.0, 6.0, 0), Vector3(0, 8, 0), 0.5);
+    const auto check = f.motion->check(a.get(), b.get());
+    ASSERT_EQ(check.collision.status, cirrt::CollisionStatus::Contact);
+    EXPECT_FALSE(check.survivable);  // 8 m/s into the wall, the vehicle survives 6.5
+    EXPECT_FALSE(check.postCollision.has_value());
+}
+
+TEST(MulticopterMotionValidator, LeavingTheWorkspace)
+{
+    const Fixture f(0.0);
+    // east along y = 4, above the tunnel, out through x = 6 at t = 0.75
+    const auto a = f.state(Vector3(4.5, 4.0, 0), Vector3(2, 0, 0), 0.0);
+    const auto b = f.state(Vector3(6.5, 4.0, 0), Vector3(2, 0, 0), 1.0);
+    ompl::base::ScopedState<MulticopterStateSpace> last(f.space);
+    std::pair<ompl::base::State *, double> lastValid(last.get(), -1.0);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), b.get(), lastValid));
+    EXPECT_NEAR(lastValid.second, 0.75, 1e-9);
+    EXPECT_NEAR(f.motion->check(a.get(), b.get()).workspaceExitTime, 0.75, 1e-9);
+}
+
+TEST(MulticopterMotionValidator, InfeasibleInputsAndTimeOrder)
+{
+    const Fixture f;
+    const auto a = f.state(Vector3(1.0, 4.0, 0), Vector3::Zero(), 0.0);
+    const auto far = f.state(Vector3(5.0, 4.0, 0), Vector3::Zero(), 0.3);  // 4 m in 0.3 s
+    ompl::base::ScopedState<MulticopterStateSpace> last(f.space);
+    std::pair<ompl::base::State *, double> lastValid(last.get(), -1.0);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), far.get(), lastValid));
+    EXPECT_EQ(lastValid.second, 0.0);
+    EXPECT_TRUE(f.space->equalStates(last.get(), a.get()));
+    EXPECT_NE(f.motion->check(a.get(), far.get()).inputs, cirrt::InputFeasibility::Feasible);
+    // backwards or zero duration: invalid
+    const auto earlier = f.state(Vector3(1.5, 4.0, 0), Vector3::Zero(), 0.0);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), earlier.get()));
+    EXPECT_FALSE(f.motion->checkMotion(far.get(), a.get()));
+    EXPECT_GE(f.motion->getCheckCount(), 4u);
+}
+
+TEST(MulticopterStateValidityChecker, BoundsObstaclesAndThrust)
+{
+    const Fixture f(0.1);
+    EXPECT_TRUE(f.si->isValid(f.state(Vector3(1.0, 2.0, 0), Vector3::Zero(), 0.0).get()));
+    EXPECT_FALSE(f.si->isValid(f.state(Vector3(2.0, 2.8, 0), Vector3::Zero(), 0.0).get()));   // in the top wall
+    EXPECT_FALSE(f.si->isValid(f.state(Vector3(2.0, 2.45, 0), Vector3::Zero(), 0.0).get()));  // within r of it
+    EXPECT_TRUE(f.si->isValid(f.state(Vector3(2.0, 2.35, 0), Vector3::Zero(), 0.0).get()));
+    EXPECT_FALSE(f.si->isValid(f.state(Vector3(5.95, 4.0, 0), Vector3::Zero(), 0.0).get()));   // workspace edge
+    EXPECT_FALSE(f.si->isValid(f.state(Vector3(1.0, 4.0, 0), Vector3(11, 0, 0), 0.0).get()));  // velocity bound
+    auto s = f.state(Vector3(1.0, 4.0, 0), Vector3::Zero(), 0.0);
+    s->acceleration()[0] = 29.0;  // sqrt(29^2 + 9.81^2) > 30
+    EXPECT_FALSE(f.si->isValid(s.get()));
+    s->acceleration()[0] = 5.0;
+    EXPECT_TRUE(f.si->isValid(s.get()));
+    EXPECT_GE(f.validity->getCheckCount(), 8u);
+}
+
+TEST(MulticopterValidators, RejectBadConstruction)
+{
+    auto plain = std::make_shared<ompl::base::RealVectorStateSpace>(3);
+    plain->setBounds(0, 1);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(plain);
+    auto world = std::make_shared<cirrt::World>();
+    const cirrt::InputFeasibilityChecker inputs(5.0, 30.0, 20.0, 0.002);
+    auto detector = std::make_shared<cirrt::RapidCollisionDetector>(world);
+    EXPECT_THROW(cirrt::MulticopterMotionValidator(si, detector, inputs), ompl::Exception);
+    EXPECT_THROW(cirrt::MulticopterStateValidityChecker(si, world, 0.1, inputs), ompl::Exception);
+    const Fixture f;
+    EXPECT_THROW(cirrt::MulticopterMotionValidator(f.si, nullptr, inputs), ompl::Exception);
+    EXPECT_THROW(cirrt::MulticopterStateValidityChecker(f.si, nullptr, 0.1, inputs), ompl::Exception);
+    EXPECT_THROW(cirrt::MulticopterStateValidityChecker(f.si, world, -1.0, inputs), ompl::Exception);
+}
