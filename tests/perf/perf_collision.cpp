@@ -179,3 +179,35 @@ namespace
         ->Arg(10000)
         ->ComputeStatistics("min", minimum);
 }  // namespace
+
+namespace
+{
+    /** Closest point of a rotated box: the analytic formula against FCL's GJK on the same box as a hull (the
+        issue asks to keep the faster for boxes). */
+    void closestPointBenchmark(benchmark::State &state, bool analytic)
+    {
+        const auto box = ConvexObstacle::box("b", Vector3(0.5, -0.2, 0.1), Vector3(1, 2, 0.5), Vector3(0.3, 0.2, 0.9));
+        const auto hull = ConvexObstacle::hull("h", box.getVertices());
+        const ConvexObstacle &o = analytic ? box : hull;
+        std::mt19937_64 rng(2022);
+        std::vector<Vector3> points;
+        for (int i = 0; i < 1024; ++i)
+            points.push_back(cirrt_test::uniformVector(rng, 3));
+        std::size_t i = 0;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(o.closestPoint(points[i++ & 1023]));
+        state.SetItemsProcessed(state.iterations());
+    }
+
+    void BM_BoxClosestPointAnalytic(benchmark::State &state)
+    {
+        closestPointBenchmark(state, true);
+    }
+    BENCHMARK(BM_BoxClosestPointAnalytic)->ComputeStatistics("min", minimum);
+
+    void BM_BoxClosestPointFclGjk(benchmark::State &state)
+    {
+        closestPointBenchmark(state, false);
+    }
+    BENCHMARK(BM_BoxClosestPointFclGjk)->ComputeStatistics("min", minimum);
+}  // namespace
