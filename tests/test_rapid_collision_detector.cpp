@@ -43,15 +43,25 @@ namespace
         }
     }
 
-    bool truthInside(const ConvexObstacle &o, const Vector3 &x, double r)
+    /** Signed distance to the nearest obstacle of a world. */
+    double truthDistance(const World &w, const Vector3 &x)
     {
-        return truthDistance(o, x) < r;
+        double d = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < w.getObstacleCount(); ++i)
+            d = std::min(d, truthDistance(w.getObstacle(i), x));
+        return d;
+    }
+
+    bool truthInside(const World &w, const Vector3 &x, double r)
+    {
+        return truthDistance(w, x) < r;
     }
 
     /** First sampled time in contact (deeper than depth) on the grid t1 + k dt, or -1. Samples that cannot be
         in contact are skipped: from a sample at distance d the vehicle needs (d - r) / vmax to reach the
         obstacle, with vmax a bound of the speed from the coefficients (so no grid point in contact is missed). */
-    double sampledFirstContact(const MinimumJerkPrimitive &p, const ConvexObstacle &o, double r, double t1, double t2,
+    template <typename Obstacles>
+    double sampledFirstContact(const MinimumJerkPrimitive &p, const Obstacles &o, double r, double t1, double t2,
                                double dt, double depth)
     {
         const auto c = p.getPositionCoefficients();
@@ -102,13 +112,15 @@ namespace
     {
         const RapidCollisionDetector detector(world, r, tol);
         const auto result = detector.firstContact(p);
-        const ConvexObstacle &o = world->getObstacle(0);
-        Eigen::AlignedBox3d inflated = o.getBoundingBox();
+        const World &w = *world;
+        Eigen::AlignedBox3d inflated;
+        for (std::size_t i = 0; i < w.getObstacleCount(); ++i)
+            inflated.extend(w.getObstacle(i).getBoundingBox());
         inflated.min().array() -= r;
         inflated.max().array() += r;
         const bool near = bernsteinBox(p).intersects(inflated);
         const double depth = 1e-9;
-        const double sampled = near ? sampledFirstContact(p, o, r, 0.0, p.getDuration(), 1e-4, depth) : -1.0;
+        const double sampled = near ? sampledFirstContact(p, w, r, 0.0, p.getDuration(), 1e-4, depth) : -1.0;
         switch (result.status)
         {
             case CollisionStatus::Free:
@@ -126,20 +138,21 @@ namespace
                 if (sampled >= 0.0 && sampled < tc - 1e-12)
                 {
                     ++out.early;  // a contact before the reported first one
-                    std::cerr << "early: shape " << int(o.getShape()) << " r " << r << " T " << p.getDuration()
+                    std::cerr << "early: obstacles " << w.getObstacleCount() << " r " << r << " T " << p.getDuration()
                               << " tc " << tc << " sampled " << sampled << " depth at sample "
-                              << r - truthDistance(o, p.position(sampled)) << "\n";
+                              << r - truthDistance(w, p.position(sampled)) << "\n";
                 }
                 // Near the reported time something must touch: within 1 nm on a 1e-7 s grid (a graze that the
                 // detector confirmed may be inside for less than the grid step).
                 const bool touches =
-                    sampledFirstContact(p, o, r + 1e-9, tc, std::min(p.getDuration(), tc + 2 * tol), 1e-7, 0.0) >= 0.0;
+                    sampledFirstContact(p, w, r + 1e-9, tc, std::min(p.getDuration(), tc + 2 * tol), 1e-7, 0.0) >= 0.0;
                 if (!touches && sampled > tc + tol + 1e-4)
                     ++out.late;
                 if (!touches && sampled < 0.0)
                     ++out.phantom;
-                if (tc > 0.0 && truthDistance(o, result.contact.preContact.position) < r - 1e-9)
+                if (tc > 0.0 && truthDistance(w, result.contact.preContact.position) < r - 1e-9)
                     ++out.insidePreContact;
+                const ConvexObstacle &o = w.getObstacle(result.contact.obstacle);
                 const Vector3 x = result.contact.preContact.position;
                 if (tc > 0.0)
                 {
@@ -224,6 +237,15 @@ TEST(RapidCollisionDetector, AgreesWithDenseSamplingOnRandomPrimitives)
             const double R = std::uniform_real_distribution<double>(0.2, 1.5)(rng);
             k.world->addObstacle(ConvexObstacle::sphere("graze", p.position(s) + n * (R + k.r), R));
         }
+        else if (i % 10 == 7)
+        {
+            // several obstacles along the path: the first contact over all of them
+            for (int j = 0; j < 6; ++j)
+            {
+                const double sj = std::uniform_real_distribution<double>(0, 1)(rng) * k.c.T;
+                k.world->addObstacle(randomObstacle(rng, p.position(sj), j % 4));
+            }
+        }
         else
             k.world->addObstacle(randomObstacle(rng, p.position(s), i % 10 == 9 ? 3 : i % 3));
         all.push_back(std::move(k));
@@ -296,8 +318,10 @@ TEST(RapidCollisionDetector, EarliestOfSeveralObstaclesAndStartingInContact)
     EXPECT_EQ(world->getObstacle(result.contact.obstacle).getName(), "near");
     EXPECT_NEAR(result.contact.time, 1.75, 1e-3);
     EXPECT_EQ(detector.getPrimitiveCheckCount(), 1u);
-    EXPECT_EQ(detector.getObstacleCheckCount(), 2u);  // the sphere aside is not searched
     EXPECT_GT(detector.getSectionCount(), 2u);
+    // the sphere aside never passes the broad phase: at most the two boxes are tested per section
+    EXPECT_LE(detector.getObstacleCheckCount(), 2 * detector.getSectionCount());
+    EXPECT_GE(detector.getObstacleCheckCount(), detector.getSectionCount());
 
     // starting inside the near box: contact at once
     const MinimumJerkPrimitive inside(Vector3(4, 0, 0), Vector3(2, 0, 0), z, Vector3(6, 0, 0), Vector3(2, 0, 0), z,

@@ -12,6 +12,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 const char *cirrt::toString(CollisionStatus status)
@@ -80,82 +81,122 @@ namespace
 
 Eigen::AlignedBox3d cirrt::RapidCollisionDetector::enclosingBox(const MinimumJerkPrimitive &primitive)
 {
-    // Bernstein coefficients of p on [0, T]: b_i = sum_{k <= i} C(i, k) / C(5, k) c_k T^k, with the Taylor
-    // coefficients c_k of the position. The curve lies in their convex hull.
-    const double T = primitive.getDuration();
-    const MinimumJerkPrimitive::Coefficients c = primitive.getPositionCoefficients();
-    const Eigen::Vector3d e1 = c.col(1) * T, e2 = c.col(2) * (T * T), e3 = c.col(3) * (T * T * T),
-                          e4 = c.col(4) * (T * T * T * T), e5 = c.col(5) * (T * T * T * T * T);
-    const Eigen::Vector3d &b0 = c.col(0);
-    Eigen::AlignedBox3d box(b0);
-    box.extend(Eigen::Vector3d(b0 + e1 / 5));
-    box.extend(Eigen::Vector3d(b0 + 2 * e1 / 5 + e2 / 10));
-    box.extend(Eigen::Vector3d(b0 + 3 * e1 / 5 + 3 * e2 / 10 + e3 / 10));
-    box.extend(Eigen::Vector3d(b0 + 4 * e1 / 5 + 6 * e2 / 10 + 4 * e3 / 10 + e4 / 5));
-    box.extend(Eigen::Vector3d(b0 + e1 + e2 + e3 + e4 + e5));
-    return box;
+    return primitive.enclosingBox(0.0, primitive.getDuration());
 }
 
-/** The search of one primitive against one obstacle, earliest section first. */
+/** The search of one primitive against all candidate obstacles at once, earliest section first: every section
+    is resolved against every obstacle that may meet it before any later section is looked at, so the first
+    contact over all obstacles is found without searching each obstacle to the end. */
 struct cirrt::RapidCollisionDetector::Search
 {
+    using Candidates = boost::container::small_vector<std::size_t, 16>;
+
     const MinimumJerkPrimitive &primitive;
-    const ConvexObstacle &obstacle;
+    const World &world;
     double radius;
     double tolerance;
-    double limit;         // sections starting at or after this time need no search (an earlier contact is known)
-    double contactDepth;  // penetrations shallower than this (m) are not contacts
     std::uint64_t sections{0};
+    std::uint64_t tests{0};
 
-    bool inContact(const ConvexObstacle::Proximity &p) const
+    /** Free, or Contact (time and obstacle set), or Indeterminate, over [ts, tf] against \e candidates. */
+    CollisionStatus run(double ts, double tf, const Candidates &candidates, double &time, std::size_t &obstacle)
     {
-        return p.distance < radius;
-    }
-
-    /** Free, or Contact with the contact time in \e time, or Indeterminate. */
-    CollisionStatus run(double ts, double tf, double &time)
-    {
-        if (ts >= limit)
-            return CollisionStatus::Free;
         ++sections;
         const double m = 0.5 * (ts + tf);
         const Eigen::Vector3d x = primitive.position(m);
-        const ConvexObstacle::Proximity closest = obstacle.closestPoint(x);
-        if (inContact(closest))
+        // Sections of a long search shrink: keep only the obstacles whose boxes meet this one's.
+        Eigen::AlignedBox3d box;
+        const bool filter = candidates.size() > 2;
+        if (filter)
         {
-            // A contact no later than m; everything before ts is proven free.
+            box = primitive.enclosingBox(ts, tf);
+            box.min().array() -= radius;
+            box.max().array() += radius;
+        }
+        Candidates open;  // obstacles that this section may touch
+        if (filter)
+        {
+            for (const std::size_t i : candidates)
+                if (world.getObstacle(i).getBoundingBox().intersects(box))
+                    open.push_back(i);
+            if (open.size() > 2 && tf - ts > tolerance)
+            {
+                // In clutter, split before testing: the halves meet fewer obstacles, and the later half is
+                // not needed at all if the earlier one has a contact.
+                const CollisionStatus first = run(ts, m, open, time, obstacle);
+                if (first != CollisionStatus::Free)
+                    return first;
+                return run(m, tf, open, time, obstacle);
+            }
+        }
+        const Candidates inBox = filter ? open : candidates;
+        open.clear();
+        bool contact = false;
+        for (const std::size_t i : inBox)
+        {
+            const ConvexObstacle &o = world.getObstacle(i);
+            ++tests;
+            const ConvexObstacle::Proximity closest = o.closestPoint(x);
+            if (closest.distance < radius)
+            {
+                contact = true;  // a contact no later than m
+                open.push_back(i);
+                continue;
+            }
+            // Separating plane n . y = h(n) + r with the normal towards p(m).
+            const Eigen::Vector3d &n = closest.normal;
+            const double offset = o.support(n) + radius;
+            if (primitive.staysInHalfSpace(offset * n, n, ts, tf))
+                continue;
+            // A short section that dips through its plane by less than the contact depth touches the inflated
+            // obstacle by less than that too: a graze, not a contact.
+            if (tf - ts < tolerance && primitive.minimumPlaneDistance(offset * n, n, ts, tf).distance >= -contactDepth)
+                continue;
+            open.push_back(i);
+        }
+        if (contact)
+        {
+            // Everything before ts is proven free.
             if (m - ts <= tolerance)
             {
                 time = ts;
+                obstacle = nearest(open, primitive.position(ts));
                 return CollisionStatus::Contact;
             }
-            const CollisionStatus first = run(ts, m, time);
-            if (first == CollisionStatus::Free)  // only by rounding at the plane through p(m)
+            const CollisionStatus first = run(ts, m, open, time, obstacle);
+            if (first == CollisionStatus::Free)  // only by rounding at a plane through p(m)
             {
                 time = m;
+                obstacle = nearest(open, x);
                 return CollisionStatus::Contact;
             }
             return first;
         }
-        // Separating plane n . y = h(n) + r with the normal towards p(m).
-        const Eigen::Vector3d &n = closest.normal;
-        const double offset = obstacle.support(n) + radius;
-        if (primitive.staysInHalfSpace(offset * n, n, ts, tf))
+        if (open.empty())
             return CollisionStatus::Free;
-        if (tf - ts < tolerance)
-        {
-            // A short section that dips through its plane by less than the contact depth tolerance touches
-            // the inflated obstacle by less than that too: not a contact.
-            const auto lowest = primitive.minimumPlaneDistance(offset * n, n, ts, tf);
-            if (lowest.distance >= -contactDepth)
-                return CollisionStatus::Free;
-            if (tf - ts < 1e-3 * tolerance)
-                return CollisionStatus::Indeterminate;
-        }
-        const CollisionStatus first = run(ts, m, time);
+        if (tf - ts < 1e-3 * tolerance)
+            return CollisionStatus::Indeterminate;
+        const CollisionStatus first = run(ts, m, open, time, obstacle);
         if (first != CollisionStatus::Free)
             return first;
-        return run(m, tf, time);
+        return run(m, tf, open, time, obstacle);
+    }
+
+    /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact). */
+    std::size_t nearest(const Candidates &candidates, const Eigen::Vector3d &x) const
+    {
+        std::size_t best = candidates.front();
+        double distance = std::numeric_limits<double>::infinity();
+        for (const std::size_t i : candidates)
+        {
+            const double d = world.getObstacle(i).closestPoint(x).distance;
+            if (d < distance)
+            {
+                distance = d;
+                best = i;
+            }
+        }
+        return best;
     }
 };
 
@@ -163,51 +204,31 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
 {
     primitiveChecks_.fetch_add(1, std::memory_order_relaxed);
     CollisionResult result;
-    const double T = primitive.getDuration();
-
     Eigen::AlignedBox3d box = enclosingBox(primitive);
     box.min().array() -= radius_;
     box.max().array() += radius_;
-    boost::container::small_vector<std::size_t, 16> candidates;
+    Search::Candidates candidates;
     world_->queryBox(box, candidates);
+    if (candidates.empty())
+        return result;
 
-    double best = T + 1.0;  // later than any contact
-    bool indeterminate = false;
-    std::uint64_t sections = 0;
-    for (const std::size_t index : candidates)
-    {
-        const ConvexObstacle &obstacle = world_->getObstacle(index);
-        Search search{primitive, obstacle, radius_, tolerance_, best, contactDepth};
-        double time = 0.0;
-        const CollisionStatus status = search.run(0.0, T, time);
-        sections += search.sections;
-        if (status == CollisionStatus::Contact && time < best)
-        {
-            best = time;
-            result.contact.obstacle = index;
-        }
-        else if (status == CollisionStatus::Indeterminate)
-            indeterminate = true;
-    }
-    obstacleChecks_.fetch_add(candidates.size(), std::memory_order_relaxed);
-    sections_.fetch_add(sections, std::memory_order_relaxed);
-
-    if (best <= T)
+    Search search{primitive, *world_, radius_, tolerance_};
+    double time = 0.0;
+    std::size_t obstacle = 0;
+    result.status = search.run(0.0, primitive.getDuration(), candidates, time, obstacle);
+    obstacleChecks_.fetch_add(search.tests, std::memory_order_relaxed);
+    sections_.fetch_add(search.sections, std::memory_order_relaxed);
+    if (result.status == CollisionStatus::Contact)
     {
         Contact &c = result.contact;
-        c.time = best;
-        c.preContact.position = primitive.position(best);
-        c.preContact.velocity = primitive.velocity(best);
-        c.preContact.acceleration = primitive.acceleration(best);
-        const ConvexObstacle &obstacle = world_->getObstacle(c.obstacle);
-        const ConvexObstacle::Proximity closest = obstacle.closestPoint(c.preContact.position);
+        c.time = time;
+        c.obstacle = obstacle;
+        c.preContact.position = primitive.position(time);
+        c.preContact.velocity = primitive.velocity(time);
+        c.preContact.acceleration = primitive.acceleration(time);
+        const ConvexObstacle::Proximity closest = world_->getObstacle(obstacle).closestPoint(c.preContact.position);
         c.point = closest.point;
         c.normal = closest.normal;
-        // An Indeterminate obstacle search may hide an earlier contact only before its own stop; a contact
-        // found is still reported (the planner treats it as a contact no later than reported).
-        result.status = CollisionStatus::Contact;
     }
-    else
-        result.status = indeterminate ? CollisionStatus::Indeterminate : CollisionStatus::Free;
     return result;
 }

@@ -263,3 +263,23 @@ bool cirrt::MinimumJerkPrimitive::staysInHalfSpace(const Vector3 &point, const V
         return true;  // the curve lies in the convex hull of its positive control points
     return minimumPlaneDistance(point, normal, t1, t2).distance >= 0.0;
 }
+
+Eigen::AlignedBox3d cirrt::MinimumJerkPrimitive::enclosingBox(double t1, double t2) const
+{
+    // Taylor coefficients at t1 (the state there and the jerk polynomial), scaled to s in [0, 1] by h^k / k!,
+    // then Bernstein coefficients b_i = sum_{k <= i} C(i, k) / C(5, k) e_k.
+    const double h = t2 - t1;
+    const Vector3 e0 = position(t1);
+    const Vector3 e1 = h * velocity(t1);
+    const Vector3 e2 = (h * h / 2) * acceleration(t1);
+    const Vector3 e3 = (h * h * h / 6) * jerk(t1);
+    const Vector3 e4 = (h * h * h * h / 24) * (beta_ + t1 * alpha_);
+    const Vector3 e5 = (h * h * h * h * h / 120) * alpha_;
+    Eigen::AlignedBox3d box(e0);
+    box.extend(Vector3(e0 + e1 / 5));
+    box.extend(Vector3(e0 + 2 * e1 / 5 + e2 / 10));
+    box.extend(Vector3(e0 + 3 * e1 / 5 + 3 * e2 / 10 + e3 / 10));
+    box.extend(Vector3(e0 + 4 * e1 / 5 + 6 * e2 / 10 + 4 * e3 / 10 + e4 / 5));
+    box.extend(Vector3(e0 + e1 + e2 + e3 + e4 + e5));
+    return box;
+}

@@ -73,8 +73,12 @@ namespace cirrt
         contact until it is shorter than 1/1000 of the tolerance is Indeterminate.
 
         Only obstacles whose bounding boxes meet the primitive's (enclosingBox(), a bound of the per-axis
-        extrema of the position polynomial, grown by r) are searched, and each further obstacle only up to the earliest
-        contact found so far. The detector holds no per-query state: firstContact() is const and
+        extrema of the position polynomial, grown by r) are searched, all of them together: each section is
+        resolved against every obstacle that may meet it (filtered again by the section's own enclosing box)
+        before any later section, so the first contact over all obstacles needs no obstacle searched to its
+        end, and an undecided earlier section makes the answer Indeterminate rather than hiding a contact. A
+        section that still meets many obstacles is split before they are tested. The detector holds no
+        per-query state: firstContact() is const and
         thread-safe; its counters are atomic. */
     class RapidCollisionDetector
     {
@@ -116,7 +120,7 @@ namespace cirrt
             return primitiveChecks_.load(std::memory_order_relaxed);
         }
 
-        /** \brief Number of obstacle searches (obstacles that passed the broad phase). */
+        /** \brief Number of obstacle tests (closest point and plane test of one obstacle on one section). */
         std::uint64_t getObstacleCheckCount() const
         {
             return obstacleChecks_.load(std::memory_order_relaxed);

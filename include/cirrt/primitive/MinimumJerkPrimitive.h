@@ -202,6 +202,11 @@ namespace cirrt
             (no sampling). \e normal need not be unit length; d then scales with its norm. */
         PlaneDistance minimumPlaneDistance(const Vector3 &point, const Vector3 &normal, double t1, double t2) const;
 
+        /** \brief A box that contains the position over [\e t1, \e t2]: the box of the Bernstein control points
+            of the position on that section (convex hull property; equal to the curve's box at the section ends,
+            slightly larger in between). About 30 flops per axis, no root finding. */
+        Eigen::AlignedBox3d enclosingBox(double t1, double t2) const;
+
         /** \brief The position feasibility test of T-RO 2015 (staying on one side of a plane): true when the
             primitive stays on the side \f$n \cdot (p(t) - q) \ge 0\f$ of the plane through \e point with normal
             \e normal for all \f$t \in [t_1, t_2]\f$ (by default the whole primitive).
