@@ -98,38 +98,64 @@ struct cirrt::RapidCollisionDetector::Search
     std::uint64_t sections{0};
     std::uint64_t tests{0};
 
-    /** Free, or Contact (time and obstacle set), or Indeterminate, over [ts, tf] against \e candidates. */
-    CollisionStatus run(double ts, double tf, const Candidates &candidates, double &time, std::size_t &obstacle)
+    /** At most this many candidates are gathered for one section; a section that meets more is split. */
+    static constexpr std::size_t maxCandidates = 16;
+
+    /** The obstacles whose boxes meet \e box, or false when there are more than maxCandidates. */
+    bool gather(const Eigen::AlignedBox3d &box, Candidates &out) const
+    {
+        out.clear();
+        return world.visitBox(box,
+                              [&out](std::size_t i)
+                              {
+                                  if (out.size() == maxCandidates)
+                                      return false;
+                                  out.push_back(i);
+                                  return true;
+                              });
+    }
+
+    /** Free, or Contact (time and obstacle set), or Indeterminate, over [ts, tf] against \e candidates (null:
+        not gathered yet, the section met too many obstacles). */
+    CollisionStatus run(double ts, double tf, const Candidates *candidates, double &time, std::size_t &obstacle)
     {
         ++sections;
         const double m = 0.5 * (ts + tf);
         const Eigen::Vector3d x = primitive.position(m);
-        // Sections of a long search shrink: keep only the obstacles whose boxes meet this one's.
+        // Sections shrink: keep only the obstacles whose boxes meet this one's (not worth it for one or two).
+        Candidates open;  // obstacles that this section may touch
+        bool gathered = true;
         Eigen::AlignedBox3d box;
-        const bool filter = candidates.size() > 2;
-        if (filter)
+        if (candidates == nullptr || candidates->size() > 2)
         {
             box = primitive.enclosingBox(ts, tf);
             box.min().array() -= radius;
             box.max().array() += radius;
+            if (candidates == nullptr)
+                gathered = gather(box, open);  // from the broad phase
+            else
+                for (const std::size_t i : *candidates)
+                    if (world.getObstacle(i).getBoundingBox().intersects(box))
+                        open.push_back(i);
         }
-        Candidates open;  // obstacles that this section may touch
-        if (filter)
+        else
+            open = *candidates;
+        if ((!gathered || open.size() > 2) && tf - ts > tolerance)
         {
-            for (const std::size_t i : candidates)
-                if (world.getObstacle(i).getBoundingBox().intersects(box))
-                    open.push_back(i);
-            if (open.size() > 2 && tf - ts > tolerance)
-            {
-                // In clutter, split before testing: the halves meet fewer obstacles, and the later half is
-                // not needed at all if the earlier one has a contact.
-                const CollisionStatus first = run(ts, m, open, time, obstacle);
-                if (first != CollisionStatus::Free)
-                    return first;
-                return run(m, tf, open, time, obstacle);
-            }
+            // In clutter, split before testing: the halves meet fewer obstacles, and the later half is not
+            // needed at all if the earlier one has a contact.
+            const Candidates *pass = gathered ? &open : nullptr;
+            const CollisionStatus first = run(ts, m, pass, time, obstacle);
+            if (first != CollisionStatus::Free)
+                return first;
+            return run(m, tf, pass, time, obstacle);
         }
-        const Candidates inBox = filter ? open : candidates;
+        if (!gathered)  // a short section among very many obstacles: test them all
+        {
+            open.clear();
+            world.queryBox(box, open);
+        }
+        const Candidates inBox = open;
         open.clear();
         bool contact = false;
         for (const std::size_t i : inBox)
@@ -163,7 +189,7 @@ struct cirrt::RapidCollisionDetector::Search
                 obstacle = nearest(open, primitive.position(ts));
                 return CollisionStatus::Contact;
             }
-            const CollisionStatus first = run(ts, m, open, time, obstacle);
+            const CollisionStatus first = run(ts, m, &open, time, obstacle);
             if (first == CollisionStatus::Free)  // only by rounding at a plane through p(m)
             {
                 time = m;
@@ -176,10 +202,10 @@ struct cirrt::RapidCollisionDetector::Search
             return CollisionStatus::Free;
         if (tf - ts < 1e-3 * tolerance)
             return CollisionStatus::Indeterminate;
-        const CollisionStatus first = run(ts, m, open, time, obstacle);
+        const CollisionStatus first = run(ts, m, &open, time, obstacle);
         if (first != CollisionStatus::Free)
             return first;
-        return run(m, tf, open, time, obstacle);
+        return run(m, tf, &open, time, obstacle);
     }
 
     /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact). */
@@ -204,18 +230,10 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
 {
     primitiveChecks_.fetch_add(1, std::memory_order_relaxed);
     CollisionResult result;
-    Eigen::AlignedBox3d box = enclosingBox(primitive);
-    box.min().array() -= radius_;
-    box.max().array() += radius_;
-    Search::Candidates candidates;
-    world_->queryBox(box, candidates);
-    if (candidates.empty())
-        return result;
-
     Search search{primitive, *world_, radius_, tolerance_};
     double time = 0.0;
     std::size_t obstacle = 0;
-    result.status = search.run(0.0, primitive.getDuration(), candidates, time, obstacle);
+    result.status = search.run(0.0, primitive.getDuration(), nullptr, time, obstacle);
     obstacleChecks_.fetch_add(search.tests, std::memory_order_relaxed);
     sections_.fetch_add(search.sections, std::memory_order_relaxed);
     if (result.status == CollisionStatus::Contact)

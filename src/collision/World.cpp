@@ -66,25 +66,23 @@ namespace
 {
     using Node = fcl::detail::NodeBase<fcl::AABBd>;
 
-    void collect(const Node *node, const fcl::AABBd &box, const std::function<void(std::size_t)> &visit)
+    bool collect(const Node *node, const fcl::AABBd &box, const std::function<bool(std::size_t)> &visit)
     {
         if (node == nullptr || !node->bv.overlap(box))
-            return;
+            return true;
         if (node->isLeaf())
         {
             const auto *object = static_cast<const fcl::CollisionObjectd *>(node->data);
-            visit(reinterpret_cast<std::size_t>(object->getUserData()));
-            return;
+            return visit(reinterpret_cast<std::size_t>(object->getUserData()));
         }
-        collect(node->children[0], box, visit);
-        collect(node->children[1], box, visit);
+        return collect(node->children[0], box, visit) && collect(node->children[1], box, visit);
     }
 }  // namespace
 
-void cirrt::World::visitBox(const Eigen::AlignedBox3d &box, const std::function<void(std::size_t)> &visit) const
+bool cirrt::World::visitBox(const Eigen::AlignedBox3d &box, const std::function<bool(std::size_t)> &visit) const
 {
     // A read-only walk of FCL's dynamic AABB tree: no query object, no allocation.
-    collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), visit);
+    return collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), visit);
 }
 
 // ---- YAML world files ----

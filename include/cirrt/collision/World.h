@@ -78,11 +78,17 @@ namespace cirrt
         template <typename Container>
         void queryBox(const Eigen::AlignedBox3d &box, Container &indices) const
         {
-            visitBox(box, [&indices](std::size_t i) { indices.push_back(i); });
+            visitBox(box,
+                     [&indices](std::size_t i)
+                     {
+                         indices.push_back(i);
+                         return true;
+                     });
         }
 
-        /** \brief Call \e visit with the index of each obstacle whose bounding box meets \e box. */
-        void visitBox(const Eigen::AlignedBox3d &box, const std::function<void(std::size_t)> &visit) const;
+        /** \brief Call \e visit with the index of each obstacle whose bounding box meets \e box, until it
+            returns false; returns false if it was stopped. */
+        bool visitBox(const Eigen::AlignedBox3d &box, const std::function<bool(std::size_t)> &visit) const;
 
     private:
         struct Fcl;
