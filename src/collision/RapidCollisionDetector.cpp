@@ -157,7 +157,7 @@ struct cirrt::RapidCollisionDetector::Search
         }
         const Candidates inBox = open;
         open.clear();
-        bool contact = false;
+        Candidates touching;  // obstacles in contact at m
         for (const std::size_t i : inBox)
         {
             const ConvexObstacle &o = world.getObstacle(i);
@@ -165,7 +165,7 @@ struct cirrt::RapidCollisionDetector::Search
             const ConvexObstacle::Proximity closest = o.closestPoint(x);
             if (closest.distance < radius)
             {
-                contact = true;  // a contact no later than m
+                touching.push_back(i);  // a contact no later than m
                 open.push_back(i);
                 continue;
             }
@@ -180,20 +180,21 @@ struct cirrt::RapidCollisionDetector::Search
                 continue;
             open.push_back(i);
         }
-        if (contact)
+        if (!touching.empty())
         {
             // Everything before ts is proven free.
             if (m - ts <= tolerance)
             {
                 time = ts;
-                obstacle = nearest(open, primitive.position(ts));
+                // of the obstacles certainly hit by m, the one nearest to the pre-contact position
+                obstacle = nearest(touching, primitive.position(ts));
                 return CollisionStatus::Contact;
             }
             const CollisionStatus first = run(ts, m, &open, time, obstacle);
             if (first == CollisionStatus::Free)  // only by rounding at a plane through p(m)
             {
                 time = m;
-                obstacle = nearest(open, x);
+                obstacle = nearest(touching, x);
                 return CollisionStatus::Contact;
             }
             return first;
