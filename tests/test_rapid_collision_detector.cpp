@@ -57,6 +57,11 @@ namespace
         return truthDistance(w, x) < r;
     }
 
+    bool truthInside(const ConvexObstacle &o, const Vector3 &x, double r)
+    {
+        return truthDistance(o, x) < r;
+    }
+
     /** First sampled time in contact (deeper than depth) on the grid t1 + k dt, or -1. Samples that cannot be
         in contact are skipped: from a sample at distance d the vehicle needs (d - r) / vmax to reach the
         obstacle, with vmax a bound of the speed from the coefficients (so no grid point in contact is missed). */
@@ -363,4 +368,48 @@ TEST(RapidCollisionDetector, RejectsBadParameters)
     EXPECT_THROW(RapidCollisionDetector(world, -0.1), ompl::Exception);
     EXPECT_THROW(RapidCollisionDetector(world, 0.1, 0.0), ompl::Exception);
     EXPECT_THROW(RapidCollisionDetector(world, 0.1, std::numeric_limits<double>::infinity()), ompl::Exception);
+}
+
+TEST(RapidCollisionDetector, ContactIsAttributedToTheObstacleHit)
+{
+    // A sphere A hit at time tc, and small spheres B beside the path just before tc, 1e-7 to 1e-2 m beyond
+    // reach: B may be nearer to the pre-contact state than A, and its separating planes may still be crossed,
+    // but it is never touched, so the contact belongs to A.
+    std::mt19937_64 rng(63);
+    std::uniform_real_distribution<double> u(0, 1);
+    int contacts = 0, wrong = 0;
+    for (int i = 0; i < 3000; ++i)
+    {
+        const double r = 0.05 + 0.2 * u(rng);
+        const Vector3 dir = cirrt_test::uniformVector(rng, 1).normalized() * (1 + 9 * u(rng));
+        const Vector3 acc = cirrt_test::uniformVector(rng, 1.5);
+        const MinimumJerkPrimitive p(Vector3::Zero(), dir, acc, dir + acc / 2, dir + acc, acc, 1.0);
+        auto world = std::make_shared<World>();
+        const double tc = 0.3 + 0.4 * u(rng);
+        world->addObstacle(ConvexObstacle::sphere("A", p.position(tc) + p.velocity(tc).normalized() * 0.3, 0.3));
+        for (int k = 0; k < 3; ++k)
+        {
+            const double s = tc - 0.02 * u(rng);
+            const Vector3 v = p.velocity(s).normalized();
+            Vector3 off = cirrt_test::uniformVector(rng, 1);
+            off = (off - off.dot(v) * v).normalized();
+            const double R = 0.01 + 0.1 * u(rng);
+            world->addObstacle(
+                ConvexObstacle::sphere("B", p.position(s) + off * (R + r + std::pow(10.0, -7 + 5 * u(rng))), R));
+        }
+        bool touched = false;  // keep only worlds where no B is touched (by curvature it may be)
+        for (std::size_t k = 1; k < world->getObstacleCount() && !touched; ++k)
+            touched = sampledFirstContact(p, world->getObstacle(k), r, 0.0, 1.0, 1e-5, 0.0) >= 0.0;
+        if (touched)
+            continue;
+        const RapidCollisionDetector detector(world, r, 1e-3);
+        const auto result = detector.firstContact(p);
+        if (result.status != CollisionStatus::Contact)
+            continue;
+        ++contacts;
+        if (world->getObstacle(result.contact.obstacle).getName() != "A")
+            ++wrong;
+    }
+    EXPECT_GT(contacts, 1000);
+    EXPECT_EQ(wrong, 0);
 }
