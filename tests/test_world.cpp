@@ -135,6 +135,35 @@ TEST(ConvexObstacle, RandomHullsAgreeWithTriangles)
     }
 }
 
+TEST(ConvexObstacle, HullClosestPointWhereGjkStopsShort)
+{
+    // A hull and a point for which FCL's libccd GJK (point as a sphere of radius 0) returns 0.59 m instead of
+    // 0.093 m: the support-function check detects it and the exact triangle search answers.
+    const std::vector<Vector3> vertices = {Vector3(-1.3643018773403814, -2.0626096930115438, 2.3789914426364018),
+                                           Vector3(-1.4665704459453661, -2.0437281061803922, 2.5870118207897672),
+                                           Vector3(-1.3333278442809431, -2.3333155355950348, 2.6721862052350112),
+                                           Vector3(-1.3882249787810346, -2.7007593527561506, 2.1721101814909769),
+                                           Vector3(-1.9272651245369528, -2.6649937283125094, 2.4122212168710271),
+                                           Vector3(-1.9076728081367225, -2.3485389162631627, 2.6417371069892779),
+                                           Vector3(-1.9303881404414247, -2.5046245791140875, 2.4728469975939493),
+                                           Vector3(-1.9276212035382874, -2.2154026014618511, 2.0970204986433738),
+                                           Vector3(-1.5318335457609142, -2.3121647340772098, 2.0872353162115016),
+                                           Vector3(-1.4490113121229533, -2.2637743243830952, 2.1632102694193436),
+                                           Vector3(-1.4527139083099141, -2.4303370441197125, 2.7125326726962196),
+                                           Vector3(-1.6685768042990183, -2.2104549878934767, 2.6806598146142808),
+                                           Vector3(-1.6083905161319492, -2.7116315579223813, 2.249090021009533),
+                                           Vector3(-1.4962202323047937, -2.0444929464031913, 2.6375012661188375),
+                                           Vector3(-1.7837561365357111, -2.6248570929384147, 2.2424302313385041),
+                                           Vector3(-1.7103702881761618, -2.0623145647871675, 2.4122341761416188),
+                                           Vector3(-1.6201902064087927, -2.1386102715282536, 2.1698753957478547),
+                                           Vector3(-1.499563180172562, -2.2613752852438576, 2.1044492241610664)};
+    const Vector3 x(-1.9194408663403197, -2.2563145080109832, 2.6868778136764302);
+    const ConvexObstacle hull = ConvexObstacle::hull("h", vertices);
+    const auto p = hull.closestPoint(x);
+    EXPECT_NEAR(p.distance, cirrt_test::distanceByTriangles(hull, x), 1e-12);
+    EXPECT_NEAR(p.distance, 0.093055, 1e-6);
+}
+
 TEST(ConvexObstacle, RejectsBadShapes)
 {
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -35,6 +35,35 @@ namespace
         return s.str();
     }
 
+    /** The closest point of triangle (a, b, c) to x (Ericson, Real-Time Collision Detection, Sec. 5.1.5). */
+    Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d &x, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                      const Eigen::Vector3d &c)
+    {
+        const Eigen::Vector3d ab = b - a, ac = c - a, ax = x - a;
+        const double d1 = ab.dot(ax), d2 = ac.dot(ax);
+        if (d1 <= 0 && d2 <= 0)
+            return a;
+        const Eigen::Vector3d bx = x - b;
+        const double d3 = ab.dot(bx), d4 = ac.dot(bx);
+        if (d3 >= 0 && d4 <= d3)
+            return b;
+        const double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0)
+            return a + ab * (d1 / (d1 - d3));
+        const Eigen::Vector3d cx = x - c;
+        const double d5 = ab.dot(cx), d6 = ac.dot(cx);
+        if (d6 >= 0 && d5 <= d6)
+            return c;
+        const double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0)
+            return a + ac * (d2 / (d2 - d6));
+        const double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+            return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+        const double denom = 1.0 / (va + vb + vc);
+        return a + ab * (vb * denom) + ac * (vc * denom);
+    }
+
     [[noreturn]] void fail(const std::string &name, const std::string &what)
     {
         throw ompl::Exception("obstacle '" + name + "': " + what);
@@ -241,8 +270,25 @@ cirrt::ConvexObstacle::Proximity cirrt::ConvexObstacle::closestPoint(const Eigen
             fcl::Transform3d pointPose = fcl::Transform3d::Identity();
             pointPose.translation() = x;
             fcl::distance(geometry_.get(), fcl::Transform3d::Identity(), &point, pointPose, request, result);
-            const Eigen::Vector3d c = result.nearest_points[0];
-            const double d = (x - c).norm();
+            Eigen::Vector3d c = result.nearest_points[0];
+            double d = (x - c).norm();
+            // GJK is iterative and can stop short. The true closest point c maximises n . y over the hull for
+            // n = (x - c) / |x - c| (so n . c = h(n)); where that fails, search the triangles exactly.
+            const double scale = 1.0 + aabb_.sizes().norm() + d;
+            if (!(d > 0.0) || std::abs(support((x - c) / d) - (x - c).dot(c) / d) > 1e-9 * scale)
+            {
+                d = std::numeric_limits<double>::infinity();
+                for (const auto &t : triangles_)
+                {
+                    const Eigen::Vector3d q = closestOnTriangle(x, vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
+                    const double dq = (x - q).norm();
+                    if (dq < d)
+                    {
+                        d = dq;
+                        c = q;
+                    }
+                }
+            }
             if (d > 0.0)
                 return {c, (x - c) / d, d};
             return {x, facetNormal, 0.0};
