@@ -280,6 +280,19 @@ TEST(World, BadFilesNameFileObstacleAndKey)
         {"bounds: {min: [0, 0, 0]}\n", {"bad.yaml", "bounds.max", "missing"}},
         {"obstacles: [\n", {"bad.yaml", "line", "YAML"}},
         {"- 1\n- 2\n", {"bad.yaml", "map"}},
+        // keys that are not plain names, and keys given twice
+        {"[1]: 2\n", {"bad.yaml", "key", "a list"}},
+        {"bounds: {? [x] : 1}\n", {"bad.yaml", "bounds.", "key", "a list"}},
+        {"obstacles:\n  - box: {? {a: 1} : 1, center: [0, 0, 0], size: [1, 1, 1]}\n",
+         {"bad.yaml", "obstacle 0", "box.", "a map"}},
+        {"obstacles:\n  - {? [a] : 1, box: {center: [0, 0, 0], size: [1, 1, 1]}}\n",
+         {"bad.yaml", "obstacle 0", "key", "a list"}},
+        {"obstacles:\n  - {name: a, name: b, box: {center: [0, 0, 0], size: [1, 1, 1]}}\n",
+         {"bad.yaml", "obstacle 0", "name", "twice"}},
+        {"obstacles:\n  - box: {center: [0, 0, 0], size: [1, 1, 1], center: [1, 1, 1]}\n",
+         {"bad.yaml", "obstacle 0", "box.center", "twice"}},
+        {"bounds: {min: [0, 0, 0], max: [1, 1, 1]}\nbounds: {min: [0, 0, 0], max: [2, 2, 2]}\n",
+         {"bad.yaml", "bounds", "twice"}},
     };
     for (const auto &c : cases)
     {

@@ -146,9 +146,14 @@ namespace
     void onlyKeys(const YAML::Node &map, const std::set<std::string> &allowed, const Where &where,
                   const std::string &prefix)
     {
+        std::set<std::string> seen;
         for (const auto &entry : map)
         {
-            const std::string key = entry.first.as<std::string>();
+            if (!entry.first.IsScalar())
+                where.fail(prefix + "<key>", "keys must be plain names, got " + describe(entry.first) + " as a key");
+            const std::string key = entry.first.Scalar();
+            if (!seen.insert(key).second)
+                where.fail(prefix + key, "given twice");
             if (!allowed.count(key))
             {
                 std::string list;
