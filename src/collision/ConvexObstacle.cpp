@@ -19,6 +19,7 @@ extern "C"
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <new>
 #include <sstream>
 
 namespace
@@ -138,6 +139,8 @@ cirrt::ConvexObstacle cirrt::ConvexObstacle::hull(const std::string &name, const
     char *message = nullptr;
     std::size_t messageSize = 0;
     FILE *errors = open_memstream(&message, &messageSize);
+    if (errors == nullptr)
+        fail(name, "cannot open a buffer for Qhull's messages");
     qhT qhStorage;
     qhT *qh = &qhStorage;
     qh_zero(qh, errors);
@@ -145,41 +148,50 @@ cirrt::ConvexObstacle cirrt::ConvexObstacle::hull(const std::string &name, const
     const int exitCode =
         qh_new_qhull(qh, 3, static_cast<int>(vertices.size()), points.data(), False, options, nullptr, errors);
     ConvexObstacle o;
+    // Qhull's memory is released below however the facet loop ends (it only allocates through std::vector).
+    bool copied = exitCode == 0;
     if (exitCode == 0)
-    {
-        std::vector<int> remap(vertices.size(), -1);
-        facetT *facet;
-        vertexT *vertex, **vertexp;
-        FORALLfacets
+        try
         {
-            const Eigen::Vector3d n(facet->normal[0], facet->normal[1], facet->normal[2]);
-            o.planes_.emplace_back(n[0], n[1], n[2], -facet->offset);
-            int corner[3], k = 0;
-            FOREACHvertex_(facet->vertices)
+            std::vector<int> remap(vertices.size(), -1);
+            facetT *facet;
+            vertexT *vertex, **vertexp;
+            FORALLfacets
             {
-                const int id = qh_pointid(qh, vertex->point);
-                if (remap[id] < 0)
+                const Eigen::Vector3d n(facet->normal[0], facet->normal[1], facet->normal[2]);
+                o.planes_.emplace_back(n[0], n[1], n[2], -facet->offset);
+                int corner[3], k = 0;
+                FOREACHvertex_(facet->vertices)
                 {
-                    remap[id] = static_cast<int>(o.vertices_.size());
-                    o.vertices_.push_back(vertices[id]);
+                    const int id = qh_pointid(qh, vertex->point);
+                    if (remap[id] < 0)
+                    {
+                        remap[id] = static_cast<int>(o.vertices_.size());
+                        o.vertices_.push_back(vertices[id]);
+                    }
+                    if (k < 3)
+                        corner[k++] = remap[id];
                 }
-                if (k < 3)
-                    corner[k++] = remap[id];
+                Eigen::Vector3i t(corner[0], corner[1], corner[2]);
+                const Eigen::Vector3d e1 = o.vertices_[t[1]] - o.vertices_[t[0]];
+                const Eigen::Vector3d e2 = o.vertices_[t[2]] - o.vertices_[t[0]];
+                if (e1.cross(e2).dot(n) < 0.0)
+                    std::swap(t[1], t[2]);
+                o.triangles_.push_back(t);
             }
-            Eigen::Vector3i t(corner[0], corner[1], corner[2]);
-            const Eigen::Vector3d e1 = o.vertices_[t[1]] - o.vertices_[t[0]];
-            const Eigen::Vector3d e2 = o.vertices_[t[2]] - o.vertices_[t[0]];
-            if (e1.cross(e2).dot(n) < 0.0)
-                std::swap(t[1], t[2]);
-            o.triangles_.push_back(t);
         }
-    }
+        catch (const std::bad_alloc &)
+        {
+            copied = false;
+        }
     qh_freeqhull(qh, !qh_ALL);
     int currentLong, totalLong;
     qh_memfreeshort(qh, &currentLong, &totalLong);
     std::fclose(errors);
     const std::string qhullMessage = message ? message : "";
     std::free(message);
+    if (exitCode == 0 && !copied)
+        throw std::bad_alloc();
     if (exitCode != 0)
         fail(name, "the vertices do not span a 3D convex hull (fewer than 4 non-coplanar vertices?): " +
                        qhullMessage.substr(0, qhullMessage.find('\n')));
