@@ -413,3 +413,48 @@ TEST(RapidCollisionDetector, ContactIsAttributedToTheObstacleHit)
     EXPECT_GT(contacts, 1000);
     EXPECT_EQ(wrong, 0);
 }
+
+TEST(RapidCollisionDetector, ShallowContactsAreContactsNotIndeterminate)
+{
+    // Straight lines that cut a sphere (inflated by the vehicle radius) by a depth 1e-7 .. 1e-2 m: the closest
+    // approach is known in closed form, and every such cut is a contact. With a coarse time tolerance the search
+    // meets sections whose midpoint is inside the sphere while the earlier half only grazes it; the contact is
+    // proven by the midpoint, so the answer must be Contact, never Indeterminate.
+    std::mt19937_64 rng(64);
+    std::uniform_real_distribution<double> u(0, 1);
+    int indeterminate = 0, free = 0, contacts = 0;
+    const int cases = 20000;
+    for (int i = 0; i < cases; ++i)
+    {
+        const double R = 0.1 + u(rng), r = 0.3 * u(rng);
+        const double depth = std::pow(10.0, -7 + 5 * u(rng));
+        const Vector3 dir = cirrt_test::uniformVector(rng, 1).normalized();
+        Vector3 side = cirrt_test::uniformVector(rng, 1);
+        side = (side - side.dot(dir) * dir).normalized();
+        const Vector3 centre = cirrt_test::uniformVector(rng, 5);
+        const double speed = 0.5 + 5 * u(rng), T = 0.5 + u(rng), tc = T * (0.1 + 0.8 * u(rng));
+        const double half = std::sqrt(std::pow(R + r, 2) - std::pow(R + r - depth, 2)) / speed;  // chord / 2
+        if (tc - half < 0.01)
+            continue;  // the line would start inside
+        ++contacts;
+        const Vector3 start = centre + side * (R + r - depth) - dir * speed * tc;
+        const Vector3 z = Vector3::Zero();
+        const MinimumJerkPrimitive line(start, dir * speed, z, start + dir * speed * T, dir * speed, z, T);
+        auto world = std::make_shared<World>();
+        world->addObstacle(ConvexObstacle::sphere("s", centre, R));
+        const RapidCollisionDetector detector(world, r, 0.05);
+        const auto result = detector.firstContact(line);
+        indeterminate += result.status == CollisionStatus::Indeterminate;
+        free += result.status == CollisionStatus::Free;
+        if (result.status == CollisionStatus::Contact)
+        {
+            // the pre-contact state is outside, and at most the tolerance before the chord through the sphere
+            EXPECT_GE((result.contact.preContact.position - centre).norm(), R + r - 1e-9);
+            EXPECT_LE(result.contact.time, tc - half + 1e-9);
+            EXPECT_GE(result.contact.time, tc - half - 0.05 - 1e-9);
+        }
+    }
+    EXPECT_GT(contacts, cases / 2);
+    EXPECT_EQ(indeterminate, 0);
+    EXPECT_EQ(free, 0);
+}

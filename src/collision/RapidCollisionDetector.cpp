@@ -197,16 +197,33 @@ struct cirrt::RapidCollisionDetector::Search
                 obstacle = nearest(touching, x);
                 return CollisionStatus::Contact;
             }
-            return first;
+            // Indeterminate: the earlier half has a section it could not resolve, free before its start (time);
+            // the contact at m is proven, so the first contact is no earlier than that start: report it there.
+            return CollisionStatus::Contact;
         }
         if (open.empty())
             return CollisionStatus::Free;
         if (tf - ts < 1e-3 * tolerance)
+        {
+            // Everything before ts is free; a caller that has proven a contact later reports it from here.
+            time = ts;
+            obstacle = nearest(open, primitive.position(ts));
             return CollisionStatus::Indeterminate;
+        }
         const CollisionStatus first = run(ts, m, &open, time, obstacle);
-        if (first != CollisionStatus::Free)
+        if (first == CollisionStatus::Contact)
             return first;
-        return run(m, tf, &open, time, obstacle);
+        if (first == CollisionStatus::Free)
+            return run(m, tf, &open, time, obstacle);
+        // The earlier half is free up to an unresolved section, closer to an obstacle than the search can tell
+        // apart from touching it. If a contact is proven later, the vehicle touches no later than there: report
+        // the contact at that section's start, the last state proven free. Otherwise it stays indeterminate.
+        const double unresolvedTime = time;
+        const std::size_t unresolvedObstacle = obstacle;
+        const CollisionStatus second = run(m, tf, &open, time, obstacle);
+        time = unresolvedTime;
+        obstacle = unresolvedObstacle;
+        return second == CollisionStatus::Contact ? CollisionStatus::Contact : CollisionStatus::Indeterminate;
     }
 
     /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact). */
