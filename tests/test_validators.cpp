@@ -10,9 +10,11 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Exception.h>
 
+#include <cmath>
 #include <memory>
 
 using cirrt::ConvexObstacle;
+using cirrt::MinimumJerkPrimitive;
 using cirrt::MulticopterStateSpace;
 using cirrt_test::Vector3;
 
@@ -175,4 +177,72 @@ TEST(MulticopterValidators, RejectBadConstruction)
     EXPECT_THROW(cirrt::MulticopterMotionValidator(f.si, nullptr, inputs), ompl::Exception);
     EXPECT_THROW(cirrt::MulticopterStateValidityChecker(f.si, nullptr, 0.1, inputs), ompl::Exception);
     EXPECT_THROW(cirrt::MulticopterStateValidityChecker(f.si, world, -1.0, inputs), ompl::Exception);
+}
+
+TEST(MulticopterMotionValidator, LeavingTheWorkspaceFromItsBoundary)
+{
+    const Fixture f(0.0);
+    // starting on the face x = 6 and moving out: x reaches 6.35 before coming back
+    const auto a = f.state(Vector3(6.0, 3.5, 0), Vector3(1, 0, 0), 0.0);
+    const auto b = f.state(Vector3(5.0, 3.5, 0), Vector3(-1, 0, 0), 2.0);
+    const auto out = f.motion->check(a.get(), b.get());
+    EXPECT_FALSE(out.valid);
+    EXPECT_EQ(out.workspaceExitTime, 0.0);
+    // starting on the face and moving in is fine
+    const auto c = f.state(Vector3(6.0, 3.5, 0), Vector3(-1, 0, 0), 0.0);
+    const auto d = f.state(Vector3(5.0, 3.5, 0), Vector3(-1, 0, 0), 1.0);
+    EXPECT_TRUE(std::isinf(f.motion->check(c.get(), d.get()).workspaceExitTime));
+    EXPECT_TRUE(f.motion->checkMotion(c.get(), d.get()));
+}
+
+TEST(MulticopterMotionValidator, StatesAlongTheMotionRespectTheStateSpaceBounds)
+{
+    // Rest to rest over 1 m in 1 s: v = 30 s^2 (1 - s)^2 peaks at 1.875 m/s, a = 60 s - 180 s^2 + 120 s^3 peaks at
+    // 5.77 m/s^2, both in the middle while the end states are at rest. Inputs are feasible.
+    Fixture f(0.0);
+    const auto a = f.state(Vector3(1.0, 4.0, 0), Vector3::Zero(), 0.0);
+    const auto b = f.state(Vector3(2.0, 4.0, 0), Vector3::Zero(), 1.0);
+    ASSERT_TRUE(f.motion->check(a.get(), b.get()).valid);
+
+    f.space->setVelocityBounds(-1.0, 1.0);
+    EXPECT_TRUE(f.si->isValid(a.get()) && f.si->isValid(b.get()));
+    ompl::base::ScopedState<MulticopterStateSpace> last(f.space);
+    std::pair<ompl::base::State *, double> lastValid(last.get(), -1.0);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), b.get(), lastValid));
+    const double sv = (1 - std::sqrt(1 - 4 * std::sqrt(1.0 / 30))) / 2;  // 30 s^2 (1 - s)^2 = 1
+    EXPECT_NEAR(lastValid.second, sv, 1e-9);
+    EXPECT_NEAR(f.motion->check(a.get(), b.get()).boundsExitTime, sv, 1e-9);
+    EXPECT_TRUE(f.si->isValid(last.get()));
+    EXPECT_NEAR(last->velocity()[0], 1.0, 1e-8);
+
+    f.space->setVelocityBounds(-10.0, 10.0);
+    f.space->setAccelerationBounds(-5.0, 5.0);
+    double lo = 0.0, hi = 0.5 - std::sqrt(3.0) / 6;  // a rises to its peak at s = 0.2113
+    for (int k = 0; k < 100; ++k)
+        (60 * (lo + hi) / 2 - 180 * std::pow((lo + hi) / 2, 2) + 120 * std::pow((lo + hi) / 2, 3) < 5 ? lo : hi) =
+            (lo + hi) / 2;
+    EXPECT_NEAR(f.motion->check(a.get(), b.get()).boundsExitTime, lo, 1e-9);
+    EXPECT_FALSE(f.motion->checkMotion(a.get(), b.get()));
+
+    // position bounds of the state space narrower than the world's workspace: overshooting x = 2.1 is invalid
+    f.space->setAccelerationBounds(-20.0, 20.0);
+    ompl::base::RealVectorBounds narrow(2);
+    narrow.setLow(0.0);
+    narrow.setHigh(6.0);
+    narrow.setHigh(0, 2.1);
+    f.space->setPositionBounds(narrow);
+    const auto over = f.state(Vector3(2.0, 4.0, 0), Vector3(-1, 0, 0), 1.0);  // arrives moving back
+    const auto check = f.motion->check(a.get(), over.get());
+    EXPECT_FALSE(check.valid);
+    const MinimumJerkPrimitive p = f.space->primitive(a.get(), over.get());
+    double first = 1.0;  // dense sampling of x(t) = 2.1
+    for (int k = 0; k <= 100000; ++k)
+        if (p.position(k * 1e-5).x() > 2.1)
+        {
+            first = k * 1e-5;
+            break;
+        }
+    EXPECT_LT(first, 1.0);
+    EXPECT_NEAR(check.boundsExitTime, first, 1e-5);
+    EXPECT_TRUE(std::isinf(check.workspaceExitTime));  // the world's box is larger
 }

@@ -9,7 +9,9 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 cirrt::MulticopterMotionValidator::MulticopterMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                               std::shared_ptr<const RapidCollisionDetector> detector,
@@ -27,43 +29,109 @@ cirrt::MulticopterMotionValidator::MulticopterMotionValidator(const ompl::base::
         throw ompl::Exception("MulticopterMotionValidator: a collision detector is required");
 }
 
+namespace
+{
+    /** The first time in [0, T] at which p(t) = sum_k c_k t^k (degree n <= 5) is outside [lo, hi], or infinity.
+        A start on a bound that moves out at once exits at 0. */
+    double firstExit(const double *c, int n, double lo, double hi, double T)
+    {
+        // Bernstein coefficients over [0, T] enclose the range (the convex hull property): the common case.
+        double a[6], binomial[6] = {1, 0, 0, 0, 0, 0};  // binomial[k] = C(n, k)
+        for (int k = 0; k <= n; ++k)
+            a[k] = c[k] * std::pow(T, k);
+        for (int m = 1; m <= n; ++m)
+            for (int k = m; k > 0; --k)
+                binomial[k] += binomial[k - 1];
+        bool inside = true;
+        double row[6] = {1, 0, 0, 0, 0, 0};  // row[k] = C(i, k)
+        for (int i = 0; i <= n && inside; ++i)
+        {
+            if (i > 0)
+                for (int k = i; k > 0; --k)
+                    row[k] += row[k - 1];
+            double b = 0.0;
+            for (int k = 0; k <= i; ++k)
+                b += row[k] / binomial[k] * a[k];
+            inside = b >= lo && b <= hi;
+        }
+        if (inside)
+            return std::numeric_limits<double>::infinity();
+
+        // Per bound: d(t) = s (p(t) - bound) >= 0 inside; the first interval between roots of d where d < 0.
+        double exit = std::numeric_limits<double>::infinity();
+        for (int side = 0; side < 2; ++side)
+        {
+            const double s = side == 0 ? 1.0 : -1.0;
+            const double bound = side == 0 ? lo : hi;
+            if (!std::isfinite(bound))
+                continue;
+            double d[6];
+            for (int k = 0; k <= n; ++k)
+                d[k] = s * c[k];
+            d[0] -= s * bound;
+            if (d[0] < 0.0)
+                return 0.0;
+            const double end = std::min(T, exit);
+            double breaks[7];
+            breaks[0] = 0.0;
+            const int roots = cirrt::realRootsInInterval(d, n, 0.0, end, breaks + 1);
+            breaks[roots + 1] = end;
+            for (int k = 0; k <= roots; ++k)
+                if (breaks[k + 1] > breaks[k] &&
+                    cirrt::evaluatePolynomial(d, n, 0.5 * (breaks[k] + breaks[k + 1])) < 0.0)
+                {
+                    exit = breaks[k];
+                    break;
+                }
+        }
+        return exit;
+    }
+
+    /** Coefficients of the \e order-th derivative of the position polynomial of \e axis (degree 5 - order). */
+    void derivative(const cirrt::MinimumJerkPrimitive::Coefficients &c, int axis, int order, double *out)
+    {
+        for (int k = order; k <= 5; ++k)
+        {
+            double factor = 1.0;
+            for (int j = 0; j < order; ++j)
+                factor *= k - j;
+            out[k - order] = factor * c(axis, k);
+        }
+    }
+}  // namespace
+
 double cirrt::MulticopterMotionValidator::workspaceExitTime(const MinimumJerkPrimitive &primitive) const
 {
     const auto &bounds = detector_->getWorld()->getBounds();
     if (!bounds)
         return std::numeric_limits<double>::infinity();
     const double r = detector_->getVehicleRadius();
-    const Eigen::Vector3d lo = bounds->min().array() + r, hi = bounds->max().array() - r;
-    const Eigen::AlignedBox3d box = RapidCollisionDetector::enclosingBox(primitive);
-    if ((box.min().array() >= lo.array()).all() && (box.max().array() <= hi.array()).all())
-        return std::numeric_limits<double>::infinity();  // the curve's hull is inside
-
-    // Per face of the box: the first time d(t) = +-(p_i(t) - bound) becomes negative.
     const double T = primitive.getDuration();
     const MinimumJerkPrimitive::Coefficients c = primitive.getPositionCoefficients();
     double exit = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 3; ++i)
-        for (int side = 0; side < 2; ++side)
+    {
+        double p[6];
+        derivative(c, i, 0, p);
+        exit = std::min(exit, firstExit(p, 5, bounds->min()[i] + r, bounds->max()[i] - r, std::min(T, exit)));
+    }
+    return exit;
+}
+
+double cirrt::MulticopterMotionValidator::boundsExitTime(const MinimumJerkPrimitive &primitive) const
+{
+    const double T = primitive.getDuration();
+    const MinimumJerkPrimitive::Coefficients c = primitive.getPositionCoefficients();
+    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
+                                                     &space_->getAccelerationBounds()};
+    double exit = std::numeric_limits<double>::infinity();
+    for (int order = 0; order < 3; ++order)
+        for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
         {
-            const double s = side == 0 ? 1.0 : -1.0;  // d = s (p_i - bound) >= 0 inside
-            const double bound = side == 0 ? lo[i] : hi[i];
-            double d[6];
-            for (int k = 0; k < 6; ++k)
-                d[k] = s * c(i, k);
-            d[0] -= s * bound;
-            if (d[0] < 0.0)
-                return 0.0;
-            double roots[5];
-            const int n = realRootsInInterval(d, 5, 0.0, std::min(T, exit), roots);
-            for (int k = 0; k < n; ++k)
-            {
-                const double next = k + 1 < n ? roots[k + 1] : std::min(T, exit);
-                if (evaluatePolynomial(d, 5, 0.5 * (roots[k] + next)) < 0.0)
-                {
-                    exit = std::min(exit, roots[k]);
-                    break;
-                }
-            }
+            double p[6];
+            derivative(c, static_cast<int>(i), order, p);
+            exit = std::min(exit,
+                            firstExit(p, 5 - order, bounds[order]->low[i], bounds[order]->high[i], std::min(T, exit)));
         }
     return exit;
 }
@@ -75,11 +143,12 @@ cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPri
     result.duration = primitive.getDuration();
     result.inputs = inputs_.check(primitive);
     result.workspaceExitTime = workspaceExitTime(primitive);
+    result.boundsExitTime = boundsExitTime(primitive);
     result.collision = detector_->firstContact(primitive);
     if (result.collision.status == CollisionStatus::Contact && model_)
     {
-        // a contact after leaving the workspace does not happen
-        if (result.collision.contact.time < result.workspaceExitTime)
+        // a contact after leaving the workspace or the state bounds does not happen
+        if (result.collision.contact.time < std::min(result.workspaceExitTime, result.boundsExitTime))
         {
             result.postCollision =
                 model_->postCollisionState(result.collision.contact.preContact, result.collision.contact.normal);
@@ -87,7 +156,7 @@ cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPri
         }
     }
     result.valid = result.inputs == InputFeasibility::Feasible && std::isinf(result.workspaceExitTime) &&
-                   result.collision.status == CollisionStatus::Free;
+                   std::isinf(result.boundsExitTime) && result.collision.status == CollisionStatus::Free;
     return result;
 }
 
@@ -129,7 +198,7 @@ bool cirrt::MulticopterMotionValidator::checkMotion(const ompl::base::State *s1,
     double time = 0.0;  // infeasible inputs (or no motion): nothing is known to be valid beyond s1
     if (result.duration > 0.0 && result.inputs == InputFeasibility::Feasible)
     {
-        time = std::min(result.workspaceExitTime, result.duration);
+        time = std::min({result.workspaceExitTime, result.boundsExitTime, result.duration});
         if (result.collision.status == CollisionStatus::Contact)
             time = std::min(time, result.collision.contact.time);
         else if (result.collision.status == CollisionStatus::Indeterminate)

@@ -24,7 +24,7 @@ namespace cirrt
     /** \brief Everything a motion check found out (MulticopterMotionValidator::check()). */
     struct MotionCheck
     {
-        /** \brief Input-feasible, inside the workspace and collision-free. */
+        /** \brief Input-feasible, inside the workspace and the state bounds, and collision-free. */
         bool valid{false};
         /** \brief Duration of the primitive (t2 - t1); not positive means no motion exists. */
         double duration{0.0};
@@ -32,6 +32,9 @@ namespace cirrt
         InputFeasibility inputs{InputFeasibility::Indeterminate};
         /** \brief Primitive time at which the vehicle first leaves the workspace (infinity if never). */
         double workspaceExitTime{std::numeric_limits<double>::infinity()};
+        /** \brief Primitive time at which the state first leaves the state space's bounds of position, velocity
+            or acceleration (infinity if never). */
+        double boundsExitTime{std::numeric_limits<double>::infinity()};
         /** \brief First contact with an obstacle. */
         CollisionResult collision;
         /** \brief The collision model's post-collision state for a contact (empty when there is no contact,
@@ -43,14 +46,16 @@ namespace cirrt
 
     /** \brief The OMPL motion validator of the multicopter state space: a motion from s1 to s2 is the
         minimum-jerk primitive between them (duration t2 - t1), valid when it is input-feasible
-        (InputFeasibilityChecker), stays inside the world's workspace box (shrunk by the vehicle radius) and is
-        collision-free (RapidCollisionDetector). Indeterminate verdicts count as invalid.
+        (InputFeasibilityChecker), stays inside the world's workspace box (shrunk by the vehicle radius), keeps every
+        state inside the state space's bounds (position, velocity and acceleration per axis, checked exactly from
+        the polynomials: the same bounds the state validity checker enforces), and is collision-free
+        (RapidCollisionDetector). Indeterminate verdicts count as invalid.
 
         checkMotion(s1, s2, lastValid) reports, as OMPL documents, the last valid state and its fraction of the
         duration: the pre-contact state at a contact (seed paper, Sec. II-B), the state where the vehicle
-        leaves the workspace, or s1 when the inputs are infeasible (the test does not say where). check() returns
-        all of it, with the post-collision state of the collision model, which is what the collision-inclusive
-        planner needs (Sec. III-C). */
+        leaves the workspace or the state bounds, or s1 when the inputs are infeasible (the test does not say where).
+       check() returns all of it, with the post-collision state of the collision model, which is what the
+       collision-inclusive planner needs (Sec. III-C). */
     class MulticopterMotionValidator : public ompl::base::MotionValidator
     {
     public:
@@ -72,6 +77,10 @@ namespace cirrt
 
         /** \brief The primitive time at which the vehicle first leaves the workspace, or infinity. */
         double workspaceExitTime(const MinimumJerkPrimitive &primitive) const;
+
+        /** \brief The primitive time at which the state first leaves the state space's bounds of position,
+            velocity or acceleration, or infinity. */
+        double boundsExitTime(const MinimumJerkPrimitive &primitive) const;
 
         const RapidCollisionDetector &getDetector() const
         {
