@@ -458,3 +458,34 @@ TEST(RapidCollisionDetector, ShallowContactsAreContactsNotIndeterminate)
     EXPECT_EQ(indeterminate, 0);
     EXPECT_EQ(free, 0);
 }
+
+TEST(RapidCollisionDetector, ObstaclesWhoseBoxesCoverAFreePathAreClearedWithoutSplitting)
+{
+    // Four long walls turned 45 degrees about z, 4.9 to 6 m from a straight 10 m path: their bounding boxes cover
+    // the whole path, the walls themselves are far. One separating plane per wall clears the whole primitive;
+    // splitting because many boxes overlap would cut the path down to the time tolerance (8191 sections).
+    auto world = std::make_shared<World>();
+    const double quarter = std::acos(-1.0) / 4;
+    const Vector3 size(40.0, 0.2, 2.0);
+    int k = 0;
+    for (const double offset : {4.9, 5.5})
+        for (const double side : {1.0, -1.0})
+        {
+            const double yaw = side * quarter;
+            const Vector3 normal(-std::sin(yaw), std::cos(yaw), 0);  // of the wall's long face
+            world->addObstacle(ConvexObstacle::box(
+                "wall" + std::to_string(k++), Vector3(5, 0, 0) + normal * (offset + 0.1), size, Vector3(0, 0, yaw)));
+        }
+    const Vector3 z = Vector3::Zero();
+    const MinimumJerkPrimitive line(z, Vector3(5, 0, 0), z, Vector3(10, 0, 0), Vector3(5, 0, 0), z, 2.0);
+    const Eigen::AlignedBox3d path = RapidCollisionDetector::boundingBox(line);
+    for (std::size_t i = 0; i < world->getObstacleCount(); ++i)
+    {
+        ASSERT_TRUE(world->getObstacle(i).getBoundingBox().contains(path));
+        EXPECT_GT(world->getObstacle(i).closestPoint(Vector3(5, 0, 0)).distance, 4.89);
+    }
+    const RapidCollisionDetector detector(world, 0.1, 1e-3);
+    EXPECT_EQ(detector.firstContact(line).status, CollisionStatus::Free);
+    EXPECT_LE(detector.getSectionCount(), 3u);
+    EXPECT_LE(detector.getObstacleCheckCount(), 12u);
+}

@@ -140,6 +140,21 @@ struct cirrt::RapidCollisionDetector::Search
         }
         else
             open = *candidates;
+        if (gathered && open.size() > 2 && tf - ts > tolerance)
+        {
+            // An obstacle whose box covers the section's box stays a candidate of every part of it however
+            // finely it is split, although it may be far away (a long wall at an angle): test it now, keep it
+            // only if its separating plane does not clear the whole section.
+            std::size_t kept = 0;
+            for (const std::size_t i : open)
+            {
+                const ConvexObstacle &o = world.getObstacle(i);
+                if (o.getBoundingBox().contains(box) && clears(o, x, ts, tf))
+                    continue;
+                open[kept++] = i;
+            }
+            open.resize(kept);
+        }
         if ((!gathered || open.size() > 2) && tf - ts > tolerance)
         {
             // In clutter, split before testing: the halves meet fewer obstacles, and the later half is not
@@ -224,6 +239,17 @@ struct cirrt::RapidCollisionDetector::Search
         time = unresolvedTime;
         obstacle = unresolvedObstacle;
         return second == CollisionStatus::Contact ? CollisionStatus::Contact : CollisionStatus::Indeterminate;
+    }
+
+    /** True when the separating plane of \e o at p(m) = \e x proves the section [ts, tf] free of it. */
+    bool clears(const ConvexObstacle &o, const Eigen::Vector3d &x, double ts, double tf)
+    {
+        ++tests;
+        const ConvexObstacle::Proximity closest = o.closestPoint(x);
+        if (!(closest.distance >= radius))
+            return false;
+        return primitive.staysInHalfSpace((o.support(closest.normal) + radius) * closest.normal, closest.normal, ts,
+                                          tf);
     }
 
     /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact). */
