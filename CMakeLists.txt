@@ -25,6 +25,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
 
 set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
 if(CIRRT_SANITIZE)
@@ -43,6 +45,11 @@ add_library(cirrt
     src/collision/RapidCollisionDetector.cpp
     src/collision/MulticopterMotionValidator.cpp
     src/collision/MulticopterStateValidityChecker.cpp
+    src/planners/MulticopterTrajectory.cpp
+    src/planners/CIRRTstar.cpp
+    src/io/ProblemFile.cpp
+    src/io/TrajectoryIO.cpp
+    src/tools/PlannerRegistry.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt
@@ -52,7 +59,8 @@ target_include_directories(cirrt
 )
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl PRIVATE yaml-cpp Qhull::qhull_r)
+target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_json::nlohmann_json
+                            PRIVATE yaml-cpp Qhull::qhull_r Boost::program_options)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
 target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
 set_target_properties(cirrt PROPERTIES
@@ -65,6 +73,8 @@ if(CIRRT_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
 endif()
+
+add_subdirectory(tools)
 
 if(CIRRT_BUILD_DEMOS)
     add_subdirectory(demos)

@@ -2,6 +2,10 @@ add_executable(primitive_demo primitive_demo.cpp)
 target_link_libraries(primitive_demo PRIVATE cirrt::cirrt)
 target_compile_options(primitive_demo PRIVATE ${CIRRT_WARNINGS})
 
+add_executable(ci_vs_ce ci_vs_ce.cpp)
+target_link_libraries(ci_vs_ce PRIVATE cirrt::cirrt)
+target_compile_options(ci_vs_ce PRIVATE ${CIRRT_WARNINGS})
+
 if(CIRRT_BUILD_TESTS)
     add_test(NAME PrimitiveDemo.WritesSamples
         COMMAND primitive_demo --csv ${CMAKE_CURRENT_BINARY_DIR}/primitive_demo_test.csv)

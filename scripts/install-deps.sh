@@ -13,6 +13,8 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     # worlds: geometry back end, world files, convex hulls
     libfcl-dev libyaml-cpp-dev libqhull-dev
+    # trajectory files (JSON) and problem files (INI)
+    nlohmann-json3-dev libboost-program-options-dev
     # tests and micro benchmarks
     libgtest-dev libbenchmark-dev
     # plots (Debian's /usr/bin/python3 with matplotlib)

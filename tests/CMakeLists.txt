@@ -10,6 +10,10 @@ set(CIRRT_TEST_SOURCES
     test_world.cpp
     test_rapid_collision_detector.cpp
     test_validators.cpp
+    test_trajectory.cpp
+    test_problem_file.cpp
+    test_trajectory_io.cpp
+    test_cirrtstar.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

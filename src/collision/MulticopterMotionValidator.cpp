@@ -136,6 +136,14 @@ double cirrt::MulticopterMotionValidator::boundsExitTime(const MinimumJerkPrimit
     return exit;
 }
 
+bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive) const
+{
+    checks_.fetch_add(1, std::memory_order_relaxed);
+    return inputs_.check(primitive) == InputFeasibility::Feasible && std::isinf(boundsExitTime(primitive)) &&
+           std::isinf(workspaceExitTime(primitive)) &&
+           detector_->firstContact(primitive).status == CollisionStatus::Free;
+}
+
 cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPrimitive &primitive) const
 {
     checks_.fetch_add(1, std::memory_order_relaxed);

@@ -75,6 +75,10 @@ namespace cirrt
         /** \brief The full check of a primitive. */
         MotionCheck check(const MinimumJerkPrimitive &primitive) const;
 
+        /** \brief Whether the primitive is valid (as check().valid), stopping at the first test that fails: inputs,
+            then state bounds, then workspace, then collisions. What planners call per candidate. */
+        bool isValid(const MinimumJerkPrimitive &primitive) const;
+
         /** \brief The primitive time at which the vehicle first leaves the workspace, or infinity. */
         double workspaceExitTime(const MinimumJerkPrimitive &primitive) const;
 
@@ -90,6 +94,17 @@ namespace cirrt
         const InputFeasibilityChecker &getInputFeasibilityChecker() const
         {
             return inputs_;
+        }
+
+        /** \brief The collision model (may be null). */
+        const CollisionModelPtr &getCollisionModel() const
+        {
+            return model_;
+        }
+
+        std::shared_ptr<const RapidCollisionDetector> getDetectorPtr() const
+        {
+            return detector_;
         }
 
         /** \brief Number of motions checked (thread-safe, unlike OMPL's valid and invalid counts). */

@@ -1,0 +1,148 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#ifndef CIRRT_IO_PROBLEM_FILE_
+#define CIRRT_IO_PROBLEM_FILE_
+
+#include "cirrt/collision/CollisionModel.h"
+#include "cirrt/collision/MulticopterMotionValidator.h"
+#include "cirrt/collision/MulticopterStateValidityChecker.h"
+#include "cirrt/collision/RapidCollisionDetector.h"
+#include "cirrt/collision/World.h"
+#include "cirrt/primitive/InputFeasibilityChecker.h"
+#include "cirrt/primitive/KinematicState.h"
+#include "cirrt/spaces/MulticopterStateSpace.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cirrt
+{
+    /** \brief Thrown for bad problem files: what() names the file, the line (where there is one) or the key, and
+        the bad value, e.g. <tt>tunnel.cfg: line 7: key 'start.x' in [problem]: expected a number, got 'one'</tt>. */
+    class ProblemFileError : public ompl::Exception
+    {
+    public:
+        using ompl::Exception::Exception;
+    };
+
+    /** \brief One planner of the [planner] section of a problem file.
+
+        As in OMPL.app's benchmark configurations, a key without a dot declares a planner (its value is
+        ignored) and <tt>type.param=value</tt> sets a parameter of the latest planner of that type declared
+        before it:
+        \code{.ini}
+        [planner]
+        cirrtstar=
+        cirrtstar.collision_inclusive=0
+        cirrtstar.name=CE-RRT*
+        \endcode
+        The parser does not know the planners: the caller checks the type and the parameters and can name
+        the line. */
+    struct PlannerEntry
+    {
+        /** \brief The key, lower-cased: "cirrtstar", "cerrtstar", "geometric_rrtstar", ... */
+        std::string type;
+        /** \brief Display name: the value of the <tt>type.name</tt> parameter, or empty. */
+        std::string name;
+        /** \brief Every other <tt>type.param=value</tt> of this planner, in file order (param as written). */
+        std::vector<std::pair<std::string, std::string>> parameters;
+        /** \brief Line of each parameter in the file (same order as \e parameters). */
+        std::vector<int> parameterLines;
+        /** \brief Line of the <tt>type=</tt> entry in the file (1-based). */
+        int line{0};
+    };
+
+    /** \brief A motion planning problem and its benchmark settings, as read from a problem file (an INI file
+        in the format of OMPL.app's benchmark configurations, with the sections [problem], [benchmark] and
+        [planner]; benchmark_configs/README.md documents every key). Units: m, s, rad. */
+    struct Problem
+    {
+        /** \brief Path of the problem file as given (or the source name given to parseProblem()). */
+        std::string source;
+        /** \brief [problem] name; default: the stem of \e source. */
+        std::string name;
+        /** \brief Path of the world YAML file, resolved against the problem file's directory. */
+        std::string worldPath;
+        /** \brief The world, loaded with World::load(). */
+        std::shared_ptr<World> world;
+        /** \brief 2 (planar flight in the x-y plane) or 3. */
+        unsigned int dimension{3};
+        /** \brief Start and goal states; z components are 0 in 2D. */
+        KinematicState start, goal;
+        /** \brief Position bounds of the state space (x, y and, in 3D, z; the z components are 0 in 2D). */
+        Eigen::Vector3d volumeMin{Eigen::Vector3d::Zero()}, volumeMax{Eigen::Vector3d::Zero()};
+        /** \brief Per-axis symmetric bounds [-max, max] of velocity (m/s) and acceleration (m/s^2). */
+        double velocityMax{10.0}, accelerationMax{20.0};
+        /** \brief Vehicle radius (m), mass-normalised thrust limits (m/s^2) and body rate limit (rad/s). */
+        double vehicleRadius{0.0}, thrustMin{5.0}, thrustMax{30.0}, rateMax{20.0};
+        /** \brief Collision model: coefficient of restitution, tangential constant, largest survivable normal
+            impact speed (m/s). */
+        double restitution{0.43}, kappa{0.2}, maxNormalSpeed{6.5};
+        /** \brief Time bound of the state space (s). */
+        double timeHorizon{10.0};
+        /** \brief Magnitude of gravity (m/s^2), along -z. */
+        double gravity{9.81};
+        /** \brief Time tolerance of the contact time (s), key collision.time_tolerance. */
+        double contactTimeTolerance{1e-3};
+        /** \brief [benchmark] time_limit: time per run (s). */
+        double timeLimit{1.0};
+        /** \brief [benchmark] mem_limit: memory per run (MB). */
+        double memLimit{1000.0};
+        /** \brief [benchmark] run_count: runs per planner. */
+        unsigned int runCount{10};
+        /** \brief [benchmark] output: directory or file prefix of the results; empty by default. */
+        std::string output;
+        /** \brief The [planner] section, in file order. */
+        std::vector<PlannerEntry> planners;
+    };
+
+    /** \brief Read a problem file. Relative world paths resolve against the file's directory.
+        \throws ProblemFileError for a bad file, or World's ompl::Exception for a bad world file. */
+    Problem loadProblem(const std::string &path);
+
+    /** \brief Parse a problem from \e text; \e source names it in messages and gives the default name;
+        relative world paths resolve against \e baseDirectory (empty: the working directory).
+        \throws ProblemFileError for a bad file, or World's ompl::Exception for a bad world file. */
+    Problem parseProblem(const std::string &text, const std::string &source, const std::string &baseDirectory);
+
+    /** \brief Everything an OMPL planner needs, built from a Problem by makeProblemSetup(). */
+    struct ProblemSetup
+    {
+        /** \brief The state space: position bounds from the volume, velocity and acceleration bounds, time in
+            [0, time horizon]. */
+        std::shared_ptr<MulticopterStateSpace> space;
+        /** \brief With the motion validator and the state validity checker set; setup() done. */
+        ompl::base::SpaceInformationPtr si;
+        /** \brief The start state at time 0 and an ompl::base::GoalState (an exact goal) whose time is the time
+            horizon: the planner chooses the arrival time (CIRRTstar ignores the goal's time). */
+        ompl::base::ProblemDefinitionPtr pdef;
+        std::shared_ptr<const RapidCollisionDetector> detector;
+        std::shared_ptr<MulticopterMotionValidator> motionValidator;
+        std::shared_ptr<MulticopterStateValidityChecker> validityChecker;
+        /** \brief Thrust and body rate limits, minimum section duration 0.002 s, gravity (0, 0, -gravity). */
+        InputFeasibilityChecker inputs;
+        /** \brief RestitutionCollisionModel(restitution, kappa, maxNormalSpeed). */
+        std::shared_ptr<const CollisionModel> collisionModel;
+    };
+
+    /** \brief Build the state space, the validators and the problem definition of \e problem.
+        \throws ProblemFileError naming \e start or \e goal when that state is invalid: out of the volume or
+        the world's bounds (shrunk by the vehicle radius), velocity or acceleration above the bounds, thrust
+        outside the limits, or in collision with an obstacle (inflated by the vehicle radius).
+        \throws ompl::Exception when the components reject the problem's values (for a Problem not read from
+        a file). */
+    ProblemSetup makeProblemSetup(const Problem &problem);
+}  // namespace cirrt
+
+#endif

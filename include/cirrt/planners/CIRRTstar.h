@@ -1,0 +1,242 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#ifndef CIRRT_PLANNERS_CIRRTSTAR_
+#define CIRRT_PLANNERS_CIRRTSTAR_
+
+#include "cirrt/collision/MulticopterMotionValidator.h"
+#include "cirrt/planners/MulticopterTrajectory.h"
+#include "cirrt/primitive/KinematicState.h"
+#include "cirrt/primitive/MinimumJerkPrimitive.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <deque>
+#include <memory>
+#include <vector>
+
+namespace cirrt
+{
+    /** \brief Collision-inclusive RRT* (Zha and Mueller, "Exploiting collisions for sampling-based multicopter
+        motion planning", ICRA 2021, Sec. III, Algorithms 1-4).
+
+        Nodes are (state, time) pairs on a MulticopterStateSpace, connected by minimum-jerk primitives whose
+        duration is the difference of the node times (Alg. 1); the tree minimises the accumulated jerk cost (seed
+        Eq. 1) and the planner returns the earliest goal node, so the best cost is the trajectory duration.
+
+        Each iteration samples a node (Sec. III-C: the goal state with probability goal_bias, else uniform in
+        the state space; time uniform in [0, t*_end], t*_end the best trajectory time so far, first the
+        time_horizon overestimate). A non-goal sample is steered from its closest earlier node (lowest
+        primitive cost); if that primitive hits an obstacle, the sample becomes a collision node at the first
+        contact, with a post-collision node from the collision model (Alg. 2); a contact the model finds not
+        survivable discards the sample. The node is connected to its minimum-cost feasible earlier parent and the
+        later nodes are rewired through it (Alg. 3), with the pre-screen of Sec. III-D. Connections leave a
+        collision node from its post-collision state.
+
+        With collision_inclusive = false, collision node generation is off and nothing else changes: the
+        paper's collision-exclusive planner, also available under the name "cerrtstar" (CERRTstar).
+
+        The space information's motion validator must be a MulticopterMotionValidator (it supplies the input
+        limits, the world, the vehicle radius and the collision model); the goal must be an
+        ompl::base::GoalState (an exact goal state; its time is ignored).
+
+        Parameters: see the constructor's declareParam calls and the README. Progress properties: "best cost"
+        (best trajectory time), "iterations", "nodes", "collision nodes". */
+    class CIRRTstar : public ompl::base::Planner
+    {
+    public:
+        /** \brief Vertex tags in getPlannerData(). */
+        enum VertexTag : int
+        {
+            REGULAR = 0,
+            COLLISION = 1,
+            POST_COLLISION = 2
+        };
+
+        /** \brief The planner; \e collisionInclusive false gives the collision-exclusive control (named
+            "CERRTstar" unless \e name is given). */
+        explicit CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool collisionInclusive = true,
+                           const std::string &name = "");
+
+        ~CIRRTstar() override;
+
+        using ompl::base::Planner::solve;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+
+        void clear() override;
+
+        void setup() override;
+
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief Probability eta_f of sampling the goal state (default 0.05, the paper's goal sampling rate). */
+        void setGoalBias(double goalBias);
+        double getGoalBias() const
+        {
+            return goalBias_;
+        }
+
+        /** \brief Generate collision nodes (default true: CI-RRT*; false: the collision-exclusive planner). */
+        void setCollisionInclusive(bool collisionInclusive);
+        bool getCollisionInclusive() const
+        {
+            return collisionInclusive_;
+        }
+
+        /** \brief The overestimate of the trajectory time that bounds sampled times until a trajectory is found
+            (s). 0 (default) uses the state space's time horizon. */
+        void setTimeHorizon(double timeHorizon);
+        double getTimeHorizon() const
+        {
+            return timeHorizon_;
+        }
+
+        /** \brief The pre-screen of Sec. III-D (default true): candidates are taken in increasing primitive cost
+            and the search stops once k = 2 e log|T| of them are feasible; false checks every candidate. */
+        void setPrescreen(bool prescreen);
+        bool getPrescreen() const
+        {
+            return prescreen_;
+        }
+
+        /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default): the
+            pre-collision state is at most this long before the true contact. */
+        void setContactTimeTolerance(double tolerance);
+        double getContactTimeTolerance() const
+        {
+            return contactTimeTolerance_;
+        }
+
+        /** \brief Seed this planner's random number generator (by default it is seeded from OMPL's global seed,
+            ompl::RNG::setSeed, like every OMPL planner). */
+        void setSeed(std::uint_fast32_t seed)
+        {
+            rng_.setLocalSeed(seed);
+        }
+
+        /** \brief The best trajectory found (null before one is found). */
+        MulticopterTrajectoryPtr getBestTrajectory() const;
+
+        /** \brief Trajectory time of the best goal node (infinity before one is found). */
+        double getBestTime() const;
+
+        std::size_t getNodeCount() const
+        {
+            return nodes_.size();
+        }
+
+        std::size_t getCollisionNodeCount() const
+        {
+            return collisionNodes_;
+        }
+
+        std::uint64_t getIterationCount() const
+        {
+            return iterations_;
+        }
+
+        /** \brief Primitives generated (candidate connections and steering). */
+        std::uint64_t getPrimitiveCount() const
+        {
+            return primitives_;
+        }
+
+        /** \brief Motions checked for input feasibility and collisions. */
+        std::uint64_t getCollisionCheckCount() const
+        {
+            return checks_;
+        }
+
+    protected:
+        /** \brief A node n = (s, t) of the tree; a collision node also holds its post-collision state PC(n). */
+        struct Node
+        {
+            KinematicState state;
+            double time{0.0};
+            bool collision{false};
+            KinematicState post;  // departure state of a collision node
+            bool goal{false};
+            Node *parent{nullptr};
+            double cost{0.0};      // Cost(n): accumulated jerk cost from the start
+            double edgeCost{0.0};  // C of the primitive from the parent
+            std::vector<Node *> children;
+            // contact of a collision node
+            std::size_t obstacle{0};
+            Eigen::Vector3d point{Eigen::Vector3d::Zero()};
+            Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
+            // OMPL states for PlannerData
+            ompl::base::State *omplState{nullptr};
+            ompl::base::State *omplPost{nullptr};
+
+            /** \brief The state a connection leaves from (Alg. 1). */
+            const KinematicState &departure() const
+            {
+                return collision ? post : state;
+            }
+        };
+
+        /** \brief A candidate connection of the current iteration (its primitive is rebuilt when checked: that
+            costs less than moving it around the heap). */
+        struct Candidate
+        {
+            Node *node;
+            double primitiveCost;  // C(primitive)
+            double key;            // the order in which candidates are taken
+        };
+
+        /** \brief Connect(n1, n2) of Alg. 1: the primitive from n1 (its post-collision state if a collision
+            node) to n2 over their time difference. */
+        static MinimumJerkPrimitive connect(const KinematicState &from, double t1, const KinematicState &to,
+                                            double t2);
+
+        /** \brief Sample() of Sec. III-C. */
+        void sample(KinematicState &state, double &time, bool &goal);
+
+        /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. */
+        bool collisionNode(Node &sampled);
+
+        /** \brief ConnectMinCostPath of Alg. 3; false when no feasible parent exists. */
+        bool connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** \brief Rewire of Alg. 3. */
+        void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** \brief k = 2 e log|T| of Sec. III-D (at least 1). */
+        std::size_t prescreenCount() const;
+
+        bool feasible(const MinimumJerkPrimitive &primitive);
+
+        Node *addNode(const Node &node);
+
+        void freeMemory();
+
+        KinematicState goalState_;
+        bool haveGoal_{false};
+        ompl::RNG rng_;
+
+        double goalBias_{0.05};
+        bool collisionInclusive_{true};
+        double timeHorizon_{0.0};
+        bool prescreen_{true};
+        double contactTimeTolerance_{1e-3};
+
+        std::shared_ptr<MulticopterMotionValidator> validator_;
+        const MulticopterStateSpace *space_{nullptr};
+
+        std::deque<Node> nodes_;
+        Node *best_{nullptr};
+        double tEnd_{0.0};
+        std::size_t collisionNodes_{0};
+        std::uint64_t iterations_{0};
+        std::uint64_t primitives_{0};
+        std::uint64_t checks_{0};
+
+        std::vector<Candidate> candidates_;  // reused every iteration: no allocation per candidate
+        std::vector<Node *> stack_;
+    };
+}  // namespace cirrt
+
+#endif

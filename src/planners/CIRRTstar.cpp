@@ -1,0 +1,466 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/planners/CIRRTstar.h"
+
+#include "cirrt/spaces/MulticopterStateSpace.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/TimeStateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+    /** Connections shorter than this are not primitives (their cost grows as 1/T^5). */
+    constexpr double minimumDuration = 1e-6;
+
+    /** How often the inner loops look at the termination condition (candidates). */
+    constexpr std::size_t terminationStride = 64;
+
+    std::string formatNumber(double value)
+    {
+        std::ostringstream s;
+        s.precision(10);
+        s << value;
+        return s.str();
+    }
+
+    cirrt::KinematicState fromOmpl(const ompl::base::State *state)
+    {
+        const auto *s = state->as<cirrt::MulticopterStateSpace::StateType>();
+        return {s->position3(), s->velocity3(), s->acceleration3()};
+    }
+}  // namespace
+
+cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool collisionInclusive,
+                            const std::string &name)
+  : ompl::base::Planner(si, name.empty() ? (collisionInclusive ? "CIRRTstar" : "CERRTstar") : name)
+  , collisionInclusive_(collisionInclusive)
+{
+    specs_.approximateSolutions = false;
+    specs_.optimizingPaths = true;
+    specs_.directed = true;
+    specs_.canReportIntermediateSolutions = true;
+
+    declareParam<double>("goal_bias", this, &CIRRTstar::setGoalBias, &CIRRTstar::getGoalBias, "0.:.01:1.");
+    declareParam<bool>("collision_inclusive", this, &CIRRTstar::setCollisionInclusive,
+                       &CIRRTstar::getCollisionInclusive, "0,1");
+    declareParam<double>("time_horizon", this, &CIRRTstar::setTimeHorizon, &CIRRTstar::getTimeHorizon,
+                         "0.:1.:1000.");
+    declareParam<bool>("prescreen", this, &CIRRTstar::setPrescreen, &CIRRTstar::getPrescreen, "0,1");
+    declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
+                         &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:0.1");
+
+    addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime()); });
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
+    addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.size()); });
+    addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(collisionNodes_); });
+}
+
+cirrt::CIRRTstar::~CIRRTstar()
+{
+    freeMemory();
+}
+
+void cirrt::CIRRTstar::setGoalBias(double goalBias)
+{
+    if (!(goalBias >= 0.0 && goalBias <= 1.0))
+        throw ompl::Exception(getName() + ": goal_bias must be in [0, 1], got " + formatNumber(goalBias));
+    goalBias_ = goalBias;
+}
+
+void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
+{
+    collisionInclusive_ = collisionInclusive;
+}
+
+void cirrt::CIRRTstar::setTimeHorizon(double timeHorizon)
+{
+    if (!(timeHorizon >= 0.0) || !std::isfinite(timeHorizon))
+        throw ompl::Exception(getName() + ": time_horizon must be finite and >= 0 (0: the state space's), got " +
+                              formatNumber(timeHorizon));
+    timeHorizon_ = timeHorizon;
+}
+
+void cirrt::CIRRTstar::setPrescreen(bool prescreen)
+{
+    prescreen_ = prescreen;
+}
+
+void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
+{
+    if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+        throw ompl::Exception(getName() + ": contact_time_tolerance must be positive, got " + formatNumber(tolerance));
+    contactTimeTolerance_ = tolerance;
+    if (validator_)
+        setup_ = false;  // the detector is rebuilt
+}
+
+void cirrt::CIRRTstar::setup()
+{
+    ompl::base::Planner::setup();
+    space_ = dynamic_cast<const MulticopterStateSpace *>(si_->getStateSpace().get());
+    if (space_ == nullptr)
+        throw ompl::Exception(getName() + ": the state space must be a cirrt::MulticopterStateSpace");
+    const auto validator = std::dynamic_pointer_cast<MulticopterMotionValidator>(si_->getMotionValidator());
+    if (!validator)
+        throw ompl::Exception(getName() + ": the motion validator must be a cirrt::MulticopterMotionValidator");
+    // The planner's own detector, with its contact time tolerance, on the same world, vehicle and model.
+    const RapidCollisionDetector &d = validator->getDetector();
+    validator_ = std::make_shared<MulticopterMotionValidator>(
+        si_, std::make_shared<RapidCollisionDetector>(d.getWorld(), d.getVehicleRadius(), contactTimeTolerance_),
+        validator->getInputFeasibilityChecker(), validator->getCollisionModel());
+    if (collisionInclusive_ && !validator_->getCollisionModel())
+        throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
+}
+
+void cirrt::CIRRTstar::freeMemory()
+{
+    for (Node &n : nodes_)
+    {
+        if (n.omplState != nullptr)
+            si_->freeState(n.omplState);
+        if (n.omplPost != nullptr)
+            si_->freeState(n.omplPost);
+    }
+    nodes_.clear();
+}
+
+void cirrt::CIRRTstar::clear()
+{
+    ompl::base::Planner::clear();
+    freeMemory();
+    best_ = nullptr;
+    collisionNodes_ = 0;
+    iterations_ = 0;
+    primitives_ = 0;
+    checks_ = 0;
+    haveGoal_ = false;
+}
+
+cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
+                                                      double t2)
+{
+    return MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position, to.velocity,
+                                to.acceleration, t2 - t1);
+}
+
+std::size_t cirrt::CIRRTstar::prescreenCount() const
+{
+    const double k = 2.0 * std::exp(1.0) * std::log(static_cast<double>(std::max<std::size_t>(nodes_.size(), 1)));
+    return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(k)));
+}
+
+bool cirrt::CIRRTstar::feasible(const MinimumJerkPrimitive &primitive)
+{
+    ++checks_;
+    return validator_->isValid(primitive);
+}
+
+cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
+{
+    nodes_.push_back(node);
+    Node *n = &nodes_.back();
+    n->omplState = si_->allocState();
+    auto *s = n->omplState->as<MulticopterStateSpace::StateType>();
+    s->setFromVectors(n->state.position, n->state.velocity, n->state.acceleration);
+    s->setTime(n->time);
+    if (n->collision)
+    {
+        n->omplPost = si_->allocState();
+        auto *p = n->omplPost->as<MulticopterStateSpace::StateType>();
+        p->setFromVectors(n->post.position, n->post.velocity, n->post.acceleration);
+        p->setTime(n->time);
+        ++collisionNodes_;
+    }
+    if (n->parent != nullptr)
+        n->parent->children.push_back(n);
+    return n;
+}
+
+void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
+{
+    goal = rng_.uniform01() < goalBias_;
+    time = rng_.uniformReal(0.0, tEnd_);
+    if (goal)
+    {
+        state = goalState_;
+        return;
+    }
+    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
+                                                     &space_->getAccelerationBounds()};
+    Eigen::Vector3d *out[3] = {&state.position, &state.velocity, &state.acceleration};
+    for (int c = 0; c < 3; ++c)
+    {
+        out[c]->setZero();
+        for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
+            (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
+    }
+}
+
+bool cirrt::CIRRTstar::collisionNode(Node &sampled)
+{
+    // the closest node: the lowest primitive cost among the earlier nodes
+    const Node *closest = nullptr;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Node &n : nodes_)
+    {
+        if (!(sampled.time - n.time > minimumDuration))
+            continue;
+        ++primitives_;
+        const double c = connect(n.departure(), n.time, sampled.state, sampled.time).getCost();
+        if (c < lowest)
+        {
+            lowest = c;
+            closest = &n;
+        }
+    }
+    if (closest == nullptr)
+        return false;
+    const MinimumJerkPrimitive p = connect(closest->departure(), closest->time, sampled.state, sampled.time);
+    ++checks_;
+    const MotionCheck check = validator_->check(p);
+    if (check.collision.status != CollisionStatus::Contact ||
+        !(check.collision.contact.time < std::min(check.workspaceExitTime, check.boundsExitTime)))
+        return true;  // collision-free (or leaves the workspace first): the sample itself
+    const Contact &contact = check.collision.contact;
+    if (!check.survivable || !(contact.time > minimumDuration))
+        return false;  // not survivable, or in contact at once: discard the sample
+    sampled.state = contact.preContact;
+    sampled.time = closest->time + contact.time;
+    sampled.collision = true;
+    sampled.post = *check.postCollision;
+    sampled.obstacle = contact.obstacle;
+    sampled.point = contact.point;
+    sampled.normal = contact.normal;
+    return true;
+}
+
+bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
+{
+    candidates_.clear();
+    for (Node &n : nodes_)
+    {
+        if (!(node.time - n.time > minimumDuration))
+            continue;
+        ++primitives_;
+        const double c = connect(n.departure(), n.time, node.state, node.time).getCost();
+        candidates_.push_back({&n, c, prescreen_ ? c : n.cost + c});
+    }
+    // Take candidates in increasing key: without the pre-screen the key is the path cost, so the first feasible
+    // one is the minimum-cost parent of Alg. 3; with it, candidates come in increasing primitive cost and the
+    // search stops after k feasible ones (Sec. III-D).
+    const auto later = [](const Candidate &a, const Candidate &b) { return a.key > b.key; };
+    std::make_heap(candidates_.begin(), candidates_.end(), later);
+    const std::size_t k = prescreenCount();
+    std::size_t feasibleCount = 0, taken = 0;
+    node.parent = nullptr;
+    node.cost = std::numeric_limits<double>::infinity();
+    for (auto end = candidates_.end(); end != candidates_.begin(); --end)
+    {
+        if (++taken % terminationStride == 0 && ptc())
+            break;
+        std::pop_heap(candidates_.begin(), end, later);
+        const Candidate &c = *(end - 1);
+        if (!(c.node->cost + c.primitiveCost < node.cost))
+            continue;  // cannot improve: skipped before any check
+        if (!feasible(connect(c.node->departure(), c.node->time, node.state, node.time)))
+            continue;
+        node.parent = c.node;
+        node.cost = c.node->cost + c.primitiveCost;
+        node.edgeCost = c.primitiveCost;
+        if (!prescreen_ || ++feasibleCount >= k)
+            break;
+    }
+    return node.parent != nullptr;
+}
+
+void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
+{
+    candidates_.clear();
+    for (Node &n : nodes_)
+    {
+        if (!(n.time - node.time > minimumDuration))
+            continue;
+        ++primitives_;
+        const double c = connect(node.departure(), node.time, n.state, n.time).getCost();
+        if (node.cost + c < n.cost)
+            candidates_.push_back({&n, c, c});
+        else if (prescreen_)
+            candidates_.push_back({&n, c, c});  // counts for the k nearest, never checked
+    }
+    const auto later = [](const Candidate &a, const Candidate &b) { return a.key > b.key; };
+    std::make_heap(candidates_.begin(), candidates_.end(), later);
+    const std::size_t k = prescreen_ ? prescreenCount() : std::numeric_limits<std::size_t>::max();
+    std::size_t feasibleCount = 0, taken = 0;
+    for (auto end = candidates_.end(); end != candidates_.begin() && feasibleCount < k; --end)
+    {
+        if (++taken % terminationStride == 0 && ptc())
+            break;
+        std::pop_heap(candidates_.begin(), end, later);
+        const Candidate &c = *(end - 1);
+        Node *n = c.node;
+        if (!(node.cost + c.primitiveCost < n->cost))
+            continue;
+        if (!feasible(connect(node.departure(), node.time, n->state, n->time)))
+            continue;
+        ++feasibleCount;
+        // re-parent n under node and update the costs of its descendants
+        auto &siblings = n->parent->children;
+        siblings.erase(std::find(siblings.begin(), siblings.end(), n));
+        n->parent = &node;
+        node.children.push_back(n);
+        n->edgeCost = c.primitiveCost;
+        const double delta = node.cost + c.primitiveCost - n->cost;
+        stack_.assign(1, n);
+        while (!stack_.empty())
+        {
+            Node *d = stack_.back();
+            stack_.pop_back();
+            d->cost += delta;
+            stack_.insert(stack_.end(), d->children.begin(), d->children.end());
+        }
+    }
+}
+
+ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get());
+    if (goal == nullptr)
+    {
+        OMPL_ERROR("%s: the goal must be an ompl::base::GoalState (an exact goal state)", getName().c_str());
+        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    goalState_ = fromOmpl(goal->getState());
+    haveGoal_ = true;
+    if (nodes_.empty())
+    {
+        const ompl::base::State *start = pis_.nextStart();
+        if (start == nullptr)
+        {
+            OMPL_ERROR("%s: there is no valid start state", getName().c_str());
+            return ompl::base::PlannerStatus::INVALID_START;
+        }
+        Node root;
+        root.state = fromOmpl(start);
+        root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
+        addNode(root);
+    }
+    if (best_ == nullptr)
+        tEnd_ = timeHorizon_ > 0.0 ?
+                    timeHorizon_ :
+                    space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
+    const double startTime = nodes_.front().time;
+    OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
+
+    while (!ptc())
+    {
+        ++iterations_;
+        Node n;
+        sample(n.state, n.time, n.goal);
+        n.time += startTime;
+        if (!n.goal && collisionInclusive_ && !collisionNode(n))
+            continue;
+        if (!connectMinCostPath(n, ptc))
+            continue;
+        Node *added = addNode(n);
+        rewire(*added, ptc);
+        if (added->goal && (best_ == nullptr || added->time < best_->time))
+        {
+            best_ = added;
+            tEnd_ = added->time - startTime;
+            // reported at once, so that a termination condition on the solution (or a user watching the
+            // problem definition) sees it
+            pdef_->addSolutionPath(getBestTrajectory(), false, 0.0, getName());
+            if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+            {
+                std::vector<const ompl::base::State *> states;
+                for (const Node *k = best_; k != nullptr; k = k->parent)
+                    states.push_back(k->omplState);
+                std::reverse(states.begin(), states.end());
+                callback(this, states, ompl::base::Cost(getBestTime()));
+            }
+        }
+    }
+
+    OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
+                getName().c_str(), nodes_.size(), collisionNodes_, static_cast<unsigned long long>(iterations_),
+                getBestTime());
+    return best_ == nullptr ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::EXACT_SOLUTION;
+}
+
+double cirrt::CIRRTstar::getBestTime() const
+{
+    return best_ == nullptr ? std::numeric_limits<double>::infinity() : best_->time - nodes_.front().time;
+}
+
+cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const
+{
+    if (best_ == nullptr)
+        return nullptr;
+    std::vector<const Node *> chain;
+    for (const Node *n = best_; n != nullptr; n = n->parent)
+        chain.push_back(n);
+    std::reverse(chain.begin(), chain.end());
+    auto trajectory = std::make_shared<MulticopterTrajectory>(si_);
+    const World &world = *validator_->getDetector().getWorld();
+    for (std::size_t i = 1; i < chain.size(); ++i)
+    {
+        const Node &from = *chain[i - 1], &to = *chain[i];
+        std::optional<TrajectoryCollision> collision;
+        if (to.collision)
+        {
+            TrajectoryCollision c;
+            c.time = to.time;
+            c.point = to.point;
+            c.normal = to.normal;
+            c.before = to.state;
+            c.after = to.post;
+            c.obstacle = world.getObstacle(to.obstacle).getName();
+            collision = c;
+        }
+        trajectory->append(from.time, connect(from.departure(), from.time, to.state, to.time), collision);
+    }
+    return trajectory;
+}
+
+void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
+{
+    ompl::base::Planner::getPlannerData(data);
+    // every node's vertex: collision nodes have a post-collision vertex joined by a zero-cost edge, and their
+    // children leave from it
+    const auto vertexOf = [](const Node &n) { return n.collision ? n.omplPost : n.omplState; };
+    for (const Node &n : nodes_)
+    {
+        const ompl::base::PlannerDataVertex v(n.omplState, n.collision ? COLLISION : REGULAR);
+        if (n.parent == nullptr)
+            data.addStartVertex(v);
+        else if (n.goal)
+            data.addGoalVertex(v);
+        else
+            data.addVertex(v);
+        if (n.collision)
+            data.addEdge(v, ompl::base::PlannerDataVertex(n.omplPost, POST_COLLISION), ompl::base::PlannerDataEdge(),
+                         ompl::base::Cost(0.0));
+    }
+    for (const Node &n : nodes_)
+        if (n.parent != nullptr)
+            data.addEdge(ompl::base::PlannerDataVertex(vertexOf(*n.parent),
+                                                       n.parent->collision ? POST_COLLISION : REGULAR),
+                         ompl::base::PlannerDataVertex(n.omplState, n.collision ? COLLISION : REGULAR),
+                         ompl::base::PlannerDataEdge(), ompl::base::Cost(n.edgeCost));
+    data.properties["iterations INTEGER"] = std::to_string(iterations_);
+    data.properties["nodes INTEGER"] = std::to_string(nodes_.size());
+    data.properties["collision nodes INTEGER"] = std::to_string(collisionNodes_);
+    data.properties["primitives INTEGER"] = std::to_string(primitives_);
+    data.properties["collision checks INTEGER"] = std::to_string(checks_);
+}

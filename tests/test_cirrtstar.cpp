@@ -1,0 +1,339 @@
+// Tests of CIRRTstar (seed paper, Sec. III, Algorithms 1-4) on the tunnel of Sec. IV: solved in both modes, the
+// returned trajectory validated independently, determinism, termination, clear(), PlannerData tags.
+#include "TestUtilities.h"
+
+#include "cirrt/collision/MulticopterStateValidityChecker.h"
+#include "cirrt/collision/RestitutionCollisionModel.h"
+#include "cirrt/planners/CIRRTstar.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+using cirrt::CIRRTstar;
+using cirrt::MulticopterStateSpace;
+using cirrt_test::Vector3;
+
+namespace
+{
+    /** The tunnel of the seed paper (Sec. IV) with the vehicle limits of benchmark_configs/tunnel.cfg. */
+    struct Tunnel
+    {
+        std::shared_ptr<cirrt::World> world;
+        std::shared_ptr<MulticopterStateSpace> space;
+        ompl::base::SpaceInformationPtr si;
+        ompl::base::ProblemDefinitionPtr pdef;
+        std::shared_ptr<cirrt::MulticopterMotionValidator> motion;
+        cirrt::InputFeasibilityChecker inputs{5.0, 30.0, 20.0, 0.002};
+        std::shared_ptr<const cirrt::CollisionModel> model = std::make_shared<cirrt::RestitutionCollisionModel>();
+        static constexpr double radius = 0.1;
+
+        Tunnel()
+        {
+            world = cirrt::World::parse(R"(
+bounds: {min: [0, 0, -1], max: [6, 6, 1]}
+obstacles:
+  - name: back_wall
+    box: {center: [0.25, 2.0, 0.0], size: [0.5, 2.0, 2.0]}
+  - name: top_wall
+    box: {center: [2.5, 2.75, 0.0], size: [4.0, 0.5, 2.0]}
+  - name: bottom_wall
+    box: {center: [2.5, 1.25, 0.0], size: [4.0, 0.5, 2.0]}
+)",
+                                        "tunnel");
+            space = std::make_shared<MulticopterStateSpace>(2, 10.0);
+            ompl::base::RealVectorBounds b(2);
+            b.setLow(0.0);
+            b.setHigh(6.0);
+            space->setPositionBounds(b);
+            space->setVelocityBounds(-3.0, 3.0);
+            space->setAccelerationBounds(-5.0, 5.0);
+            si = std::make_shared<ompl::base::SpaceInformation>(space);
+            motion = std::make_shared<cirrt::MulticopterMotionValidator>(
+                si, std::make_shared<cirrt::RapidCollisionDetector>(world, radius, 1e-3), inputs, model);
+            si->setMotionValidator(motion);
+            si->setStateValidityChecker(
+                std::make_shared<cirrt::MulticopterStateValidityChecker>(si, world, radius, inputs));
+            si->setup();
+            pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+            ompl::base::ScopedState<MulticopterStateSpace> start(space), goal(space);
+            start->setFromVectors(Vector3(1, 2, 0), Vector3::Zero(), Vector3::Zero());
+            start->setTime(0.0);
+            goal->setFromVectors(Vector3(4, 5, 0), Vector3::Zero(), Vector3::Zero());
+            goal->setTime(10.0);
+            pdef->addStartState(start);
+            pdef->setGoalState(goal);
+        }
+    };
+
+    /** Distance from x to an axis-aligned box (centre c, half sizes h): independent of ConvexObstacle. */
+    double boxDistance(const Vector3 &x, const Vector3 &c, const Vector3 &h)
+    {
+        const Vector3 d = (x - c).cwiseAbs() - h;
+        return d.cwiseMax(0.0).norm() + std::min(d.maxCoeff(), 0.0);
+    }
+
+    double tunnelDistance(const Vector3 &x)
+    {
+        return std::min({boxDistance(x, Vector3(0.25, 2, 0), Vector3(0.25, 1, 1)),
+                         boxDistance(x, Vector3(2.5, 2.75, 0), Vector3(2, 0.25, 1)),
+                         boxDistance(x, Vector3(2.5, 1.25, 0), Vector3(2, 0.25, 1))});
+    }
+
+    /** The paper's model (Sec. V-A), written out again: v_n -> -e v_n, v_t reduced by
+        kappa (1 + e) atan(|v_t| / |v_n|) |v_n| against its direction, acceleration zero. */
+    Vector3 restitution(const Vector3 &v, const Vector3 &n)
+    {
+        const double e = 0.43, kappa = 0.2;
+        const Vector3 vn = v.dot(n) * n, vt = v - vn;
+        const double change = kappa * (1 + e) * std::atan(vt.norm() / vn.norm()) * vn.norm();
+        return -e * vn + (vt.norm() > 0 ? Vector3(vt - change * vt.normalized()) : Vector3::Zero());
+    }
+
+    /** Every check the issue asks of a returned trajectory, by sampling at 1e-3 s and independent formulas. */
+    void validate(const cirrt::MulticopterTrajectory &traj)
+    {
+        const auto &segments = traj.getSegments();
+        ASSERT_FALSE(segments.empty());
+        EXPECT_TRUE(traj.check());
+        EXPECT_EQ(traj.getStartTime(), 0.0);
+        // start and goal matched
+        const auto &first = segments.front().primitive;
+        EXPECT_LT((first.position(0) - Vector3(1, 2, 0)).norm(), 1e-9);
+        EXPECT_LT(first.velocity(0).norm() + first.acceleration(0).norm(), 1e-9);
+        const auto &last = segments.back().primitive;
+        const double T = last.getDuration();
+        EXPECT_LT((last.position(T) - Vector3(4, 5, 0)).norm(), 1e-6);
+        EXPECT_LT(last.velocity(T).norm() + last.acceleration(T).norm(), 1e-6);
+        EXPECT_FALSE(segments.back().endsInCollision);
+        std::size_t contacts = 0;
+        for (std::size_t k = 0; k < segments.size(); ++k)
+        {
+            const auto &s = segments[k];
+            const auto &p = s.primitive;
+            const double D = p.getDuration();
+            ASSERT_GT(D, 0.0);
+            // re-derived from its end states: the same polynomial
+            const cirrt::MinimumJerkPrimitive again(p.position(0), p.velocity(0), p.acceleration(0), p.position(D),
+                                                    p.velocity(D), p.acceleration(D), D);
+            for (int i = 0; i <= 16; ++i)
+                EXPECT_LT((again.position(D * i / 16) - p.position(D * i / 16)).norm(), 1e-6);
+            // sampled limits and clearance
+            const int n = static_cast<int>(std::ceil(D / 1e-3));
+            for (int i = 0; i <= n; ++i)
+            {
+                const double tau = std::min(D, i * 1e-3);
+                const Vector3 a = p.acceleration(tau), g(0, 0, -9.81);
+                const double f = (a - g).norm();
+                ASSERT_GE(f, 5.0 - 1e-6);
+                ASSERT_LE(f, 30.0 + 1e-6);
+                ASSERT_LE(p.jerk(tau).cross(a - g).norm() / (f * f), 20.0 + 1e-6);
+                ASSERT_LE(p.velocity(tau).cwiseAbs().maxCoeff(), 3.0 + 1e-9);
+                ASSERT_LE(a.cwiseAbs().maxCoeff(), 5.0 + 1e-9);
+                const Vector3 x = p.position(tau);
+                ASSERT_GE(tunnelDistance(x), Tunnel::radius - 1e-9) << "penetration at t = " << s.t0 + tau;
+                ASSERT_TRUE(x.x() >= 0.1 - 1e-9 && x.x() <= 5.9 + 1e-9 && x.y() >= 0.1 - 1e-9 && x.y() <= 5.9 + 1e-9);
+            }
+            if (k + 1 < segments.size())
+            {
+                const auto &next = segments[k + 1];
+                EXPECT_NEAR(next.t0, s.t1(), 1e-9);  // times increase, segments joined
+                if (s.endsInCollision)
+                {
+                    ++contacts;
+                    const auto &c = traj.getCollisions()[s.collision];
+                    EXPECT_NEAR(c.time, s.t1(), 1e-9);
+                    // the contact is real: the pre-contact state is within the tolerance (in time) of the surface
+                    const double gap = tunnelDistance(p.position(D)) - Tunnel::radius;
+                    EXPECT_GE(gap, -1e-9);
+                    EXPECT_LE(gap, p.velocity(D).norm() * 1e-3 + 1e-6);
+                    EXPECT_LT(p.velocity(D).dot(c.normal), 0.0);  // moving into the wall
+                    // the collision model applied
+                    EXPECT_LT((next.primitive.velocity(0) - restitution(p.velocity(D), c.normal)).norm(), 1e-9);
+                    EXPECT_LT(next.primitive.acceleration(0).norm(), 1e-9);
+                    EXPECT_LT((next.primitive.position(0) - p.position(D)).norm(), 1e-12);
+                }
+                else
+                {
+                    EXPECT_LT((next.primitive.position(0) - p.position(D)).norm(), 1e-6);
+                    EXPECT_LT((next.primitive.velocity(0) - p.velocity(D)).norm(), 1e-6);
+                    EXPECT_LT((next.primitive.acceleration(0) - p.acceleration(D)).norm(), 1e-6);
+                }
+            }
+        }
+        EXPECT_EQ(contacts, traj.getCollisions().size());
+        EXPECT_NEAR(traj.getDuration(), segments.back().t1(), 1e-12);
+    }
+
+    std::shared_ptr<CIRRTstar> planner(const Tunnel &t, bool ci, std::uint_fast32_t seed)
+    {
+        auto p = std::make_shared<CIRRTstar>(t.si, ci);
+        p->setProblemDefinition(t.pdef);
+        p->setSeed(seed);
+        p->setup();
+        return p;
+    }
+
+    /** A fixed amount of work rather than of time. */
+    ompl::base::PlannerTerminationCondition iterations(const std::shared_ptr<CIRRTstar> &p, std::uint64_t n)
+    {
+        return ompl::base::PlannerTerminationCondition([p, n] { return p->getIterationCount() >= n; });
+    }
+}  // namespace
+
+TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
+{
+    for (const bool ci : {true, false})
+        for (std::uint_fast32_t seed = 1; seed <= 5; ++seed)
+        {
+            SCOPED_TRACE(std::string(ci ? "CI" : "CE") + " seed " + std::to_string(seed));
+            const Tunnel t;
+            const auto p = planner(t, ci, seed);
+            // within 1 s: stop at the first solution
+            const auto status = p->solve(
+                ompl::base::plannerOrTerminationCondition(ompl::base::timedPlannerTerminationCondition(1.0),
+                                                          ompl::base::exactSolnPlannerTerminationCondition(t.pdef)));
+            ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+            ASSERT_TRUE(t.pdef->hasExactSolution());
+            const auto trajectory = p->getBestTrajectory();
+            ASSERT_TRUE(trajectory);
+            EXPECT_NEAR(p->getBestTime(), trajectory->getDuration(), 1e-9);
+            EXPECT_NEAR(t.pdef->getSolutionPath()->length(), trajectory->getDuration(), 1e-9);
+            validate(*trajectory);
+            if (!ci)
+                EXPECT_TRUE(trajectory->getCollisions().empty());
+            // keep optimising for a while: still valid, never later
+            const double first = p->getBestTime();
+            p->solve(iterations(p, p->getIterationCount() + 500));
+            EXPECT_LE(p->getBestTime(), first);
+            validate(*p->getBestTrajectory());
+        }
+}
+
+TEST(CIRRTstar, CollisionInclusiveFindsCollisionNodesAndContacts)
+{
+    const Tunnel t;
+    const auto p = planner(t, true, 7);
+    ASSERT_EQ(p->solve(iterations(p, 1000)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(p->getCollisionNodeCount(), p->getNodeCount() / 2);  // the tunnel is narrow (Sec. IV, Fig. 5)
+    const auto ce = planner(t, false, 7);
+    ce->solve(iterations(ce, 1000));
+    EXPECT_EQ(ce->getCollisionNodeCount(), 0u);
+    EXPECT_EQ(ce->getName(), "CERRTstar");
+    EXPECT_EQ(p->getName(), "CIRRTstar");
+}
+
+TEST(CIRRTstar, SameSeedSameTrajectory)
+{
+    const Tunnel t1, t2;
+    const auto a = planner(t1, true, 11), b = planner(t2, true, 11);
+    a->solve(iterations(a, 1500));
+    b->solve(iterations(b, 1500));
+    EXPECT_EQ(a->getNodeCount(), b->getNodeCount());
+    EXPECT_EQ(a->getCollisionNodeCount(), b->getCollisionNodeCount());
+    ASSERT_TRUE(a->getBestTrajectory() && b->getBestTrajectory());
+    const auto ta = a->getBestTrajectory(), tb = b->getBestTrajectory();
+    ASSERT_EQ(ta->getSegments().size(), tb->getSegments().size());
+    EXPECT_EQ(ta->getDuration(), tb->getDuration());
+    EXPECT_EQ(ta->getJerkCost(), tb->getJerkCost());
+    const auto c = planner(t1, true, 12);
+    c->solve(iterations(c, 1500));
+    EXPECT_NE(a->getNodeCount() * 100000 + a->getCollisionNodeCount(),
+              c->getNodeCount() * 100000 + c->getCollisionNodeCount());
+}
+
+TEST(CIRRTstar, HonoursTheTerminationConditionAndClear)
+{
+    const Tunnel t;
+    const auto p = planner(t, true, 3);
+    p->solve(iterations(p, 3000));  // a tree of some size
+    ASSERT_GT(p->getNodeCount(), 500u);
+    // a condition that turns true at its 51st evaluation: looked at often, also inside an iteration
+    int calls = 0;
+    const std::uint64_t before = p->getIterationCount();
+    p->solve(ompl::base::PlannerTerminationCondition([&calls] { return ++calls > 50; }));
+    EXPECT_LE(calls, 60);
+    EXPECT_LE(p->getIterationCount() - before, 50u);
+    p->clear();
+    EXPECT_EQ(p->getNodeCount(), 0u);
+    EXPECT_EQ(p->getCollisionNodeCount(), 0u);
+    EXPECT_TRUE(std::isinf(p->getBestTime()));
+    EXPECT_EQ(p->getBestTrajectory(), nullptr);
+    t.pdef->clearSolutionPaths();
+    ASSERT_EQ(p->solve(iterations(p, 1500)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    validate(*p->getBestTrajectory());
+}
+
+TEST(CIRRTstar, PlannerDataTagsMatchTheCollisionNodes)
+{
+    const Tunnel t;
+    const auto p = planner(t, true, 5);
+    p->solve(iterations(p, 1000));
+    ompl::base::PlannerData data(t.si);
+    p->getPlannerData(data);
+    std::size_t regular = 0, collision = 0, post = 0;
+    for (unsigned int i = 0; i < data.numVertices(); ++i)
+    {
+        const int tag = data.getVertex(i).getTag();
+        regular += tag == CIRRTstar::REGULAR;
+        collision += tag == CIRRTstar::COLLISION;
+        post += tag == CIRRTstar::POST_COLLISION;
+        if (tag != CIRRTstar::COLLISION)
+            continue;
+        // one edge, to its post-collision vertex at the same time and place, of zero cost
+        std::vector<unsigned int> out;
+        ASSERT_EQ(data.getEdges(i, out), 1u);
+        EXPECT_EQ(data.getVertex(out[0]).getTag(), CIRRTstar::POST_COLLISION);
+        const auto *a = data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>();
+        const auto *b = data.getVertex(out[0]).getState()->as<MulticopterStateSpace::StateType>();
+        EXPECT_EQ(a->getTime(), b->getTime());
+        EXPECT_EQ(a->position3(), b->position3());
+        ompl::base::Cost cost;
+        ASSERT_TRUE(data.getEdgeWeight(i, out[0], &cost));
+        EXPECT_EQ(cost.value(), 0.0);
+    }
+    EXPECT_GT(collision, 0u);
+    EXPECT_EQ(collision, p->getCollisionNodeCount());
+    EXPECT_EQ(post, collision);
+    EXPECT_EQ(regular + collision, p->getNodeCount());
+    EXPECT_EQ(data.numStartVertices(), 1u);
+    EXPECT_GE(data.numGoalVertices(), 1u);
+    EXPECT_EQ(data.numEdges(), p->getNodeCount() - 1 + collision);  // a tree, plus the collision -> post edges
+    EXPECT_EQ(data.properties["nodes INTEGER"], std::to_string(p->getNodeCount()));
+}
+
+TEST(CIRRTstar, ParametersAndProgressProperties)
+{
+    const Tunnel t;
+    auto p = std::make_shared<CIRRTstar>(t.si);
+    for (const char *name : {"goal_bias", "collision_inclusive", "time_horizon", "prescreen", "contact_time_tolerance"})
+        EXPECT_TRUE(p->params().hasParam(name)) << name;
+    EXPECT_TRUE(p->params().setParam("collision_inclusive", "0"));
+    EXPECT_FALSE(p->getCollisionInclusive());
+    EXPECT_TRUE(p->params().setParam("goal_bias", "0.1"));
+    EXPECT_EQ(p->getGoalBias(), 0.1);
+    // out-of-range values are errors (ompl::Exception naming the parameter), not silently kept
+    EXPECT_THROW(p->params().setParam("goal_bias", "2"), ompl::Exception);
+    EXPECT_THROW(p->params().setParam("contact_time_tolerance", "0"), ompl::Exception);
+    EXPECT_EQ(p->getGoalBias(), 0.1);
+    EXPECT_FALSE(p->params().setParam("no_such_parameter", "1"));
+    const auto &props = p->getPlannerProgressProperties();
+    for (const char *name : {"best cost REAL", "iterations INTEGER", "nodes INTEGER", "collision nodes INTEGER"})
+        EXPECT_TRUE(props.count(name)) << name;
+    p->setProblemDefinition(t.pdef);
+    p->setSeed(1);
+    p->setup();
+    p->solve(iterations(p, 500));
+    EXPECT_EQ(props.at("nodes INTEGER")(), std::to_string(p->getNodeCount()));
+    EXPECT_EQ(props.at("iterations INTEGER")(), "500");
+    if (p->getBestTrajectory())
+        EXPECT_NEAR(std::stod(props.at("best cost REAL")()), p->getBestTime(), 1e-6);
+}

@@ -1,0 +1,234 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+// cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE] [--plot FILE]
+//
+// Solves a problem file once and prints one summary line. Exit status: 0 solved, 1 not solved in time, 2 bad
+// input (the message names the option, key or file).
+
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/tools/PlannerRegistry.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#ifndef CIRRT_PLOT_SCRIPT
+#define CIRRT_PLOT_SCRIPT "plot_plan.py"
+#endif
+
+namespace
+{
+    struct BadInput : std::runtime_error
+    {
+        using std::runtime_error::runtime_error;
+    };
+
+    const char *usage =
+        "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE]\n"
+        "                  [--csv-step SEC] [--plot FILE] [--quiet]\n"
+        "  --planner NAME  cirrtstar (collision-inclusive, default) or cerrtstar (collision-exclusive)\n"
+        "  --time SEC      planning time (default 1)\n"
+        "  --seed N        seed of OMPL's random number generators (default: OMPL's random seed)\n"
+        "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
+        "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
+        "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib)\n"
+        "exit status: 0 solved, 1 not solved in time, 2 bad input\n";
+
+    double positiveNumber(const std::string &option, const std::string &text)
+    {
+        std::size_t used = 0;
+        double value = 0.0;
+        try
+        {
+            value = std::stod(text, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used != text.size() || !(value > 0.0) || !std::isfinite(value))
+            throw BadInput(option + ": expected a positive number, got '" + text + "'");
+        return value;
+    }
+
+    std::string lower(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        return s;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string problemPath, plannerName = "cirrtstar", jsonPath, csvPath, plotPath;
+    double time = 1.0, csvStep = 0.01;
+    bool haveSeed = false, quiet = false;
+    unsigned long seed = 0;
+    cirrt::Problem problem;
+    std::optional<cirrt::ProblemSetup> setup;
+    ompl::base::PlannerPtr planner;
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            const auto value = [&]() -> std::string
+            {
+                if (i + 1 >= argc)
+                    throw BadInput(arg + ": missing value");
+                return argv[++i];
+            };
+            if (arg == "--help" || arg == "-h")
+            {
+                std::cout << usage;
+                return 0;
+            }
+            if (arg == "--planner")
+                plannerName = lower(value());
+            else if (arg == "--time")
+                time = positiveNumber(arg, value());
+            else if (arg == "--seed")
+            {
+                const std::string text = value();
+                if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
+                    throw BadInput("--seed: expected a non-negative integer, got '" + text + "'");
+                seed = std::stoul(text);
+                haveSeed = true;
+            }
+            else if (arg == "--json")
+                jsonPath = value();
+            else if (arg == "--csv")
+                csvPath = value();
+            else if (arg == "--csv-step")
+                csvStep = positiveNumber(arg, value());
+            else if (arg == "--plot")
+                plotPath = value();
+            else if (arg == "--quiet")
+                quiet = true;
+            else if (!arg.empty() && arg[0] == '-')
+                throw BadInput(arg + ": unknown option");
+            else if (problemPath.empty())
+                problemPath = arg;
+            else
+                throw BadInput(arg + ": only one problem file is accepted");
+        }
+        if (problemPath.empty())
+            throw BadInput("missing the problem file");
+        if (haveSeed)
+            ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_WARN : ompl::msg::LOG_WARN);
+
+        problem = cirrt::loadProblem(problemPath);
+        setup.emplace(cirrt::makeProblemSetup(problem));
+        planner = cirrt::allocatePlanner(plannerName, setup->si);
+        // the problem file's parameters of this planner type, if it lists it
+        for (const auto &entry : problem.planners)
+        {
+            if (lower(entry.type) != plannerName)
+                continue;
+            for (const auto &[key, text] : entry.parameters)
+            {
+                std::string why;
+                try
+                {
+                    if (!planner->params().hasParam(key))
+                        why = "unknown parameter";
+                    else if (!planner->params().setParam(key, text))
+                        why = "bad value";
+                }
+                catch (const ompl::Exception &e)
+                {
+                    why = e.what();
+                }
+                if (!why.empty())
+                    throw BadInput(problemPath + ": line " + std::to_string(entry.line) + ": planner '" + entry.type +
+                                   "': parameter '" + key + "' = '" + text + "': " + why);
+            }
+            if (!entry.name.empty())
+                planner->setName(entry.name);
+        }
+        planner->setProblemDefinition(setup->pdef);
+        planner->setup();
+    }
+    catch (const BadInput &e)
+    {
+        std::cerr << "cirrt_plan: " << e.what() << "\n" << usage;
+        return 2;
+    }
+    catch (const std::exception &e)  // ompl::Exception from the problem file, the world file or the planner
+    {
+        std::cerr << "cirrt_plan: " << e.what() << "\n";
+        return 2;
+    }
+
+    const ompl::base::PlannerStatus status = planner->solve(time);
+    const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    auto *cirrt = dynamic_cast<cirrt::CIRRTstar *>(planner.get());
+    const cirrt::MulticopterTrajectoryPtr trajectory = cirrt != nullptr ? cirrt->getBestTrajectory() : nullptr;
+
+    std::printf("%s: %s planner=%s trajectory_time=%.6g jerk_cost=%.6g nodes=%zu collision_nodes=%zu contacts=%zu\n",
+                problem.name.c_str(), solved ? "solved" : "not_solved", planner->getName().c_str(),
+                trajectory ? trajectory->getDuration() : NAN, trajectory ? trajectory->getJerkCost() : NAN,
+                cirrt ? cirrt->getNodeCount() : 0, cirrt ? cirrt->getCollisionNodeCount() : 0,
+                trajectory ? trajectory->getCollisions().size() : 0);
+
+    try
+    {
+        const Eigen::Vector3d gravity(0, 0, -problem.gravity);
+        std::string planPath = jsonPath;
+        if (planPath.empty() && !plotPath.empty())
+            planPath = plotPath + ".json";
+        if (!planPath.empty())
+        {
+            cirrt::MulticopterTrajectory empty(setup->si);
+            nlohmann::json plan =
+                cirrt::trajectoryToJson(trajectory ? *trajectory : empty, planner->getName(), solved, gravity);
+            plan["world"] = cirrt::worldToJson(*problem.world);
+            ompl::base::PlannerData data(setup->si);
+            planner->getPlannerData(data);
+            plan["tree"] = cirrt::plannerDataToJson(data);
+            const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+            plan["problem"] = {{"name", problem.name},
+                               {"start", vec(problem.start.position)},
+                               {"goal", vec(problem.goal.position)},
+                               {"vehicle_radius", problem.vehicleRadius}};
+            cirrt::writeJsonFile(plan, planPath);
+        }
+        if (!csvPath.empty() && trajectory)
+        {
+            std::ofstream out(csvPath);
+            if (!out)
+                throw ompl::Exception(csvPath + ": cannot write the CSV file");
+            cirrt::writeTrajectoryCsv(*trajectory, out, csvStep, gravity);
+        }
+        if (!plotPath.empty())
+        {
+            const std::string command =
+                std::string("/usr/bin/python3 '") + CIRRT_PLOT_SCRIPT + "' '" + plotPath + "' '" + planPath + "'";
+            if (std::system(command.c_str()) != 0)
+                throw ompl::Exception("the plot script failed: " + command);
+        }
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "cirrt_plan: " << e.what() << "\n";
+        return 2;
+    }
+    return solved ? 0 : 1;
+}
