@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build test demo asan bench clean
+.PHONY: all deps build test demo primitive-demo asan bench clean
 
 all: build
 
@@ -20,9 +20,18 @@ build: deps
 test: build
 	ctest --preset $(PRESET) -j $(JOBS)
 
-# Until the planner exists, the demo is the primitive demo: a primitive between two states, its cost and
-# feasibility verdict, and a plot of position, velocity, acceleration, thrust and the body-rate bound.
+# The paper's two scenes, collision-inclusive (CIRRTstar) against collision-exclusive (CERRTstar): the tunnel after
+# 0.1 s of planning side by side (Fig. 5: regular nodes green, collision nodes red, trajectory blue, contacts
+# marked), and the gap's two trajectories on one plot (Fig. 7).
 demo: build
+	$(BUILD_DIR)/demos/ci_vs_ce benchmark_configs/tunnel.cfg build/tunnel --time 0.1
+	$(PYTHON) demos/plot_plan.py build/tunnel.png build/tunnel-ci.json build/tunnel-ce.json
+	$(BUILD_DIR)/demos/ci_vs_ce benchmark_configs/gap.cfg build/gap --time 1
+	$(PYTHON) demos/plot_plan.py build/gap.png build/gap-ci.json build/gap-ce.json --overlay
+	@echo "wrote build/tunnel.png and build/gap.png"
+
+# One primitive, its cost and feasibility verdict, and a plot of its inputs.
+primitive-demo: build
 	$(BUILD_DIR)/demos/primitive_demo --csv build/primitive_demo.csv
 	$(PYTHON) demos/plot_primitive.py build/primitive_demo.csv build/primitive_demo.png
 	@echo "wrote build/primitive_demo.png"

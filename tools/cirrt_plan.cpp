@@ -157,7 +157,7 @@ int main(int argc, char **argv)
                     why = e.what();
                 }
                 if (!why.empty())
-                    throw BadInput(problemPath + ": line " + std::to_string(entry.line) + ": planner '" + entry.type +
+                    throw ompl::Exception(problemPath + ": line " + std::to_string(entry.line) + ": planner '" + entry.type +
                                    "': parameter '" + key + "' = '" + text + "': " + why);
             }
             if (!entry.name.empty())
