@@ -318,6 +318,7 @@ def finish_axes(ax, world):
         ax.set_xlim(lo[0] - pad, hi[0] + pad)
         ax.set_ylim(lo[1] - pad, hi[1] + pad)
     else:
+        ax.margins(0.08)
         ax.autoscale_view()
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
@@ -336,9 +337,19 @@ def legend_handles(with_tree):
     return handles
 
 
+def axes_size(world, width):
+    """Width and height (inches) of an axes showing the world's bounds at equal aspect."""
+    if world is None or world["bounds"] is None:
+        return width, width
+    lo, hi = world["bounds"]
+    ratio = (hi[1] - lo[1]) / (hi[0] - lo[0])
+    return width, float(np.clip(width * ratio, 0.4 * width, 1.6 * width))
+
+
 def plot_panels(plans, title):
     n = len(plans)
-    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 5.6), squeeze=False)
+    width, height = axes_size(plans[0]["world"], 4.6)
+    fig, axes = plt.subplots(1, n, figsize=((width + 0.6) * n, height + 1.6), squeeze=False)
     for ax, plan in zip(axes[0], plans):
         draw_world(ax, plan["world"])
         draw_tree(ax, plan["tree"])
@@ -347,19 +358,21 @@ def plot_panels(plans, title):
         ax.set_title(describe(plan), fontsize="medium")
         finish_axes(ax, plan["world"])
     with_tree = any(p["tree"] is not None for p in plans)
-    fig.legend(handles=legend_handles(with_tree), loc="lower center", ncol=6, fontsize="small", frameon=False)
+    fig.legend(handles=legend_handles(with_tree), loc="lower center", ncol=6, fontsize="small", frameon=False,
+               bbox_to_anchor=(0.5, 0.0))
     if title is None:
         names = sorted({p["problem"].get("name", "") for p in plans} - {""})
         title = ", ".join(names) if names else None
     if title:
         fig.suptitle(title)
-    fig.tight_layout(rect=(0, 0.06, 1, 1))
+    fig.tight_layout(rect=(0, 0.5 / (height + 1.6), 1, 1))
     return fig
 
 
 def plot_overlay(plans, title):
-    fig, ax = plt.subplots(figsize=(7, 6.5))
     world = next((p["world"] for p in plans if p["world"] is not None), None)
+    width, height = axes_size(world, 6.0)
+    fig, ax = plt.subplots(figsize=(width + 1.0, height + 1.2))
     draw_world(ax, world)
     for k, plan in enumerate(plans):
         draw_trajectory(ax, plan, OVERLAY_COLORS[k % len(OVERLAY_COLORS)], label=describe(plan))
