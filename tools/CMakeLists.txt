@@ -40,3 +40,14 @@ if(CIRRT_BUILD_TESTS)
             PASS_REGULAR_EXPRESSION "${message}(.|\n)*EXIT2")
     endforeach()
 endif()
+
+if(CIRRT_BUILD_TESTS)
+    # the picture: cirrt_plan runs demos/plot_plan.py with Debian's python3 on the plan it wrote
+    add_test(NAME CirrtPlan.PlotsTheTunnel
+        COMMAND sh -c "\"$0\" \"$@\" && test -s \"$5\"" $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 0.1
+                --plot ${CMAKE_CURRENT_BINARY_DIR}/tunnel.png --seed 2)
+    add_test(NAME PlotPlan.BadInputExits2
+        COMMAND sh -c "/usr/bin/python3 \"$0\" /tmp/never.png /nonexistent.json 2>&1; test $? -eq 2 && echo EXIT2"
+                ${PROJECT_SOURCE_DIR}/demos/plot_plan.py)
+    set_tests_properties(PlotPlan.BadInputExits2 PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent.json(.|\n)*EXIT2")
+endif()
