@@ -29,7 +29,7 @@ if(CIRRT_BUILD_TESTS)
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
             "bad_planner_value|${data}/bad_planner.cfg|goal_bias"
-            "unknown_planner_parameter|${data}/unknown_param.cfg|line 10.*range.*unknown parameter")
+            "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter")
         string(REPLACE "|" ";" fields "${case}")
         list(GET fields 0 name)
         list(GET fields -1 message)

@@ -142,8 +142,10 @@ int main(int argc, char **argv)
         {
             if (lower(entry.type) != plannerName)
                 continue;
-            for (const auto &[key, text] : entry.parameters)
+            for (std::size_t k = 0; k < entry.parameters.size(); ++k)
             {
+                const auto &[key, text] = entry.parameters[k];
+                const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
                 std::string why;
                 try
                 {
@@ -157,8 +159,8 @@ int main(int argc, char **argv)
                     why = e.what();
                 }
                 if (!why.empty())
-                    throw ompl::Exception(problemPath + ": line " + std::to_string(entry.line) + ": planner '" + entry.type +
-                                   "': parameter '" + key + "' = '" + text + "': " + why);
+                    throw ompl::Exception(problemPath + ": line " + std::to_string(line) + ": planner '" + entry.type +
+                                          "': parameter '" + key + "' = '" + text + "': " + why);
             }
             if (!entry.name.empty())
                 planner->setName(entry.name);
