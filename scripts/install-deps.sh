@@ -17,6 +17,8 @@ packages=(
     nlohmann-json3-dev libboost-program-options-dev
     # tests and micro benchmarks
     libgtest-dev libbenchmark-dev
+    # benchmarks: ompl_benchmark_statistics (OMPL's log -> Planner Arena database)
+    ompl-demos
     # plots (Debian's /usr/bin/python3 with matplotlib)
     python3 python3-matplotlib
 )
