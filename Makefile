@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build test demo primitive-demo asan bench clean
+.PHONY: all deps build test demo primitive-demo monte-carlo asan bench clean
 
 all: build
 
@@ -35,6 +35,15 @@ primitive-demo: build
 	$(BUILD_DIR)/demos/primitive_demo --csv build/primitive_demo.csv
 	$(PYTHON) demos/plot_primitive.py build/primitive_demo.csv build/primitive_demo.png
 	@echo "wrote build/primitive_demo.png"
+
+# The paper's Monte Carlo experiment (Sec. IV, Fig. 6) on the tunnel: RUNS seeds of CI and CE for 1 s each,
+# medians of the best trajectory time and of the node count against computation time (about 4 minutes).
+RUNS ?= 200
+monte-carlo: build
+	$(BUILD_DIR)/demos/monte_carlo benchmark_configs/tunnel.cfg --runs $(RUNS) --time 1 --jobs $(JOBS) \
+		--csv build/monte_carlo_runs.csv --summary build/monte_carlo.csv
+	$(PYTHON) demos/plot_monte_carlo.py build/monte_carlo.csv build/monte_carlo.png
+	@echo "wrote build/monte_carlo.png, build/monte_carlo.csv and build/monte_carlo_runs.csv"
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of every test.
 asan:

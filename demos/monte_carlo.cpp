@@ -1,0 +1,268 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+// The Monte Carlo experiment of the seed paper (Zha & Mueller, ICRA 2021, Sec. IV, Fig. 6): CIRRTstar (CI) and
+// CERRTstar (CE) on a problem file for many seeds, recording after every checkpoint of computation time the best
+// trajectory time found so far and the number of nodes in the tree.
+//
+//   monte_carlo PROBLEM.cfg [--runs N] [--time SEC] [--jobs N] [--shard I/N] [--seed BASE] [--csv FILE]
+//               [--summary FILE]
+//
+// Run r (0 <= r < N) of each planner uses seed BASE + r, so shards I/N (the runs with r % N == I) partition the
+// experiment and can be merged by concatenating their CSV files. --csv writes one row per run and checkpoint,
+// --summary the medians per planner and checkpoint (what demos/plot_monte_carlo.py draws).
+
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/planners/CIRRTstar.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace
+{
+    struct Sample
+    {
+        double best;  // infinity before the first solution
+        std::size_t nodes;
+    };
+
+    /** Checkpoints of computation time: 0.01 s to the budget, 10 per decade. */
+    std::vector<double> checkpoints(double budget)
+    {
+        std::vector<double> t;
+        for (int k = 0;; ++k)
+        {
+            const double x = 0.01 * std::pow(10.0, k / 10.0);
+            if (x > budget * (1 + 1e-9))
+                break;
+            t.push_back(x);
+        }
+        if (t.empty() || t.back() < budget * (1 - 1e-9))
+            t.push_back(budget);
+        return t;
+    }
+
+    double median(std::vector<double> v)
+    {
+        if (v.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+
+    [[noreturn]] void bad(const std::string &message)
+    {
+        std::cerr << "monte_carlo: " << message << "\n"
+                  << "usage: monte_carlo PROBLEM.cfg [--runs N] [--time SEC] [--jobs N] [--shard I/N] [--seed BASE]\n"
+                     "                   [--csv FILE] [--summary FILE]\n";
+        std::exit(2);
+    }
+
+    unsigned long integer(const std::string &option, const std::string &text)
+    {
+        if (text.empty() || text.size() > 12 || text.find_first_not_of("0123456789") != std::string::npos)
+            bad(option + ": expected a non-negative integer, got '" + text + "'");
+        return std::stoul(text);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string problemPath, csvPath, summaryPath;
+    unsigned long runs = 100, jobs = 2, shard = 0, shards = 1, seedBase = 1;
+    double budget = 1.0;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        const auto value = [&]() -> std::string
+        {
+            if (i + 1 >= argc)
+                bad(arg + ": missing value");
+            return argv[++i];
+        };
+        if (arg == "--runs")
+            runs = integer(arg, value());
+        else if (arg == "--jobs")
+            jobs = integer(arg, value());
+        else if (arg == "--seed")
+            seedBase = integer(arg, value());
+        else if (arg == "--time")
+        {
+            const std::string text = value();
+            char *end = nullptr;
+            budget = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !(budget >= 0.01) || !std::isfinite(budget))
+                bad("--time: expected a number of seconds >= 0.01, got '" + text + "'");
+        }
+        else if (arg == "--shard")
+        {
+            const std::string text = value();
+            const auto slash = text.find('/');
+            if (slash == std::string::npos)
+                bad("--shard: expected I/N, got '" + text + "'");
+            shard = integer(arg, text.substr(0, slash));
+            shards = integer(arg, text.substr(slash + 1));
+            if (shards == 0 || shard >= shards)
+                bad("--shard: expected 0 <= I < N, got '" + text + "'");
+        }
+        else if (arg == "--csv")
+            csvPath = value();
+        else if (arg == "--summary")
+            summaryPath = value();
+        else if (!arg.empty() && arg[0] == '-')
+            bad(arg + ": unknown option");
+        else if (problemPath.empty())
+            problemPath = arg;
+        else
+            bad(arg + ": only one problem file is accepted");
+    }
+    if (problemPath.empty())
+        bad("missing the problem file");
+    if (runs == 0 || jobs == 0)
+        bad("--runs and --jobs must be positive");
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+    cirrt::Problem problem;
+    try
+    {
+        problem = cirrt::loadProblem(problemPath);
+        cirrt::makeProblemSetup(problem);  // reject a bad start or goal before starting any thread
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "monte_carlo: " << e.what() << "\n";
+        return 2;
+    }
+
+    const std::vector<double> times = checkpoints(budget);
+    std::vector<unsigned long> mine;
+    for (unsigned long r = shard; r < runs; r += shards)
+        mine.push_back(r);
+    // results[planner][k][checkpoint]
+    std::vector<std::vector<std::vector<Sample>>> results(
+        2, std::vector<std::vector<Sample>>(mine.size(), std::vector<Sample>(times.size())));
+    std::atomic<std::size_t> next{0}, done{0};
+    const std::size_t total = 2 * mine.size();
+    const auto started = std::chrono::steady_clock::now();
+    std::mutex errorMutex;
+    std::string error;
+
+    const auto worker = [&]()
+    {
+        for (std::size_t job; (job = next.fetch_add(1)) < total;)
+        {
+            const int p = static_cast<int>(job % 2);
+            const std::size_t k = job / 2;
+            try
+            {
+                const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+                auto planner = std::make_shared<cirrt::CIRRTstar>(setup.si, p == 0);
+                planner->setSeed(static_cast<std::uint_fast32_t>(seedBase + mine[k]));
+                planner->setProblemDefinition(setup.pdef);
+                planner->setup();
+                // The termination condition is evaluated every iteration (and often inside one): it records the
+                // state of the search at each checkpoint it passes, without a second thread.
+                std::vector<Sample> &out = results[p][k];
+                std::size_t c = 0;
+                const ompl::time::point start = ompl::time::now();
+                planner->solve(ompl::base::PlannerTerminationCondition(
+                    [&]
+                    {
+                        const double elapsed = ompl::time::seconds(ompl::time::now() - start);
+                        while (c < times.size() && elapsed >= times[c])
+                            out[c++] = {planner->getBestTime(), planner->getNodeCount()};
+                        return c == times.size();
+                    }));
+                while (c < times.size())
+                    out[c++] = {planner->getBestTime(), planner->getNodeCount()};
+            }
+            catch (const std::exception &e)
+            {
+                std::lock_guard<std::mutex> lock(errorMutex);
+                error = e.what();
+            }
+            const std::size_t d = ++done;
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            std::fprintf(stderr, "\rmonte_carlo: %zu/%zu runs, %.0f s elapsed, about %.0f s left   ", d, total, elapsed,
+                         elapsed / static_cast<double>(d) * static_cast<double>(total - d));
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned long j = 0; j < std::min<unsigned long>(jobs, total); ++j)
+        pool.emplace_back(worker);
+    for (auto &t : pool)
+        t.join();
+    std::fprintf(stderr, "\n");
+    if (!error.empty())
+    {
+        std::cerr << "monte_carlo: " << error << "\n";
+        return 2;
+    }
+
+    const char *names[2] = {"CIRRTstar", "CERRTstar"};
+    if (!csvPath.empty())
+    {
+        std::ofstream csv(csvPath);
+        if (!csv)
+        {
+            std::cerr << "monte_carlo: " << csvPath << ": cannot write\n";
+            return 2;
+        }
+        csv << "planner,run,seed,time,best_trajectory_time,nodes\n";
+        csv.precision(10);
+        for (int p = 0; p < 2; ++p)
+            for (std::size_t k = 0; k < mine.size(); ++k)
+                for (std::size_t c = 0; c < times.size(); ++c)
+                {
+                    const Sample &s = results[p][k][c];
+                    csv << names[p] << ',' << mine[k] << ',' << seedBase + mine[k] << ',' << times[c] << ',';
+                    if (std::isfinite(s.best))
+                        csv << s.best;
+                    csv << ',' << s.nodes << '\n';
+                }
+    }
+    // medians per checkpoint; unsolved runs count as infinitely long (the median is then undefined until more
+    // than half of the runs have a solution)
+    std::FILE *summary = summaryPath.empty() ? stdout : std::fopen(summaryPath.c_str(), "w");
+    if (summary == nullptr)
+    {
+        std::cerr << "monte_carlo: " << summaryPath << ": cannot write\n";
+        return 2;
+    }
+    std::fprintf(summary, "planner,time,runs,solved_fraction,median_best_trajectory_time,median_nodes\n");
+    for (int p = 0; p < 2; ++p)
+        for (std::size_t c = 0; c < times.size(); ++c)
+        {
+            std::vector<double> best, nodes;
+            std::size_t solved = 0;
+            for (std::size_t k = 0; k < mine.size(); ++k)
+            {
+                best.push_back(results[p][k][c].best);
+                nodes.push_back(static_cast<double>(results[p][k][c].nodes));
+                solved += std::isfinite(results[p][k][c].best);
+            }
+            const double m = median(best);
+            std::fprintf(summary, "%s,%.4g,%zu,%.4f,%s,%.1f\n", names[p], times[c], mine.size(),
+                         static_cast<double>(solved) / static_cast<double>(mine.size()),
+                         std::isfinite(m) ? std::to_string(m).c_str() : "", median(nodes));
+        }
+    if (summary != stdout)
+        std::fclose(summary);
+    return 0;
+}
