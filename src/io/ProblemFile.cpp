@@ -71,6 +71,7 @@ namespace
             {"problem.collision.kappa", "tangential impulse constant"},
             {"problem.collision.max_normal_speed", "largest survivable normal impact speed (m/s)"},
             {"problem.collision.time_tolerance", "contact time tolerance (s)"},
+            {"problem.goal.threshold", "goal region threshold of planners that cannot reach the goal state exactly"},
             {"problem.time_horizon", "time bound of the state space (s)"},
             {"problem.gravity", "magnitude of gravity, along -z (m/s^2)"},
             {"benchmark.time_limit", "time per run (s)"},
@@ -453,6 +454,7 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
     p.kappa = r.real("problem.collision.kappa", p.kappa, Range::NonNegative);
     p.maxNormalSpeed = r.real("problem.collision.max_normal_speed", p.maxNormalSpeed, Range::Positive, true);
     p.contactTimeTolerance = r.real("problem.collision.time_tolerance", p.contactTimeTolerance, Range::Positive);
+    p.goalThreshold = r.real("problem.goal.threshold", p.goalThreshold, Range::Positive);
     p.timeHorizon = r.real("problem.time_horizon", p.timeHorizon, Range::Positive);
     p.gravity = r.real("problem.gravity", p.gravity, Range::Positive);
 
