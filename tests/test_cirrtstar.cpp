@@ -209,7 +209,9 @@ TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
             EXPECT_NEAR(t.pdef->getSolutionPath()->length(), trajectory->getDuration(), 1e-9);
             validate(*trajectory);
             if (!ci)
+            {
                 EXPECT_TRUE(trajectory->getCollisions().empty());
+            }
             // keep optimising for a while: still valid, never later
             const double first = p->getBestTime();
             p->solve(iterations(p, p->getIterationCount() + 500));
@@ -334,6 +336,6 @@ TEST(CIRRTstar, ParametersAndProgressProperties)
     p->solve(iterations(p, 500));
     EXPECT_EQ(props.at("nodes INTEGER")(), std::to_string(p->getNodeCount()));
     EXPECT_EQ(props.at("iterations INTEGER")(), "500");
-    if (p->getBestTrajectory())
-        EXPECT_NEAR(std::stod(props.at("best cost REAL")()), p->getBestTime(), 1e-6);
+    ASSERT_TRUE(p->getBestTrajectory());
+    EXPECT_NEAR(std::stod(props.at("best cost REAL")()), p->getBestTime(), 1e-6);
 }

@@ -5,6 +5,7 @@
 
 #include "cirrt/planners/CIRRTstar.h"
 
+#include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <ompl/base/PlannerData.h>
@@ -334,13 +335,16 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get());
-    if (goal == nullptr)
+    if (const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
+        goalState_ = fromOmpl(goal->getState());
+    else if (const auto *region = dynamic_cast<const MulticopterGoalRegion *>(pdef_->getGoal().get()))
+        goalState_ = region->getGoalState();  // the region's centre, reached exactly
+    else
     {
-        OMPL_ERROR("%s: the goal must be an ompl::base::GoalState (an exact goal state)", getName().c_str());
+        OMPL_ERROR("%s: the goal must be an ompl::base::GoalState or a cirrt::MulticopterGoalRegion",
+                   getName().c_str());
         return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
-    goalState_ = fromOmpl(goal->getState());
     haveGoal_ = true;
     if (nodes_.empty())
     {

@@ -41,7 +41,8 @@ namespace cirrt
 
         The space information's motion validator must be a MulticopterMotionValidator (it supplies the input
         limits, the world, the vehicle radius and the collision model); the goal must be an
-        ompl::base::GoalState (an exact goal state; its time is ignored).
+        ompl::base::GoalState (an exact goal state; its time is ignored) or a MulticopterGoalRegion, whose goal
+        state the planner reaches exactly.
 
         Parameters: see the constructor's declareParam calls and the README. Progress properties: "best cost"
         (best trajectory time), "iterations", "nodes", "collision nodes". */
