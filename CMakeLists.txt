@@ -39,6 +39,10 @@ add_library(cirrt
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp
     src/spaces/MulticopterStateSpace.cpp
+    src/spaces/TrajectoryDurationObjective.cpp
+    src/spaces/MulticopterGoalRegion.cpp
+    src/spaces/TripleIntegratorPropagator.cpp
+    src/spaces/ControlSetup.cpp
     src/collision/RestitutionCollisionModel.cpp
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp

@@ -14,6 +14,7 @@ set(CIRRT_TEST_SOURCES
     test_problem_file.cpp
     test_trajectory_io.cpp
     test_cirrtstar.cpp
+    test_stock_components.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

@@ -1,0 +1,3 @@
+#include "cirrt/spaces/ControlSetup.h"
+#include <gtest/gtest.h>
+TEST(StockComponents, Placeholder) {}
