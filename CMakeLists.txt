@@ -54,6 +54,7 @@ add_library(cirrt
     src/io/ProblemFile.cpp
     src/io/TrajectoryIO.cpp
     src/tools/PlannerRegistry.cpp
+    src/tools/MulticopterBenchmark.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt

@@ -1,0 +1,421 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/tools/MulticopterBenchmark.h"
+
+#include "cirrt/collision/MulticopterStateValidityChecker.h"
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/spaces/ControlSetup.h"
+#include "cirrt/spaces/MulticopterStateSpace.h"
+#include "cirrt/tools/PlannerRegistry.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/config.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace
+{
+    std::string format(double value)
+    {
+        if (std::isinf(value))
+            return value > 0 ? "inf" : "-inf";
+        std::ostringstream s;
+        s.precision(12);
+        s << value;
+        return s.str();
+    }
+
+    double stateTime(const ompl::base::State *state)
+    {
+        return state->as<cirrt::MulticopterStateSpace::StateType>()->getTime();
+    }
+
+    cirrt::KinematicState kinematic(const ompl::base::State *state)
+    {
+        const auto *s = state->as<cirrt::MulticopterStateSpace::StateType>();
+        return {s->position3(), s->velocity3(), s->acceleration3()};
+    }
+
+    /** Duration and jerk cost of a solution path of any of the planners. */
+    struct PathFigures
+    {
+        double duration{std::numeric_limits<double>::infinity()};
+        double jerkCost{std::numeric_limits<double>::quiet_NaN()};
+        std::size_t contacts{0};
+    };
+
+    PathFigures figures(const ompl::base::PathPtr &path)
+    {
+        PathFigures f;
+        if (const auto *t = dynamic_cast<const cirrt::MulticopterTrajectory *>(path.get()))
+        {
+            f.duration = t->getDuration();
+            f.jerkCost = t->getJerkCost();
+            f.contacts = t->getCollisions().size();
+        }
+        else if (const auto *g = dynamic_cast<const ompl::geometric::PathGeometric *>(path.get()))
+        {
+            // consecutive states are joined by the minimum-jerk primitive (the motion validator's motions)
+            const std::size_t n = g->getStateCount();
+            if (n > 0)
+                f.duration = stateTime(g->getState(n - 1)) - stateTime(g->getState(0));
+            f.jerkCost = 0.0;
+            for (std::size_t i = 0; i + 1 < n; ++i)
+            {
+                const double T = stateTime(g->getState(i + 1)) - stateTime(g->getState(i));
+                if (!(T > 0.0))
+                    continue;
+                const cirrt::KinematicState a = kinematic(g->getState(i)), b = kinematic(g->getState(i + 1));
+                f.jerkCost += cirrt::MinimumJerkPrimitive(a.position, a.velocity, a.acceleration, b.position,
+                                                          b.velocity, b.acceleration, T)
+                                  .getCost();
+            }
+        }
+        else if (auto *c = dynamic_cast<ompl::control::PathControl *>(path.get()))
+        {
+            // piecewise-constant jerk: the integral of |j|^2 is the sum of |j_k|^2 dt_k
+            f.duration = 0.0;
+            f.jerkCost = 0.0;
+            const auto *csi = static_cast<const ompl::control::SpaceInformation *>(c->getSpaceInformation().get());
+            const unsigned int dimension = csi->getControlSpace()->getDimension();
+            for (std::size_t k = 0; k < c->getControlCount(); ++k)
+            {
+                const double dt = c->getControlDuration(k);
+                const auto *u = c->getControl(k)->as<ompl::control::RealVectorControlSpace::ControlType>();
+                double j2 = 0.0;
+                for (unsigned int i = 0; i < dimension; ++i)
+                    j2 += u->values[i] * u->values[i];
+                f.duration += dt;
+                f.jerkCost += j2 * dt;
+            }
+        }
+        else if (path)
+            f.duration = path->length();
+        return f;
+    }
+
+    /** Everything a run needs, built the same way for every planner. */
+    struct RunSetup
+    {
+        std::string full;  // registry name
+        cirrt::ProblemSetup setup;
+        ompl::base::SpaceInformationPtr si;
+        ompl::base::ProblemDefinitionPtr pdef;
+        ompl::base::PlannerPtr planner;
+    };
+
+    RunSetup prepare(const cirrt::Problem &problem, const cirrt::PlannerEntry &entry)
+    {
+        const auto where = [&](int line)
+        { return problem.source + ": line " + std::to_string(line) + ": planner '" + entry.type + "'"; };
+        std::string full;
+        try
+        {
+            full = cirrt::resolvePlannerName(entry.type);
+        }
+        catch (const ompl::Exception &e)
+        {
+            throw ompl::Exception(where(entry.line) + ": " + e.what());
+        }
+        RunSetup r{full, cirrt::makeProblemSetup(problem), nullptr, nullptr, nullptr};
+        r.si = cirrt::isControlPlanner(full) ? cirrt::makeControlSpaceInformation(r.setup, problem) : r.setup.si;
+        r.pdef = cirrt::makeGoalRegionProblemDefinition(r.si, problem, problem.goalThreshold);
+        r.planner = cirrt::allocatePlanner(full, r.si);
+        for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+        {
+            const auto &[key, value] = entry.parameters[k];
+            const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
+            std::string why;
+            try
+            {
+                if (!r.planner->params().hasParam(key))
+                {
+                    std::vector<std::string> names;
+                    r.planner->params().getParamNames(names);
+                    std::string known;
+                    for (const auto &n : names)
+                        known += (known.empty() ? "" : ", ") + n;
+                    why = "unknown parameter (" + r.planner->getName() + " has: " + known + ")";
+                }
+                else if (!r.planner->params().setParam(key, value))
+                    why = "bad value";
+            }
+            catch (const ompl::Exception &e)
+            {
+                why = e.what();
+            }
+            if (!why.empty())
+                throw ompl::Exception(where(line) + ": parameter '" + key + "' = '" + value + "': " + why);
+        }
+        if (!entry.name.empty())
+            r.planner->setName(entry.name);
+        r.planner->setProblemDefinition(r.pdef);
+        r.planner->setup();
+        return r;
+    }
+
+    std::string logName(const RunSetup &r)
+    {
+        const std::string name = r.planner->getName();
+        if (dynamic_cast<const cirrt::CIRRTstar *>(r.planner.get()) != nullptr)
+            return name;
+        return (cirrt::isControlPlanner(r.full) ? "control_" : "geometric_") + name;
+    }
+}  // namespace
+
+std::vector<std::string> cirrt::checkPlannerEntries(const Problem &problem)
+{
+    std::vector<std::string> names;
+    for (const auto &entry : problem.planners)
+        names.push_back(logName(prepare(problem, entry)));
+    return names;
+}
+
+cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const PlannerEntry &entry, double time,
+                                            double memory, std::uint_fast32_t seed)
+{
+    static std::atomic<bool> seeded{false};
+    if (!seeded.exchange(true))
+        ompl::RNG::setSeed(seed);  // effective in a fresh process only (before the first random number)
+    RunSetup r = prepare(problem, entry);
+    auto *ours = dynamic_cast<CIRRTstar *>(r.planner.get());
+    if (ours != nullptr)
+        ours->setSeed(seed);
+
+    BenchmarkRun run;
+    run.plannerName = logName(r);
+    r.planner->params().getParams(run.parameters);
+
+    // time to first solution: the first intermediate solution reported, or the first one seen
+    const ompl::time::point start = ompl::time::now();
+    std::atomic<double> firstSolution{std::numeric_limits<double>::infinity()};
+    const auto noteSolution = [&]
+    {
+        double expected = std::numeric_limits<double>::infinity();
+        firstSolution.compare_exchange_strong(expected, ompl::time::seconds(ompl::time::now() - start));
+    };
+    r.pdef->setIntermediateSolutionCallback(
+        [&](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &, const ompl::base::Cost &)
+        { noteSolution(); });
+
+    // progress properties, sampled by a second thread as ompl::tools::Benchmark does; the memory limit too
+    const auto properties = r.planner->getPlannerProgressProperties();
+    const bool reportsBestCost = properties.count("best cost REAL") > 0;
+    const auto sample = [&]
+    {
+        std::map<std::string, std::string> s;
+        for (const auto &[name, value] : properties)
+            s[name] = value();
+        if (!reportsBestCost)
+        {
+            const ompl::base::PathPtr path = r.pdef->hasSolution() ? r.pdef->getSolutionPath() : nullptr;
+            s["best cost REAL"] = format(path ? figures(path).duration : std::numeric_limits<double>::infinity());
+        }
+        s["time REAL"] = format(ompl::time::seconds(ompl::time::now() - start));
+        return s;
+    };
+    const ompl::machine::MemUsage_t memoryStart = ompl::machine::getProcessMemoryUsage();
+    const auto memoryLimit = static_cast<ompl::machine::MemUsage_t>(memory * 1024.0 * 1024.0);
+    std::atomic<bool> outOfMemory{false}, finished{false};
+    std::mutex mutex;
+    std::condition_variable wake;
+    run.progress.push_back(sample());
+    std::thread sampler(
+        [&]
+        {
+            std::unique_lock<std::mutex> lock(mutex);
+            while (!wake.wait_for(lock, std::chrono::duration<double>(progressInterval), [&] { return finished.load(); }))
+            {
+                run.progress.push_back(sample());
+                if (r.pdef->hasSolution())
+                    noteSolution();
+                if (ompl::machine::getProcessMemoryUsage() > memoryStart + memoryLimit)
+                    outOfMemory = true;
+            }
+        });
+    ompl::base::PlannerStatus status;
+    try
+    {
+        status = r.planner->solve(ompl::base::plannerOrTerminationCondition(
+            ompl::base::timedPlannerTerminationCondition(time),
+            ompl::base::PlannerTerminationCondition([&outOfMemory] { return outOfMemory.load(); })));
+    }
+    catch (const std::exception &)
+    {
+        status = ompl::base::PlannerStatus::CRASH;
+    }
+    const double used = ompl::time::seconds(ompl::time::now() - start);
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+    }
+    wake.notify_all();
+    sampler.join();
+    run.progress.push_back(sample());
+    const ompl::machine::MemUsage_t memoryEnd = ompl::machine::getProcessMemoryUsage();
+
+    auto &p = run.properties;
+    p["time REAL"] = format(used);
+    p["memory REAL"] = format(static_cast<double>(memoryEnd > memoryStart ? memoryEnd - memoryStart : 0) /
+                              (1024.0 * 1024.0));
+    p["status ENUM"] = std::to_string(static_cast<int>(static_cast<ompl::base::PlannerStatus::StatusType>(status)));
+    p["seed INTEGER"] = std::to_string(seed);
+    const bool solved = r.pdef->hasSolution();
+    p["solved BOOLEAN"] = r.pdef->hasExactSolution() ? "1" : "0";
+    if (r.si->getMotionValidator())
+        p["valid segment fraction REAL"] = format(r.si->getMotionValidator()->getValidMotionFraction());
+    PathFigures f;
+    if (solved)
+    {
+        noteSolution();
+        const ompl::base::PathPtr path = r.pdef->getSolutionPath();
+        f = figures(path);
+        p["approximate solution BOOLEAN"] = r.pdef->hasApproximateSolution() ? "1" : "0";
+        p["solution difference REAL"] = format(r.pdef->getSolutionDifference());
+        p["solution length REAL"] = format(path->length());
+        p["correct solution BOOLEAN"] = path->check() ? "1" : "0";
+        p["trajectory duration REAL"] = format(f.duration);
+        p["jerk cost REAL"] = format(f.jerkCost);
+        p["time to first solution REAL"] = format(firstSolution.load());
+    }
+    p["contacts INTEGER"] = std::to_string(f.contacts);
+    ompl::base::PlannerData data(r.si);
+    r.planner->getPlannerData(data);
+    p["graph states INTEGER"] = std::to_string(data.numVertices());
+    p["graph motions INTEGER"] = std::to_string(data.numEdges());
+    if (ours != nullptr)
+    {
+        p["nodes INTEGER"] = std::to_string(ours->getNodeCount());
+        p["collision nodes INTEGER"] = std::to_string(ours->getCollisionNodeCount());
+        p["collision checks INTEGER"] = std::to_string(ours->getCollisionCheckCount());
+        p["primitives INTEGER"] = std::to_string(ours->getPrimitiveCount());
+    }
+    else
+    {
+        p["nodes INTEGER"] = std::to_string(data.numVertices());
+        p["collision nodes INTEGER"] = "0";
+        if (isControlPlanner(r.full))
+        {
+            // control planners check states: every propagation step
+            const auto *checker =
+                dynamic_cast<const MulticopterStateValidityChecker *>(r.si->getStateValidityChecker().get());
+            p["collision checks INTEGER"] = std::to_string(checker ? checker->getCheckCount() : 0);
+            p["primitives INTEGER"] = "0";
+        }
+        else
+        {
+            // every motion the geometric planners check is one primitive
+            p["collision checks INTEGER"] = std::to_string(r.setup.motionValidator->getCheckCount());
+            p["primitives INTEGER"] = std::to_string(r.setup.motionValidator->getCheckCount());
+        }
+    }
+    return run;
+}
+
+nlohmann::json cirrt::toJson(const BenchmarkRun &run)
+{
+    return {{"planner", run.plannerName},
+            {"properties", run.properties},
+            {"parameters", run.parameters},
+            {"progress", run.progress}};
+}
+
+cirrt::BenchmarkRun cirrt::benchmarkRunFromJson(const nlohmann::json &json)
+{
+    BenchmarkRun run;
+    try
+    {
+        run.plannerName = json.at("planner").get<std::string>();
+        run.properties = json.at("properties").get<ompl::tools::Benchmark::RunProperties>();
+        run.parameters = json.at("parameters").get<ompl::tools::Benchmark::RunProperties>();
+        run.progress = json.at("progress").get<ompl::tools::Benchmark::RunProgressData>();
+    }
+    catch (const nlohmann::json::exception &e)
+    {
+        throw ompl::Exception(std::string("benchmark run: malformed record: ") + e.what());
+    }
+    return run;
+}
+
+cirrt::MulticopterBenchmark::MulticopterBenchmark(ompl::geometric::SimpleSetup &setup, const std::string &name,
+                                                  double maxTime, double maxMemory, unsigned int runCount)
+  : ompl::tools::Benchmark(setup, name)
+{
+    exp_.maxTime = maxTime;
+    exp_.maxMem = maxMemory;
+    exp_.runCount = runCount;
+    exp_.startTime = ompl::time::now();
+    exp_.totalDuration = 0.0;
+    exp_.host = ompl::machine::getHostname();
+    exp_.cpuInfo = ompl::machine::getCPUInfo();
+    exp_.seed = 0;
+}
+
+void cirrt::MulticopterBenchmark::addRun(const BenchmarkRun &run)
+{
+    PlannerExperiment *experiment = nullptr;
+    for (auto &e : exp_.planners)
+        if (e.name == run.plannerName)
+            experiment = &e;
+    if (experiment == nullptr)
+    {
+        exp_.planners.emplace_back();
+        experiment = &exp_.planners.back();
+        experiment->name = run.plannerName;
+        experiment->common = run.parameters;
+        if (!run.progress.empty())
+            for (const auto &entry : run.progress.front())
+                experiment->progressPropertyNames.push_back(entry.first);
+    }
+    experiment->runs.push_back(run.properties);
+    experiment->runsProgressData.push_back(run.progress);
+}
+
+void cirrt::MulticopterBenchmark::setSetupInfo(const std::string &info)
+{
+    exp_.setupInfo = info;
+}
+
+void cirrt::MulticopterBenchmark::finish(double totalDuration, std::uint_fast32_t seed)
+{
+    exp_.totalDuration = totalDuration;
+    exp_.seed = seed;
+}
+
+bool cirrt::MulticopterBenchmark::saveResultsToStream(std::ostream &out) const
+{
+    std::ostringstream log;
+    if (!ompl::tools::Benchmark::saveResultsToStream(log))
+        return false;
+    std::string text = log.str();
+    const std::string version = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                                std::to_string(OMPL_PATCH_VERSION);
+    const std::size_t eol = text.find('\n');
+    if (text.rfind("OMPL version", 0) == 0 && eol != std::string::npos)
+        text = "OMPL version " + version + text.substr(eol);
+    out << text;
+    return static_cast<bool>(out);
+}
+
+void cirrt::MulticopterBenchmark::benchmark(const Request &)
+{
+    throw ompl::Exception("MulticopterBenchmark: runs are made by runBenchmarkOnce() and added with addRun()");
+}
