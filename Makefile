@@ -17,7 +17,14 @@ build: deps
 	cmake --preset $(PRESET)
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
-test: build
+# Planner Arena (PyPI's plannerarena) in a virtual environment, for the test that loads our database with it.
+PLANNERARENA := build/plannerarena/bin/plannerarena
+
+$(PLANNERARENA):
+	$(PYTHON) -m venv build/plannerarena
+	build/plannerarena/bin/pip install --quiet plannerarena
+
+test: build $(PLANNERARENA)
 	ctest --preset $(PRESET) -j $(JOBS)
 
 # The paper's two scenes, collision-inclusive (CIRRTstar) against collision-exclusive (CERRTstar): the tunnel after

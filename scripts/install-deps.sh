@@ -17,8 +17,9 @@ packages=(
     nlohmann-json3-dev libboost-program-options-dev
     # tests and micro benchmarks
     libgtest-dev libbenchmark-dev
-    # benchmarks: ompl_benchmark_statistics (OMPL's log -> Planner Arena database)
-    ompl-demos
+    # benchmarks: ompl_benchmark_statistics (OMPL's log -> Planner Arena database); a virtual environment for
+    # Planner Arena itself (from PyPI)
+    ompl-demos python3-venv
     # plots (Debian's /usr/bin/python3 with matplotlib)
     python3 python3-matplotlib
 )

@@ -56,3 +56,43 @@ add_executable(cirrt_benchmark cirrt_benchmark.cpp)
 target_link_libraries(cirrt_benchmark PRIVATE cirrt::cirrt)
 target_compile_options(cirrt_benchmark PRIVATE ${CIRRT_WARNINGS})
 install(TARGETS cirrt_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(CIRRT_BUILD_TESTS)
+    set(bench_dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_test)
+    set(checks ${PROJECT_SOURCE_DIR}/tests/benchmark)
+    # A tiny config end to end: log, database, every planner, our run columns, progress rows; and Planner Arena's
+    # loader on the database when `make test` has installed it (build/plannerarena), else skipped (exit 77).
+    add_test(NAME CirrtBenchmark.TinyConfigToDatabase
+        COMMAND sh -c "rm -rf $1 && \"$0\" $2 --output $1 --jobs 2 --db $1/tiny.db >/dev/null && /usr/bin/python3 $3/check_benchmark_db.py $1/tiny.db"
+                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/full ${data}/tiny_benchmark.cfg ${checks})
+    set(plannerarena_python ${PROJECT_SOURCE_DIR}/build/plannerarena/bin/python)
+    add_test(NAME PlannerArena.LoadsTheDatabase
+        COMMAND sh -c "test -x $4 || { echo 'no Planner Arena in build/plannerarena: make test installs it'; exit 77; }; rm -rf $1 && \"$0\" $2 --output $1 --db $1/tiny.db --jobs 2 >/dev/null && /usr/bin/python3 $3/check_benchmark_db.py $1/tiny.db $4"
+                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/arena ${data}/tiny_benchmark.cfg ${checks}
+                ${plannerarena_python})
+    set_tests_properties(PlannerArena.LoadsTheDatabase PROPERTIES SKIP_RETURN_CODE 77)
+    # shards partition the runs: the union of 2 shards has the seeds of the unsharded run
+    add_test(NAME CirrtBenchmark.ShardsPartitionTheRuns
+        COMMAND sh -c "rm -rf $1 && \"$0\" $2 --output $1/full --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 0/2 --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 1/2 --jobs 2 >/dev/null 2>&1 && /usr/bin/python3 $3/check_shards.py $1/full/tiny.log $1/tiny.shard-0-of-2.log $1/tiny.shard-1-of-2.log"
+                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/shards ${data}/tiny_benchmark.cfg ${checks})
+    # bad configs and options: exit status 2, the message naming the file, line and key
+    foreach(case
+            "section|${data}/bad_bench_section.cfg|line 9: unknown section"
+            "planner|${data}/bad_bench_planner.cfg|line 10: planner 'rrtconnect': unknown planner"
+            "ambiguous|${data}/bad_bench_ambiguous.cfg|line 10: planner 'rrt': ambiguous planner name 'rrt': one of geometric_rrt, control_rrt"
+            "parameter|${data}/bad_bench_parameter.cfg|line 11: planner 'control_sst': parameter 'selection_radiuss'"
+            "value|${data}/bad_bench_value.cfg|line 10: key 'time_limit' in .benchmark.: expected a number, got 'fast'"
+            "world|${data}/bad_bench_world.cfg|line 2: key 'world'.*no_such_world.yaml"
+            "shard|${data}/tiny_benchmark.cfg|--shard|2/2|--shard: expected 0 <= I < N"
+            "runs|${data}/tiny_benchmark.cfg|--runs|0|--runs"
+            "no_config|--jobs|2|no config file")
+        string(REPLACE "|" ";" fields "${case}")
+        list(GET fields 0 name)
+        list(GET fields -1 message)
+        list(REMOVE_AT fields 0 -1)
+        add_test(NAME CirrtBenchmark.BadInputExits2_${name}
+            COMMAND sh -c "\"$0\" \"$@\" --output ${bench_dir}/bad 2>&1; test $? -eq 2 && echo EXIT2"
+                    $<TARGET_FILE:cirrt_benchmark> ${fields})
+        set_tests_properties(CirrtBenchmark.BadInputExits2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}(.|\n)*EXIT2")
+    endforeach()
+endif()
