@@ -24,7 +24,9 @@ if(CIRRT_BUILD_TESTS)
     # exit status 2 and a message naming the option, key or file
     foreach(case
             "missing_file|--planner|cirrtstar|/nonexistent.cfg|nonexistent.cfg"
-            "unknown_planner|${configs}/tunnel.cfg|--planner|rrt|unknown planner 'rrt'"
+            "unknown_planner|${configs}/tunnel.cfg|--planner|rrtconnect|unknown planner 'rrtconnect'"
+            "ambiguous_planner|${configs}/tunnel.cfg|--planner|rrt|ambiguous planner name 'rrt': one of geometric_rrt, control_rrt"
+            "control_planner_json|${configs}/tunnel.cfg|--planner|control_sst|--json|x.json|piecewise-constant jerk"
             "bad_time|${configs}/tunnel.cfg|--time|-1|--time"
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"

@@ -11,6 +11,7 @@
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/tools/MulticopterBenchmark.h"
 #include "cirrt/tools/PlannerRegistry.h"
 
 #include <ompl/base/PlannerData.h>
@@ -42,13 +43,15 @@ namespace
     const char *usage =
         "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE]\n"
         "                  [--csv-step SEC] [--plot FILE] [--quiet]\n"
-        "  --planner NAME  cirrtstar (collision-inclusive, default) or cerrtstar (collision-exclusive)\n"
+        "  --planner NAME  cirrtstar (collision-inclusive, default), cerrtstar (collision-exclusive), or an OMPL\n"
+        "                  planner by its benchmark name (geometric_rrtstar, control_sst; a unique short name works)\n"
         "  --time SEC      planning time (default 1)\n"
         "  --seed N        seed of OMPL's random number generators (default: OMPL's random seed)\n"
         "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
         "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
         "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib)\n"
-        "exit status: 0 solved, 1 not solved in time, 2 bad input\n";
+        "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
+        "approximately, 2 bad input\n";
 
     double positiveNumber(const std::string &option, const std::string &text)
     {
@@ -81,7 +84,7 @@ int main(int argc, char **argv)
     bool haveSeed = false, quiet = false;
     unsigned long seed = 0;
     cirrt::Problem problem;
-    std::optional<cirrt::ProblemSetup> setup;
+    std::optional<cirrt::PlannerSetup> setup;
     ompl::base::PlannerPtr planner;
     try
     {
@@ -135,38 +138,31 @@ int main(int argc, char **argv)
         ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_WARN : ompl::msg::LOG_WARN);
 
         problem = cirrt::loadProblem(problemPath);
-        setup.emplace(cirrt::makeProblemSetup(problem));
-        planner = cirrt::allocatePlanner(plannerName, setup->si);
-        // the problem file's parameters of this planner type, if it lists it
-        for (const auto &entry : problem.planners)
+        // the problem file's entry of this planner (its parameters and name), if it lists it
+        cirrt::PlannerEntry entry;
+        entry.type = plannerName;
+        const std::string type = cirrt::resolvePlannerName(plannerName);
+        for (const auto &e : problem.planners)
         {
-            if (lower(entry.type) != plannerName)
-                continue;
-            for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+            std::string t;
+            try
             {
-                const auto &[key, text] = entry.parameters[k];
-                const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
-                std::string why;
-                try
-                {
-                    if (!planner->params().hasParam(key))
-                        why = "unknown parameter";
-                    else if (!planner->params().setParam(key, text))
-                        why = "bad value";
-                }
-                catch (const ompl::Exception &e)
-                {
-                    why = e.what();
-                }
-                if (!why.empty())
-                    throw ompl::Exception(problemPath + ": line " + std::to_string(line) + ": planner '" + entry.type +
-                                          "': parameter '" + key + "' = '" + text + "': " + why);
+                t = cirrt::resolvePlannerName(e.type);
             }
-            if (!entry.name.empty())
-                planner->setName(entry.name);
+            catch (const ompl::Exception &)
+            {
+                continue;  // another planner's problem; not ours to judge here
+            }
+            if (t == type)
+                entry = e;
         }
-        planner->setProblemDefinition(setup->pdef);
-        planner->setup();
+        if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
+            throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
+                           "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");
+        setup.emplace(cirrt::makePlannerSetup(problem, entry));
+        planner = setup->planner;
+        if (auto *ours = dynamic_cast<cirrt::CIRRTstar *>(planner.get()); ours != nullptr && haveSeed)
+            ours->setSeed(static_cast<std::uint_fast32_t>(seed));  // as cirrt_benchmark's run with this seed
     }
     catch (const BadInput &e)
     {
@@ -180,15 +176,29 @@ int main(int argc, char **argv)
     }
 
     const ompl::base::PlannerStatus status = planner->solve(time);
-    const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    const bool solved = setup->pdef->hasExactSolution();
+    const bool approximate = !solved && setup->pdef->hasApproximateSolution();
     auto *cirrt = dynamic_cast<cirrt::CIRRTstar *>(planner.get());
-    const cirrt::MulticopterTrajectoryPtr trajectory = cirrt != nullptr ? cirrt->getBestTrajectory() : nullptr;
+    cirrt::MulticopterTrajectoryPtr trajectory;
+    if (cirrt != nullptr)
+        trajectory = cirrt->getBestTrajectory();
+    else if (setup->pdef->hasSolution())
+        if (const auto *path =
+                dynamic_cast<const ompl::geometric::PathGeometric *>(setup->pdef->getSolutionPath().get()))
+            trajectory = cirrt::MulticopterTrajectory::fromPathGeometric(*path);
+    ompl::base::PlannerData data(setup->si);
+    planner->getPlannerData(data);
+    (void)status;
 
     std::printf("%s: %s planner=%s trajectory_time=%.6g jerk_cost=%.6g nodes=%zu collision_nodes=%zu contacts=%zu\n",
-                problem.name.c_str(), solved ? "solved" : "not_solved", planner->getName().c_str(),
-                trajectory ? trajectory->getDuration() : NAN, trajectory ? trajectory->getJerkCost() : NAN,
-                cirrt ? cirrt->getNodeCount() : 0, cirrt ? cirrt->getCollisionNodeCount() : 0,
-                trajectory ? trajectory->getCollisions().size() : 0);
+                problem.name.c_str(),
+                solved        ? "solved"
+                : approximate ? "approximate"
+                              : "not_solved",
+                setup->logName.c_str(), trajectory ? trajectory->getDuration() : NAN,
+                trajectory ? trajectory->getJerkCost() : NAN,
+                cirrt ? cirrt->getNodeCount() : static_cast<std::size_t>(data.numVertices()),
+                cirrt ? cirrt->getCollisionNodeCount() : 0, trajectory ? trajectory->getCollisions().size() : 0);
 
     try
     {
@@ -202,8 +212,6 @@ int main(int argc, char **argv)
             nlohmann::json plan =
                 cirrt::trajectoryToJson(trajectory ? *trajectory : empty, planner->getName(), solved, gravity);
             plan["world"] = cirrt::worldToJson(*problem.world);
-            ompl::base::PlannerData data(setup->si);
-            planner->getPlannerData(data);
             plan["tree"] = cirrt::plannerDataToJson(data);
             const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
             plan["problem"] = {{"name", problem.name},

@@ -197,3 +197,20 @@ ompl::geometric::PathGeometric cirrt::MulticopterTrajectory::toPathGeometric(dou
     si_->freeState(state);
     return path;
 }
+
+std::shared_ptr<cirrt::MulticopterTrajectory>
+cirrt::MulticopterTrajectory::fromPathGeometric(const ompl::geometric::PathGeometric &path)
+{
+    auto trajectory = std::make_shared<MulticopterTrajectory>(path.getSpaceInformation());
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const auto *a = path.getState(i)->as<MulticopterStateSpace::StateType>();
+        const auto *b = path.getState(i + 1)->as<MulticopterStateSpace::StateType>();
+        const double T = b->getTime() - a->getTime();
+        if (!(T > 0.0))
+            continue;
+        trajectory->append(a->getTime(), MinimumJerkPrimitive(a->position3(), a->velocity3(), a->acceleration3(),
+                                                              b->position3(), b->velocity3(), b->acceleration3(), T));
+    }
+    return trajectory;
+}

@@ -112,80 +112,66 @@ namespace
         return f;
     }
 
-    /** Everything a run needs, built the same way for every planner. */
-    struct RunSetup
-    {
-        std::string full;  // registry name
-        cirrt::ProblemSetup setup;
-        ompl::base::SpaceInformationPtr si;
-        ompl::base::ProblemDefinitionPtr pdef;
-        ompl::base::PlannerPtr planner;
-    };
+}  // namespace
 
-    RunSetup prepare(const cirrt::Problem &problem, const cirrt::PlannerEntry &entry)
+cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const PlannerEntry &entry)
+{
+    const auto where = [&](int line)
+    { return problem.source + ": line " + std::to_string(line) + ": planner '" + entry.type + "'"; };
+    std::string full;
+    try
     {
-        const auto where = [&](int line)
-        { return problem.source + ": line " + std::to_string(line) + ": planner '" + entry.type + "'"; };
-        std::string full;
+        full = cirrt::resolvePlannerName(entry.type);
+    }
+    catch (const ompl::Exception &e)
+    {
+        throw ompl::Exception(where(entry.line) + ": " + e.what());
+    }
+    PlannerSetup r{full, cirrt::makeProblemSetup(problem), nullptr, nullptr, nullptr, ""};
+    r.si = cirrt::isControlPlanner(full) ? cirrt::makeControlSpaceInformation(r.setup, problem) : r.setup.si;
+    r.pdef = cirrt::makeGoalRegionProblemDefinition(r.si, problem, problem.goalThreshold);
+    r.planner = cirrt::allocatePlanner(full, r.si);
+    for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+    {
+        const auto &[key, value] = entry.parameters[k];
+        const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
+        std::string why;
         try
         {
-            full = cirrt::resolvePlannerName(entry.type);
+            if (!r.planner->params().hasParam(key))
+            {
+                std::vector<std::string> names;
+                r.planner->params().getParamNames(names);
+                std::string known;
+                for (const auto &n : names)
+                    known += (known.empty() ? "" : ", ") + n;
+                why = "unknown parameter (" + r.planner->getName() + " has: " + known + ")";
+            }
+            else if (!r.planner->params().setParam(key, value))
+                why = "bad value";
         }
         catch (const ompl::Exception &e)
         {
-            throw ompl::Exception(where(entry.line) + ": " + e.what());
+            why = e.what();
         }
-        RunSetup r{full, cirrt::makeProblemSetup(problem), nullptr, nullptr, nullptr};
-        r.si = cirrt::isControlPlanner(full) ? cirrt::makeControlSpaceInformation(r.setup, problem) : r.setup.si;
-        r.pdef = cirrt::makeGoalRegionProblemDefinition(r.si, problem, problem.goalThreshold);
-        r.planner = cirrt::allocatePlanner(full, r.si);
-        for (std::size_t k = 0; k < entry.parameters.size(); ++k)
-        {
-            const auto &[key, value] = entry.parameters[k];
-            const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
-            std::string why;
-            try
-            {
-                if (!r.planner->params().hasParam(key))
-                {
-                    std::vector<std::string> names;
-                    r.planner->params().getParamNames(names);
-                    std::string known;
-                    for (const auto &n : names)
-                        known += (known.empty() ? "" : ", ") + n;
-                    why = "unknown parameter (" + r.planner->getName() + " has: " + known + ")";
-                }
-                else if (!r.planner->params().setParam(key, value))
-                    why = "bad value";
-            }
-            catch (const ompl::Exception &e)
-            {
-                why = e.what();
-            }
-            if (!why.empty())
-                throw ompl::Exception(where(line) + ": parameter '" + key + "' = '" + value + "': " + why);
-        }
-        if (!entry.name.empty())
-            r.planner->setName(entry.name);
-        r.planner->setProblemDefinition(r.pdef);
-        r.planner->setup();
-        return r;
+        if (!why.empty())
+            throw ompl::Exception(where(line) + ": parameter '" + key + "' = '" + value + "': " + why);
     }
-
-    std::string logName(const RunSetup &r)
-    {
-        const std::string name = r.planner->getName();
-        if (dynamic_cast<const cirrt::CIRRTstar *>(r.planner.get()) != nullptr)
-            return name;
-        return (cirrt::isControlPlanner(r.full) ? "control_" : "geometric_") + name;
-    }
-}  // namespace
+    if (!entry.name.empty())
+        r.planner->setName(entry.name);
+    r.planner->setProblemDefinition(r.pdef);
+    r.planner->setup();
+    r.logName = dynamic_cast<const cirrt::CIRRTstar *>(r.planner.get()) != nullptr
+                    ? r.planner->getName()
+                    : (cirrt::isControlPlanner(full) ? "control_" : "geometric_") + r.planner->getName();
+    return r;
+}
 
 std::vector<std::string> cirrt::checkPlannerEntries(const Problem &problem)
 {
     std::vector<std::string> names;
     for (const auto &entry : problem.planners)
-        names.push_back(logName(prepare(problem, entry)));
+        names.push_back(makePlannerSetup(problem, entry).logName);
     return names;
 }
 
@@ -195,13 +181,13 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
     static std::atomic<bool> seeded{false};
     if (!seeded.exchange(true))
         ompl::RNG::setSeed(seed);  // effective in a fresh process only (before the first random number)
-    RunSetup r = prepare(problem, entry);
+    PlannerSetup r = makePlannerSetup(problem, entry);
     auto *ours = dynamic_cast<CIRRTstar *>(r.planner.get());
     if (ours != nullptr)
         ours->setSeed(seed);
 
     BenchmarkRun run;
-    run.plannerName = logName(r);
+    run.plannerName = r.logName;
     r.planner->params().getParams(run.parameters);
 
     // time to first solution: the first intermediate solution reported, or the first one seen
@@ -242,7 +228,8 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
         [&]
         {
             std::unique_lock<std::mutex> lock(mutex);
-            while (!wake.wait_for(lock, std::chrono::duration<double>(progressInterval), [&] { return finished.load(); }))
+            while (
+                !wake.wait_for(lock, std::chrono::duration<double>(progressInterval), [&] { return finished.load(); }))
             {
                 run.progress.push_back(sample());
                 if (r.pdef->hasSolution())
@@ -274,8 +261,8 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
 
     auto &p = run.properties;
     p["time REAL"] = format(used);
-    p["memory REAL"] = format(static_cast<double>(memoryEnd > memoryStart ? memoryEnd - memoryStart : 0) /
-                              (1024.0 * 1024.0));
+    p["memory REAL"] =
+        format(static_cast<double>(memoryEnd > memoryStart ? memoryEnd - memoryStart : 0) / (1024.0 * 1024.0));
     p["status ENUM"] = std::to_string(static_cast<int>(static_cast<ompl::base::PlannerStatus::StatusType>(status)));
     p["seed INTEGER"] = std::to_string(seed);
     const bool solved = r.pdef->hasSolution();
@@ -312,7 +299,7 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
     {
         p["nodes INTEGER"] = std::to_string(data.numVertices());
         p["collision nodes INTEGER"] = "0";
-        if (isControlPlanner(r.full))
+        if (isControlPlanner(r.type))
         {
             // control planners check states: every propagation step
             const auto *checker =
@@ -357,7 +344,7 @@ cirrt::BenchmarkRun cirrt::benchmarkRunFromJson(const nlohmann::json &json)
 
 cirrt::MulticopterBenchmark::MulticopterBenchmark(ompl::geometric::SimpleSetup &setup, const std::string &name,
                                                   double maxTime, double maxMemory, unsigned int runCount)
-  : ompl::tools::Benchmark(setup, name)
+    : ompl::tools::Benchmark(setup, name)
 {
     exp_.maxTime = maxTime;
     exp_.maxMem = maxMemory;

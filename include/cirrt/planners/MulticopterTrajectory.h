@@ -113,6 +113,11 @@ namespace cirrt
 
         void print(std::ostream &out) const override;
 
+        /** \brief The trajectory of a geometric planner's path on a MulticopterStateSpace: consecutive states
+            joined by the minimum-jerk primitive (the motion MulticopterMotionValidator checks); pairs that do not
+            advance in time are skipped. */
+        static std::shared_ptr<MulticopterTrajectory> fromPathGeometric(const ompl::geometric::PathGeometric &path);
+
         /** \brief States sampled every \e step seconds (and at every segment end and start). */
         ompl::geometric::PathGeometric toPathGeometric(double step) const;
 
