@@ -125,7 +125,7 @@ TEST(ProblemFile, LoadsTheTunnel)
     EXPECT_EQ(p.memLimit, 1000.0);
     EXPECT_EQ(p.runCount, 50u);
     EXPECT_EQ(p.output, "");
-    ASSERT_EQ(p.planners.size(), 2u);
+    ASSERT_EQ(p.planners.size(), 13u);
     EXPECT_EQ(p.planners[0].type, "cirrtstar");
     EXPECT_EQ(p.planners[1].type, "cerrtstar");
     for (const auto &planner : p.planners)
@@ -191,7 +191,7 @@ TEST(ProblemFile, LoadsTheGapAndTheGapIsPassable)
     EXPECT_EQ(p.kappa, 0.2);
     EXPECT_EQ(p.maxNormalSpeed, 6.5);
     EXPECT_EQ(p.runCount, 50u);
-    ASSERT_EQ(p.planners.size(), 2u);
+    ASSERT_EQ(p.planners.size(), 13u);
     EXPECT_EQ(p.planners[0].type, "cirrtstar");
     EXPECT_EQ(p.planners[1].type, "cerrtstar");
 

@@ -21,9 +21,9 @@
 
 double cirrt::jerkBound(unsigned int dimension, double minThrust, double maxBodyRate)
 {
-    const double bound = std::isinf(maxBodyRate) && maxBodyRate > 0.0 ?
-                             100.0 :
-                             minThrust * maxBodyRate / std::sqrt(static_cast<double>(dimension));
+    const double bound = std::isinf(maxBodyRate) && maxBodyRate > 0.0
+                             ? 100.0
+                             : minThrust * maxBodyRate / std::sqrt(static_cast<double>(dimension));
     if (!(bound > 0.0) || !std::isfinite(bound))
     {
         std::ostringstream s;
@@ -34,9 +34,9 @@ double cirrt::jerkBound(unsigned int dimension, double minThrust, double maxBody
     return bound;
 }
 
-ompl::control::SpaceInformationPtr cirrt::makeControlSpaceInformation(const ProblemSetup &setup,
-                                                                      const Problem &problem, double propagationStep,
-                                                                      unsigned int minSteps, unsigned int maxSteps)
+ompl::control::SpaceInformationPtr cirrt::makeControlSpaceInformation(const ProblemSetup &setup, const Problem &problem,
+                                                                      double propagationStep, unsigned int minSteps,
+                                                                      unsigned int maxSteps)
 {
     if (!setup.space)
         throw ompl::Exception("makeControlSpaceInformation: the setup has no state space");
@@ -44,8 +44,9 @@ ompl::control::SpaceInformationPtr cirrt::makeControlSpaceInformation(const Prob
         throw ompl::Exception("makeControlSpaceInformation: the propagation step must be positive and finite, got " +
                               std::to_string(propagationStep));
     if (minSteps < 1 || minSteps > maxSteps)
-        throw ompl::Exception("makeControlSpaceInformation: control durations must satisfy 1 <= min <= max steps, got " +
-                              std::to_string(minSteps) + " and " + std::to_string(maxSteps));
+        throw ompl::Exception(
+            "makeControlSpaceInformation: control durations must satisfy 1 <= min <= max steps, got " +
+            std::to_string(minSteps) + " and " + std::to_string(maxSteps));
     const unsigned int d = setup.space->getSpatialDimension();
     const double jmax = jerkBound(d, setup.inputs.getMinThrust(), setup.inputs.getMaxBodyRate());
 
@@ -79,4 +80,10 @@ ompl::base::ProblemDefinitionPtr cirrt::makeGoalRegionProblemDefinition(const om
     pdef->setGoal(std::make_shared<MulticopterGoalRegion>(si, problem.goal, threshold));
     pdef->setOptimizationObjective(std::make_shared<TrajectoryDurationObjective>(si));
     return pdef;
+}
+
+ompl::base::ProblemDefinitionPtr cirrt::makeGoalRegionProblemDefinition(const ompl::base::SpaceInformationPtr &si,
+                                                                        const Problem &problem)
+{
+    return makeGoalRegionProblemDefinition(si, problem, problem.goalThreshold);
 }

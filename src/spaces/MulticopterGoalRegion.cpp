@@ -15,7 +15,7 @@
 
 cirrt::MulticopterGoalRegion::MulticopterGoalRegion(const ompl::base::SpaceInformationPtr &si,
                                                     const KinematicState &goal, double threshold)
-  : ompl::base::GoalSampleableRegion(si), space_(nullptr), goal_(goal)
+    : ompl::base::GoalSampleableRegion(si), space_(nullptr), goal_(goal)
 {
     space_ = dynamic_cast<const MulticopterStateSpace *>(si->getStateSpace().get());
     if (space_ == nullptr)

@@ -11,7 +11,7 @@
 #include <ompl/util/Exception.h>
 
 cirrt::TrajectoryDurationObjective::TrajectoryDurationObjective(const ompl::base::SpaceInformationPtr &si)
-  : ompl::base::OptimizationObjective(si)
+    : ompl::base::OptimizationObjective(si)
 {
     if (!si || dynamic_cast<const MulticopterStateSpace *>(si->getStateSpace().get()) == nullptr)
         throw ompl::Exception("TrajectoryDurationObjective: the state space must be a MulticopterStateSpace");
@@ -26,7 +26,7 @@ ompl::base::Cost cirrt::TrajectoryDurationObjective::stateCost(const ompl::base:
 ompl::base::Cost cirrt::TrajectoryDurationObjective::motionCost(const ompl::base::State *s1,
                                                                 const ompl::base::State *s2) const
 {
-    const double duration = s2->as<MulticopterStateSpace::StateType>()->getTime() -
-                            s1->as<MulticopterStateSpace::StateType>()->getTime();
+    const double duration =
+        s2->as<MulticopterStateSpace::StateType>()->getTime() - s1->as<MulticopterStateSpace::StateType>()->getTime();
     return duration > 0.0 ? ompl::base::Cost(duration) : infiniteCost();
 }

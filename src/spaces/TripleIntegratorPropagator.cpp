@@ -17,13 +17,13 @@
 #include <string>
 
 cirrt::TripleIntegratorPropagator::TripleIntegratorPropagator(ompl::control::SpaceInformation *si)
-  : ompl::control::StatePropagator(si)
+    : ompl::control::StatePropagator(si)
 {
     init();
 }
 
 cirrt::TripleIntegratorPropagator::TripleIntegratorPropagator(const ompl::control::SpaceInformationPtr &si)
-  : ompl::control::StatePropagator(si)
+    : ompl::control::StatePropagator(si)
 {
     init();
 }
@@ -38,14 +38,14 @@ void cirrt::TripleIntegratorPropagator::init()
     dimension_ = space_->getSpatialDimension();
     const auto *controls = dynamic_cast<const ompl::control::RealVectorControlSpace *>(si_->getControlSpace().get());
     if (controls == nullptr || controls->getDimension() != dimension_)
-        throw ompl::Exception("TripleIntegratorPropagator: the control space must be a RealVectorControlSpace of "
-                              "dimension " +
-                              std::to_string(dimension_) + " (the jerk)");
+        throw ompl::Exception(
+            "TripleIntegratorPropagator: the control space must be a RealVectorControlSpace of "
+            "dimension " +
+            std::to_string(dimension_) + " (the jerk)");
 }
 
-void cirrt::TripleIntegratorPropagator::propagate(const ompl::base::State *state,
-                                                  const ompl::control::Control *control, double duration,
-                                                  ompl::base::State *result) const
+void cirrt::TripleIntegratorPropagator::propagate(const ompl::base::State *state, const ompl::control::Control *control,
+                                                  double duration, ompl::base::State *result) const
 {
     const auto *s = state->as<MulticopterStateSpace::StateType>();
     const double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
@@ -62,8 +62,8 @@ void cirrt::TripleIntegratorPropagator::propagate(const ompl::base::State *state
 double cirrt::TripleIntegratorPropagator::steerStep(const ompl::base::State *from, const ompl::base::State *to,
                                                     ompl::control::Control *result) const
 {
-    const double T = to->as<MulticopterStateSpace::StateType>()->getTime() -
-                     from->as<MulticopterStateSpace::StateType>()->getTime();
+    const double T =
+        to->as<MulticopterStateSpace::StateType>()->getTime() - from->as<MulticopterStateSpace::StateType>()->getTime();
     if (!(T > 0.0))
         return 0.0;
     const double step = si_->getPropagationStepSize();

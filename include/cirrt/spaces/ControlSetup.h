@@ -53,10 +53,15 @@ namespace cirrt
     /** \brief A problem definition of \e problem for the stock OMPL planners on \e si (the geometric setup.si or the
         control space information of makeControlSpaceInformation()): the start state at time 0, a
         MulticopterGoalRegion around the goal with \e threshold (the sum of the position, velocity and acceleration
-        errors, in SI units; Problem has no such key), and the TrajectoryDurationObjective.
-        \throws ompl::Exception unless the space is a MulticopterStateSpace, or for a bad threshold. */
+        errors, in SI units; satisfied strictly below it, as OMPL's GoalRegion), and the TrajectoryDurationObjective.
+        \throws ompl::Exception unless the space is a MulticopterStateSpace, or for a negative or NaN threshold. */
     ompl::base::ProblemDefinitionPtr makeGoalRegionProblemDefinition(const ompl::base::SpaceInformationPtr &si,
-                                                                     const Problem &problem, double threshold = 0.5);
+                                                                     const Problem &problem, double threshold);
+
+    /** \brief makeGoalRegionProblemDefinition() with the problem's own threshold, problem.goalThreshold (key
+        goal.threshold, default 0.5). */
+    ompl::base::ProblemDefinitionPtr makeGoalRegionProblemDefinition(const ompl::base::SpaceInformationPtr &si,
+                                                                     const Problem &problem);
 }  // namespace cirrt
 
 #endif

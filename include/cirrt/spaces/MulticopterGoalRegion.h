@@ -24,7 +24,8 @@ namespace cirrt
         The distance of a state to the goal is the sum of the Euclidean norms of the position, velocity and
         acceleration errors, \f$\|p - p_g\| + \|v - v_g\| + \|a - a_g\|\f$ (SI units summed, as the state space's
         distance with unit weights; the time is ignored: the planner chooses the arrival time). A state satisfies
-        the goal when that distance is at most the threshold (GoalRegion::isSatisfied()).
+        the goal when that distance is less than the threshold (GoalRegion::isSatisfied(), which is strict: a state
+        exactly at the threshold is outside, and a threshold of 0 is never satisfied).
 
         sampleGoal() returns the goal's position, velocity and acceleration with a time drawn uniformly in
         [0, horizon] (the time bound of the MulticopterStateSpace), from the region's own random number generator.
