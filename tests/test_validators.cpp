@@ -246,3 +246,26 @@ TEST(MulticopterMotionValidator, StatesAlongTheMotionRespectTheStateSpaceBounds)
     EXPECT_NEAR(check.boundsExitTime, first, 1e-5);
     EXPECT_TRUE(std::isinf(check.workspaceExitTime));  // the world's box is larger
 }
+
+TEST(MulticopterMotionValidator, StaysInBoundsAgreesWithTheExitTimes)
+{
+    // the boolean test the planners use against the exit times, on random primitives around the bounds
+    Fixture f(0.1);
+    f.space->setVelocityBounds(-3.0, 3.0);
+    f.space->setAccelerationBounds(-5.0, 5.0);
+    std::mt19937_64 rng(65);
+    std::uniform_real_distribution<double> u(0, 1);
+    int inside = 0, outside = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const Vector3 p0(6 * u(rng), 6 * u(rng), 0), pf(6 * u(rng), 6 * u(rng), 0);
+        const Vector3 v0(6 * u(rng) - 3, 6 * u(rng) - 3, 0), vf(6 * u(rng) - 3, 6 * u(rng) - 3, 0);
+        const Vector3 a0(10 * u(rng) - 5, 10 * u(rng) - 5, 0), af(10 * u(rng) - 5, 10 * u(rng) - 5, 0);
+        const MinimumJerkPrimitive p(p0, v0, a0, pf, vf, af, 0.3 + 3 * u(rng));
+        const bool exits = !std::isinf(f.motion->boundsExitTime(p)) || !std::isinf(f.motion->workspaceExitTime(p));
+        ASSERT_EQ(f.motion->staysInBounds(p), !exits) << i;
+        (exits ? outside : inside)++;
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_GT(outside, 1000);
+}

@@ -31,20 +31,19 @@ cirrt::MulticopterMotionValidator::MulticopterMotionValidator(const ompl::base::
 
 namespace
 {
-    /** The first time in [0, T] at which p(t) = sum_k c_k t^k (degree n <= 5) is outside [lo, hi], or infinity.
-        A start on a bound that moves out at once exits at 0. */
-    double firstExit(const double *c, int n, double lo, double hi, double T)
+    /** True when the Bernstein coefficients of p(t) = sum_k c_k t^k (degree n <= 5) over [0, T] lie in [lo, hi]:
+        then so does p on [0, T] (the convex hull property). */
+    bool bernsteinInside(const double *c, int n, double lo, double hi, double T)
     {
-        // Bernstein coefficients over [0, T] enclose the range (the convex hull property): the common case.
-        double a[6], binomial[6] = {1, 0, 0, 0, 0, 0};  // binomial[k] = C(n, k)
-        for (int k = 0; k <= n; ++k)
-            a[k] = c[k] * std::pow(T, k);
+        double a[6], power = 1.0;
+        for (int k = 0; k <= n; ++k, power *= T)
+            a[k] = c[k] * power;
+        double binomial[6] = {1, 0, 0, 0, 0, 0};  // C(n, k)
         for (int m = 1; m <= n; ++m)
             for (int k = m; k > 0; --k)
                 binomial[k] += binomial[k - 1];
-        bool inside = true;
-        double row[6] = {1, 0, 0, 0, 0, 0};  // row[k] = C(i, k)
-        for (int i = 0; i <= n && inside; ++i)
+        double row[6] = {1, 0, 0, 0, 0, 0};  // C(i, k)
+        for (int i = 0; i <= n; ++i)
         {
             if (i > 0)
                 for (int k = i; k > 0; --k)
@@ -52,9 +51,40 @@ namespace
             double b = 0.0;
             for (int k = 0; k <= i; ++k)
                 b += row[k] / binomial[k] * a[k];
-            inside = b >= lo && b <= hi;
+            if (!(b >= lo && b <= hi))
+                return false;
         }
-        if (inside)
+        return true;
+    }
+
+    /** Whether p(t) = sum_k c_k t^k (degree n <= 5) stays in [lo, hi] on [0, T]: the Bernstein enclosure, else the
+        values at the ends and at the roots of p' (what planners need: whether, not when). */
+    bool staysWithin(const double *c, int n, double lo, double hi, double T)
+    {
+        if (bernsteinInside(c, n, lo, hi, T))
+            return true;
+        const auto inside = [&](double t)
+        {
+            const double x = cirrt::evaluatePolynomial(c, n, t);
+            return x >= lo && x <= hi;
+        };
+        if (!inside(0.0) || !inside(T))
+            return false;
+        double d[5], roots[4];
+        for (int k = 1; k <= n; ++k)
+            d[k - 1] = k * c[k];
+        const int m = n >= 1 ? cirrt::realRootsInInterval(d, n - 1, 0.0, T, roots) : 0;
+        for (int k = 0; k < m; ++k)
+            if (!inside(roots[k]))
+                return false;
+        return true;
+    }
+
+    /** The first time in [0, T] at which p(t) = sum_k c_k t^k (degree n <= 5) is outside [lo, hi], or infinity.
+        A start on a bound that moves out at once exits at 0. */
+    double firstExit(const double *c, int n, double lo, double hi, double T)
+    {
+        if (bernsteinInside(c, n, lo, hi, T))
             return std::numeric_limits<double>::infinity();
 
         // Per bound: d(t) = s (p(t) - bound) >= 0 inside; the first interval between roots of d where d < 0.
@@ -136,11 +166,38 @@ double cirrt::MulticopterMotionValidator::boundsExitTime(const MinimumJerkPrimit
     return exit;
 }
 
+bool cirrt::MulticopterMotionValidator::staysInBounds(const MinimumJerkPrimitive &primitive) const
+{
+    const double T = primitive.getDuration();
+    const MinimumJerkPrimitive::Coefficients c = primitive.getPositionCoefficients();
+    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
+                                                     &space_->getAccelerationBounds()};
+    for (int order = 0; order < 3; ++order)
+        for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
+        {
+            double p[6];
+            derivative(c, static_cast<int>(i), order, p);
+            if (!staysWithin(p, 5 - order, bounds[order]->low[i], bounds[order]->high[i], T))
+                return false;
+        }
+    if (const auto &box = detector_->getWorld()->getBounds())
+    {
+        const double r = detector_->getVehicleRadius();
+        for (int i = 0; i < 3; ++i)
+        {
+            double p[6];
+            derivative(c, i, 0, p);
+            if (!staysWithin(p, 5, box->min()[i] + r, box->max()[i] - r, T))
+                return false;
+        }
+    }
+    return true;
+}
+
 bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive) const
 {
     checks_.fetch_add(1, std::memory_order_relaxed);
-    return inputs_.check(primitive) == InputFeasibility::Feasible && std::isinf(boundsExitTime(primitive)) &&
-           std::isinf(workspaceExitTime(primitive)) &&
+    return inputs_.check(primitive) == InputFeasibility::Feasible && staysInBounds(primitive) &&
            detector_->firstContact(primitive).status == CollisionStatus::Free;
 }
 

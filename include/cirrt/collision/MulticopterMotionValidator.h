@@ -79,6 +79,10 @@ namespace cirrt
             then state bounds, then workspace, then collisions. What planners call per candidate. */
         bool isValid(const MinimumJerkPrimitive &primitive) const;
 
+        /** \brief Whether every state of the primitive satisfies the state space's bounds and stays in the
+            workspace (the test of boundsExitTime() and workspaceExitTime() without the exit time: faster). */
+        bool staysInBounds(const MinimumJerkPrimitive &primitive) const;
+
         /** \brief The primitive time at which the vehicle first leaves the workspace, or infinity. */
         double workspaceExitTime(const MinimumJerkPrimitive &primitive) const;
 
