@@ -339,3 +339,61 @@ TEST(CIRRTstar, ParametersAndProgressProperties)
     ASSERT_TRUE(p->getBestTrajectory());
     EXPECT_NEAR(std::stod(props.at("best cost REAL")()), p->getBestTime(), 1e-6);
 }
+
+TEST(CIRRTstar, TheProblemDefinitionHoldsTheCurrentBestTrajectory)
+{
+    // Rewiring lowers the jerk cost of the path to the best goal node after it was first reported: what the problem
+    // definition holds after solve() must be the trajectory getBestTrajectory() returns, not the first version.
+    for (std::uint_fast32_t seed = 1; seed <= 6; ++seed)
+    {
+        const Tunnel t;
+        const auto p = planner(t, true, seed);
+        p->solve(iterations(p, 3000));
+        ASSERT_TRUE(t.pdef->hasExactSolution());
+        const auto *held = dynamic_cast<const cirrt::MulticopterTrajectory *>(t.pdef->getSolutionPath().get());
+        ASSERT_NE(held, nullptr);
+        const auto best = p->getBestTrajectory();
+        EXPECT_EQ(held->getDuration(), best->getDuration());
+        EXPECT_EQ(held->getJerkCost(), best->getJerkCost());
+        EXPECT_EQ(held->getSegments().size(), best->getSegments().size());
+        EXPECT_TRUE(held->check());
+    }
+}
+
+TEST(CIRRTstar, ANewGoalIsNotSolvedByTheOldTrajectory)
+{
+    const Tunnel t;
+    const auto p = planner(t, true, 9);
+    ASSERT_EQ(p->solve(iterations(p, 1000)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // move the goal to the far corner; no clear()
+    ompl::base::ScopedState<MulticopterStateSpace> goal(t.space);
+    goal->setFromVectors(Vector3(5.5, 0.5, 0), Vector3::Zero(), Vector3::Zero());
+    goal->setTime(10.0);
+    t.pdef->clearSolutionPaths();
+    t.pdef->setGoalState(goal);
+    const auto status = p->solve(iterations(p, p->getIterationCount() + 1));
+    EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);  // one iteration cannot reach the new goal
+    EXPECT_TRUE(std::isinf(p->getBestTime()));
+    p->solve(iterations(p, p->getIterationCount() + 3000));
+    ASSERT_TRUE(p->getBestTrajectory());
+    const auto &last = p->getBestTrajectory()->getSegments().back().primitive;
+    EXPECT_LT((last.position(last.getDuration()) - Vector3(5.5, 0.5, 0)).norm(), 1e-6);
+}
+
+TEST(CIRRTstar, ParameterRangesAreEnforced)
+{
+    const Tunnel t;
+    CIRRTstar p(t.si);
+    EXPECT_THROW(p.setTimeHorizon(1e308), ompl::Exception);
+    EXPECT_THROW(p.setTimeHorizon(-1), ompl::Exception);
+    EXPECT_THROW(p.setContactTimeTolerance(1e300), ompl::Exception);
+    EXPECT_THROW(p.setGoalBias(std::nan("")), ompl::Exception);
+    p.setTimeHorizon(5000);  // accepted, and capped to the state space's time bound (10 s) when sampling
+    p.setProblemDefinition(t.pdef);
+    p.setup();
+    p.solve(ompl::base::PlannerTerminationCondition([&p] { return p.getIterationCount() >= 500; }));
+    ompl::base::PlannerData data(t.si);
+    p.getPlannerData(data);
+    for (unsigned int i = 0; i < data.numVertices(); ++i)
+        EXPECT_LE(data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>()->getTime(), 10.0);
+}

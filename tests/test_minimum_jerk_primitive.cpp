@@ -406,3 +406,17 @@ TEST(MinimumJerkPrimitive, HalfSpaceTestAgreesWithTheMinimumOnTouchingPlanes)
     }
     EXPECT_EQ(disagreements, 0);
 }
+
+TEST(MinimumJerkPrimitive, ClosedFormCostOfTheFullySpecifiedPrimitive)
+{
+    std::mt19937_64 rng(66);
+    for (int i = 0; i < 10000; ++i)
+    {
+        const auto c = cirrt_test::randomCase(rng);
+        const cirrt::MinimumJerkPrimitive p = c.primitive();
+        const double T = p.getDuration();
+        const double closed = cirrt::MinimumJerkPrimitive::fullySpecifiedCost(
+            p.position(0), p.velocity(0), p.acceleration(0), p.position(T), p.velocity(T), p.acceleration(T), T);
+        EXPECT_NEAR(closed, p.getCost(), 1e-9 * std::max(1.0, p.getCost())) << i;
+    }
+}

@@ -2,6 +2,8 @@
 // conversion to a PathGeometric, the cost under an OMPL objective.
 #include "TestUtilities.h"
 
+#include "cirrt/collision/MulticopterMotionValidator.h"
+#include "cirrt/collision/RestitutionCollisionModel.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
@@ -100,4 +102,47 @@ TEST(MulticopterTrajectory, CheckFindsABrokenJoint)
     ASSERT_EQ(bounce.getCollisions().size(), 1u);
     EXPECT_TRUE(bounce.getSegments()[0].endsInCollision);
     EXPECT_FALSE(bounce.getSegments()[1].endsInCollision);
+}
+
+TEST(MulticopterTrajectory, CheckRejectsAContactInMidAir)
+{
+    // with the multicopter validator, a contact must touch the named obstacle, move into it, and leave with the
+    // collision model's state
+    auto space = std::make_shared<cirrt::MulticopterStateSpace>(2, 10.0);
+    ompl::base::RealVectorBounds b(2);
+    b.setLow(-10);
+    b.setHigh(10);
+    space->setPositionBounds(b);
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    auto world = cirrt::World::parse("obstacles: [{name: wall, box: {center: [2, 0, 0], size: [1, 4, 2]}}]", "w");
+    const cirrt::InputFeasibilityChecker inputs(5.0, 30.0, 20.0, 0.002);
+    const auto model = std::make_shared<cirrt::RestitutionCollisionModel>();
+    si->setMotionValidator(std::make_shared<cirrt::MulticopterMotionValidator>(
+        si, std::make_shared<cirrt::RapidCollisionDetector>(world, 0.1, 1e-3), inputs, model));
+    si->setStateValidityChecker([](const ompl::base::State *) { return true; });
+    si->setup();
+    const Vector3 z = Vector3::Zero();
+    // the wall's face is at x = 1.5, inflated to 1.4: arriving at x = 1.4 at 1 m/s is a contact
+    const auto bounce = [&](double x, const std::string &obstacle, bool modelAfter)
+    {
+        auto traj = std::make_shared<MulticopterTrajectory>(si);
+        cirrt::TrajectoryCollision c;
+        c.time = 1.0;
+        c.before = {Vector3(x, 0, 0), Vector3(1, 0, 0), z};
+        c.normal = Vector3(-1, 0, 0);
+        c.after = modelAfter ? *model->postCollisionState(c.before, c.normal)
+                             : cirrt::KinematicState{c.before.position, Vector3(-1, 0, 0), z};
+        c.obstacle = obstacle;
+        traj->append(0.0,
+                     MinimumJerkPrimitive(Vector3(x - 1, 0, 0), Vector3(1, 0, 0), z, c.before.position,
+                                          c.before.velocity, z, 1.0),
+                     c);
+        traj->append(1.0, MinimumJerkPrimitive(c.after.position, c.after.velocity, c.after.acceleration,
+                                               Vector3(x - 1, 0, 0), z, z, 2.0));
+        return traj->check();
+    };
+    EXPECT_TRUE(bounce(1.4 - 1e-4, "wall", true));
+    EXPECT_FALSE(bounce(0.5, "wall", true));            // in mid-air, 0.9 m from the wall
+    EXPECT_FALSE(bounce(1.4 - 1e-4, "nowhere", true));  // no such obstacle
+    EXPECT_FALSE(bounce(1.4 - 1e-4, "wall", false));    // not the collision model's state
 }

@@ -26,6 +26,11 @@ namespace
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
 
+    bool sameState(const cirrt::KinematicState &a, const cirrt::KinematicState &b)
+    {
+        return a.position == b.position && a.velocity == b.velocity && a.acceleration == b.acceleration;
+    }
+
     std::string formatNumber(double value)
     {
         std::ostringstream s;
@@ -55,10 +60,10 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<bool>("collision_inclusive", this, &CIRRTstar::setCollisionInclusive,
                        &CIRRTstar::getCollisionInclusive, "0,1");
     declareParam<double>("time_horizon", this, &CIRRTstar::setTimeHorizon, &CIRRTstar::getTimeHorizon,
-                         "0.:1.:1000.");
+                         "0.:1.:1000000.");
     declareParam<bool>("prescreen", this, &CIRRTstar::setPrescreen, &CIRRTstar::getPrescreen, "0,1");
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
-                         &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:0.1");
+                         &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
 
     addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime()); });
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -85,8 +90,8 @@ void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
 
 void cirrt::CIRRTstar::setTimeHorizon(double timeHorizon)
 {
-    if (!(timeHorizon >= 0.0) || !std::isfinite(timeHorizon))
-        throw ompl::Exception(getName() + ": time_horizon must be finite and >= 0 (0: the state space's), got " +
+    if (!(timeHorizon >= 0.0 && timeHorizon <= 1e6))
+        throw ompl::Exception(getName() + ": time_horizon must be in [0, 1e6] s (0: the state space's), got " +
                               formatNumber(timeHorizon));
     timeHorizon_ = timeHorizon;
 }
@@ -98,8 +103,9 @@ void cirrt::CIRRTstar::setPrescreen(bool prescreen)
 
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 {
-    if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-        throw ompl::Exception(getName() + ": contact_time_tolerance must be positive, got " + formatNumber(tolerance));
+    if (!(tolerance > 0.0 && tolerance <= 1.0))
+        throw ompl::Exception(getName() + ": contact_time_tolerance must be in (0, 1] s, got " +
+                              formatNumber(tolerance));
     contactTimeTolerance_ = tolerance;
     if (validator_)
         setup_ = false;  // the detector is rebuilt
@@ -133,6 +139,11 @@ void cirrt::CIRRTstar::freeMemory()
             si_->freeState(n.omplPost);
     }
     nodes_.clear();
+    if (scratch_ != nullptr)
+    {
+        si_->freeState(scratch_);
+        scratch_ = nullptr;
+    }
 }
 
 void cirrt::CIRRTstar::clear()
@@ -145,6 +156,14 @@ void cirrt::CIRRTstar::clear()
     primitives_ = 0;
     checks_ = 0;
     haveGoal_ = false;
+    published_ = nullptr;
+    haveSteerCosts_ = false;
+}
+
+double cirrt::CIRRTstar::connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2)
+{
+    return MinimumJerkPrimitive::fullySpecifiedCost(from.position, from.velocity, from.acceleration, to.position,
+                                                    to.velocity, to.acceleration, t2 - t1);
 }
 
 cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
@@ -209,53 +228,85 @@ void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
 
 bool cirrt::CIRRTstar::collisionNode(Node &sampled)
 {
-    // the closest node: the lowest primitive cost among the earlier nodes
+    // the closest node: the lowest primitive cost among the earlier nodes (the costs are kept for
+    // connectMinCostPath, which needs the same ones when the sample is used as it is)
     const Node *closest = nullptr;
     double lowest = std::numeric_limits<double>::infinity();
+    steerCosts_.clear();
     for (const Node &n : nodes_)
     {
-        if (!(sampled.time - n.time > minimumDuration))
-            continue;
-        ++primitives_;
-        const double c = connect(n.departure(), n.time, sampled.state, sampled.time).getCost();
-        if (c < lowest)
+        double c = std::numeric_limits<double>::infinity();
+        if (sampled.time - n.time > minimumDuration)
         {
-            lowest = c;
-            closest = &n;
+            ++primitives_;
+            c = connectCost(n.departure(), n.time, sampled.state, sampled.time);
+            if (c < lowest)
+            {
+                lowest = c;
+                closest = &n;
+            }
         }
+        steerCosts_.push_back(c);
     }
     if (closest == nullptr)
         return false;
     const MinimumJerkPrimitive p = connect(closest->departure(), closest->time, sampled.state, sampled.time);
     ++checks_;
-    const MotionCheck check = validator_->check(p);
-    if (check.collision.status != CollisionStatus::Contact ||
-        !(check.collision.contact.time < std::min(check.workspaceExitTime, check.boundsExitTime)))
-        return true;  // collision-free (or leaves the workspace first): the sample itself
-    const Contact &contact = check.collision.contact;
-    if (!check.survivable || !(contact.time > minimumDuration))
-        return false;  // not survivable, or in contact at once: discard the sample
+    const CollisionResult hit = validator_->getDetector().firstContact(p);
+    if (hit.status != CollisionStatus::Contact)
+    {
+        haveSteerCosts_ = true;  // the sample itself
+        return true;
+    }
+    // Alg. 2: a collision node at the first contact (whatever else the primitive does: connections to the node
+    // are checked in full), with the post-collision node of the collision model
+    const Contact &contact = hit.contact;
+    if (!(contact.time > minimumDuration))
+        return false;  // in contact at once
+    const std::optional<KinematicState> post =
+        validator_->getCollisionModel()->postCollisionState(contact.preContact, contact.normal);
+    if (!post)
+        return false;  // not survivable: the sample is discarded
     sampled.state = contact.preContact;
     sampled.time = closest->time + contact.time;
     sampled.collision = true;
-    sampled.post = *check.postCollision;
+    sampled.post = *post;
     sampled.obstacle = contact.obstacle;
     sampled.point = contact.point;
     sampled.normal = contact.normal;
     return true;
 }
 
+bool cirrt::CIRRTstar::isValidNode(const Node &node)
+{
+    // a state no connection can reach (outside the bounds, in an obstacle, thrust out of range) is not worth
+    // checking candidates for: every one of them would fail
+    auto *s = scratch_->as<MulticopterStateSpace::StateType>();
+    s->setFromVectors(node.state.position, node.state.velocity, node.state.acceleration);
+    s->setTime(node.time);
+    return si_->isValid(scratch_);
+}
+
 bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
 {
     candidates_.clear();
+    std::size_t index = 0;
     for (Node &n : nodes_)
     {
+        const std::size_t i = index++;
         if (!(node.time - n.time > minimumDuration))
             continue;
-        ++primitives_;
-        const double c = connect(n.departure(), n.time, node.state, node.time).getCost();
+        double c;
+        if (haveSteerCosts_)
+            c = steerCosts_[i];
+        else
+        {
+            ++primitives_;
+            c = connectCost(n.departure(), n.time, node.state, node.time);
+        }
         candidates_.push_back({&n, c, prescreen_ ? c : n.cost + c});
     }
+    haveSteerCosts_ = false;
     // Take candidates in increasing key: without the pre-screen the key is the path cost, so the first feasible
     // one is the minimum-cost parent of Alg. 3; with it, candidates come in increasing primitive cost and the
     // search stops after k feasible ones (Sec. III-D).
@@ -292,11 +343,9 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         if (!(n.time - node.time > minimumDuration))
             continue;
         ++primitives_;
-        const double c = connect(node.departure(), node.time, n.state, n.time).getCost();
+        const double c = connectCost(node.departure(), node.time, n.state, n.time);
         if (node.cost + c < n.cost)
-            candidates_.push_back({&n, c, c});
-        else if (prescreen_)
-            candidates_.push_back({&n, c, c});  // counts for the k nearest, never checked
+            candidates_.push_back({&n, c, c});  // only those that would lower n's cost are candidates
     }
     const auto later = [](const Candidate &a, const Candidate &b) { return a.key > b.key; };
     std::make_heap(candidates_.begin(), candidates_.end(), later);
@@ -345,7 +394,18 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
                    getName().c_str());
         return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
+    if (haveGoal_ && !sameState(goalState_, previousGoal_))
+    {
+        // a new goal: the goal nodes of the old one no longer count
+        for (Node &n : nodes_)
+            n.goal = false;
+        best_ = nullptr;
+        published_ = nullptr;
+    }
+    previousGoal_ = goalState_;
     haveGoal_ = true;
+    if (scratch_ == nullptr)
+        scratch_ = si_->allocState();
     if (nodes_.empty())
     {
         const ompl::base::State *start = pis_.nextStart();
@@ -360,9 +420,11 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         addNode(root);
     }
     if (best_ == nullptr)
-        tEnd_ = timeHorizon_ > 0.0 ?
-                    timeHorizon_ :
-                    space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
+    {
+        // the time_horizon overestimate, within the state space's time bound
+        const double bound = space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
+        tEnd_ = timeHorizon_ > 0.0 ? std::min(timeHorizon_, bound) : bound;
+    }
     const double startTime = nodes_.front().time;
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
@@ -374,6 +436,11 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         n.time += startTime;
         if (!n.goal && collisionInclusive_ && !collisionNode(n))
             continue;
+        if (!n.goal && !isValidNode(n))
+        {
+            haveSteerCosts_ = false;
+            continue;
+        }
         if (!connectMinCostPath(n, ptc))
             continue;
         Node *added = addNode(n);
@@ -384,7 +451,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
             tEnd_ = added->time - startTime;
             // reported at once, so that a termination condition on the solution (or a user watching the
             // problem definition) sees it
-            pdef_->addSolutionPath(getBestTrajectory(), false, 0.0, getName());
+            published_ = getBestTrajectory();
+            pdef_->addSolutionPath(published_, false, 0.0, getName());
             if (const auto &callback = pdef_->getIntermediateSolutionCallback())
             {
                 std::vector<const ompl::base::State *> states;
@@ -396,6 +464,11 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
     }
 
+    // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time stays): the
+    // trajectory in the problem definition becomes the current one (updated in place: solve() is over, and the
+    // problem definition keeps one solution of this planner)
+    if (best_ != nullptr && published_ != nullptr)
+        published_->assign(*getBestTrajectory());
     OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
                 getName().c_str(), nodes_.size(), collisionNodes_, static_cast<unsigned long long>(iterations_),
                 getBestTime());

@@ -33,6 +33,33 @@ namespace
                (a.acceleration - b.acceleration).norm() <= tolerance;
     }
 
+    /** A contact of a trajectory is one: the pre-collision position touches the named obstacle (within what
+        the vehicle covers in twice the contact time tolerance), the vehicle moves into its surface, and the
+        post-collision state is the collision model's. */
+    bool realContact(const cirrt::MulticopterMotionValidator &validator, const cirrt::TrajectoryCollision &c)
+    {
+        const cirrt::RapidCollisionDetector &detector = validator.getDetector();
+        const cirrt::World &world = *detector.getWorld();
+        const cirrt::ConvexObstacle *obstacle = nullptr;
+        for (std::size_t i = 0; i < world.getObstacleCount() && obstacle == nullptr; ++i)
+            if (world.getObstacle(i).getName() == c.obstacle)
+                obstacle = &world.getObstacle(i);
+        if (obstacle == nullptr)
+            return false;
+        const cirrt::ConvexObstacle::Proximity closest = obstacle->closestPoint(c.before.position);
+        const double gap = closest.distance - detector.getVehicleRadius();
+        const double reach = 2.0 * detector.getTimeTolerance() * c.before.velocity.norm() + 1e-6;
+        if (!(gap >= -1e-6 && gap <= reach) || !(c.before.velocity.dot(c.normal) < 0.0))
+            return false;
+        if (const auto &model = validator.getCollisionModel())
+        {
+            const std::optional<cirrt::KinematicState> after = model->postCollisionState(c.before, c.normal);
+            if (!after || !near(*after, c.after, 1e-9))
+                return false;
+        }
+        return true;
+    }
+
     void setState(ompl::base::State *state, const cirrt::KinematicState &k, double time)
     {
         auto *s = state->as<cirrt::MulticopterStateSpace::StateType>();
@@ -144,8 +171,12 @@ bool cirrt::MulticopterTrajectory::check() const
             if (std::abs(s.t0 - previous.t1()) > 1e-9 || !near(joint, startState(s.primitive), 1e-6))
                 return false;
         }
+        if (s.endsInCollision && !near(collisions_[s.collision].before, endState(s.primitive), 1e-6))
+            return false;
         if (validator == nullptr)
             continue;  // no multicopter validator: only continuity can be checked
+        if (s.endsInCollision && !realContact(*validator, collisions_[s.collision]))
+            return false;
         const MotionCheck c = validator->check(s.primitive);
         if (c.valid)
             continue;

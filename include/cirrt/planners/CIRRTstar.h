@@ -95,8 +95,11 @@ namespace cirrt
             return timeHorizon_;
         }
 
-        /** \brief The pre-screen of Sec. III-D (default true): candidates are taken in increasing primitive cost
-            and the search stops once k = 2 e log|T| of them are feasible; false checks every candidate. */
+        /** \brief The pre-screen of Sec. III-D (default true): candidates are taken in increasing primitive cost,
+            those that cannot lower the cost are skipped without a check, and the search stops once k = 2 e log|T|
+            of the checked ones were feasible (the k-th smallest feasible cost bounds the rest). False: every
+            candidate that could lower the cost is checked (parents in increasing path cost, so the first
+            feasible one is the minimum). */
         void setPrescreen(bool prescreen);
         bool getPrescreen() const
         {
@@ -193,6 +196,13 @@ namespace cirrt
         static MinimumJerkPrimitive connect(const KinematicState &from, double t1, const KinematicState &to,
                                             double t2);
 
+        /** \brief C(Connect(n1, n2)) in closed form (MinimumJerkPrimitive::fullySpecifiedCost()). */
+        static double connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2);
+
+        /** \brief Whether the node's state is valid (si's state validity checker); connections to an invalid
+            one would all fail. */
+        bool isValidNode(const Node &node);
+
         /** \brief Sample() of Sec. III-C. */
         void sample(KinematicState &state, double &time, bool &goal);
 
@@ -237,6 +247,11 @@ namespace cirrt
 
         std::vector<Candidate> candidates_;  // reused every iteration: no allocation per candidate
         std::vector<Node *> stack_;
+        std::vector<double> steerCosts_;  // costs of the steering pass, reused when the sample is kept as it is
+        bool haveSteerCosts_{false};
+        ompl::base::State *scratch_{nullptr};
+        KinematicState previousGoal_;
+        MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
     };
 }  // namespace cirrt
 

@@ -70,6 +70,14 @@ namespace cirrt
         void append(double t0, const MinimumJerkPrimitive &primitive,
                     const std::optional<TrajectoryCollision> &collision = std::nullopt);
 
+        /** \brief Make this trajectory a copy of \e other (ompl::base::Path cannot be copied; the space
+            information stays). */
+        void assign(const MulticopterTrajectory &other)
+        {
+            segments_ = other.segments_;
+            collisions_ = other.collisions_;
+        }
+
         const std::vector<TrajectorySegment> &getSegments() const
         {
             return segments_;

@@ -165,6 +165,25 @@ namespace cirrt
             the T-RO paper's cost J/T. */
         double getCost() const;
 
+        /** \brief getCost() of the fully specified primitive from (p0, v0, a0) to (pf, vf, af) in time T, without
+            building it: with the end-state errors of coasting at constant acceleration,
+            \f$\Delta p = p_f - p_0 - v_0 T - a_0 T^2/2\f$, \f$\Delta v = v_f - v_0 - a_0 T\f$,
+            \f$\Delta a = a_f - a_0\f$ (T-RO 2015, Sec. III),
+            \f$J = (720 \Delta p^2 - 720 T \Delta p \cdot \Delta v + 192 T^2 \Delta v^2
+            + 120 T^2 \Delta p \cdot \Delta a - 72 T^3 \Delta v \cdot \Delta a + 9 T^4 \Delta a^2) / T^5\f$
+            (the seed paper's Eq. 1 integrated in closed form). What a planner ranks candidate connections by. */
+        static double fullySpecifiedCost(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0, const Vector3 &pf,
+                                         const Vector3 &vf, const Vector3 &af, double T)
+        {
+            const Vector3 dp = pf - p0 - v0 * T - a0 * (T * T / 2);
+            const Vector3 dv = vf - v0 - a0 * T;
+            const Vector3 da = af - a0;
+            const double T2 = T * T;
+            return (720 * dp.squaredNorm() - 720 * T * dp.dot(dv) + 192 * T2 * dv.squaredNorm() +
+                    120 * T2 * dp.dot(da) - 72 * T2 * T * dv.dot(da) + 9 * T2 * T2 * da.squaredNorm()) /
+                   (T2 * T2 * T);
+        }
+
         /** \brief The vector \f$a(t) - g\f$ that the thrust must produce, mass-normalised. */
         Vector3 thrustVector(double t, const Vector3 &gravity = defaultGravity()) const
         {
