@@ -17,6 +17,13 @@ if(CIRRT_BUILD_TESTS)
         COMMAND cirrt_plan ${configs}/tunnel.cfg --planner cerrtstar --time 0.3 --seed 1)
     set_tests_properties(CirrtPlan.CollisionExclusiveByName PROPERTIES PASS_REGULAR_EXPRESSION
         "solved planner=CERRTstar .* collision_nodes=0 contacts=0")
+    # two entries of one type (OMPL.app's way to configure CI and CE): the first, or the one named
+    add_test(NAME CirrtPlan.FirstEntryOfAType COMMAND cirrt_plan ${data}/two_entries.cfg --time 0.2 --seed 1)
+    set_tests_properties(CirrtPlan.FirstEntryOfAType PROPERTIES PASS_REGULAR_EXPRESSION
+        "solved planner=CI-RRT\\* .*collision_nodes=[1-9]")
+    add_test(NAME CirrtPlan.EntryByName COMMAND cirrt_plan ${data}/two_entries.cfg --planner CE-RRT* --time 0.2 --seed 1)
+    set_tests_properties(CirrtPlan.EntryByName PROPERTIES PASS_REGULAR_EXPRESSION
+        "planner=CE-RRT\\* .*collision_nodes=0 ")
     # exit status 1: not solved in time
     add_test(NAME CirrtPlan.UnreachableGoalExits1
         COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq 1" $<TARGET_FILE:cirrt_plan>
@@ -31,7 +38,13 @@ if(CIRRT_BUILD_TESTS)
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
             "bad_planner_value|${data}/bad_planner.cfg|goal_bias"
-            "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter")
+            "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter"
+            "huge_horizon|${data}/huge_horizon.cfg|time_horizon.*out of range"
+            "huge_time|${configs}/tunnel.cfg|--time|1e10|--time"
+            "tiny_csv_step|${configs}/tunnel.cfg|--csv-step|1e-300|--csv-step"
+            "bad_real_parameter|${data}/bad_goal_bias.cfg|line 14: planner 'cirrtstar': parameter 'goal_bias' = 'abc'"
+            "bad_bool_parameter|${data}/bad_bool.cfg|line 14: .*'prescreen' = 'maybe': expected 0 or 1"
+            "directory|${data}|is a directory")
         string(REPLACE "|" ";" fields "${case}")
         list(GET fields 0 name)
         list(GET fields -1 message)

@@ -53,7 +53,7 @@ namespace
         "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
         "approximately, 2 bad input\n";
 
-    double positiveNumber(const std::string &option, const std::string &text)
+    double positiveNumber(const std::string &option, const std::string &text, double lo, double hi)
     {
         std::size_t used = 0;
         double value = 0.0;
@@ -65,8 +65,9 @@ namespace
         {
             used = 0;
         }
-        if (used != text.size() || !(value > 0.0) || !std::isfinite(value))
-            throw BadInput(option + ": expected a positive number, got '" + text + "'");
+        if (used != text.size() || !(value >= lo && value <= hi))
+            throw BadInput(option + ": expected a number of seconds in [" + std::to_string(lo) + ", " +
+                           std::to_string(hi) + "], got '" + text + "'");
         return value;
     }
 
@@ -105,7 +106,7 @@ int main(int argc, char **argv)
             if (arg == "--planner")
                 plannerName = lower(value());
             else if (arg == "--time")
-                time = positiveNumber(arg, value());
+                time = positiveNumber(arg, value(), 1e-3, 1e6);
             else if (arg == "--seed")
             {
                 const std::string text = value();
@@ -119,7 +120,7 @@ int main(int argc, char **argv)
             else if (arg == "--csv")
                 csvPath = value();
             else if (arg == "--csv-step")
-                csvStep = positiveNumber(arg, value());
+                csvStep = positiveNumber(arg, value(), 1e-4, 1e3);
             else if (arg == "--plot")
                 plotPath = value();
             else if (arg == "--quiet")
@@ -135,15 +136,24 @@ int main(int argc, char **argv)
             throw BadInput("missing the problem file");
         if (haveSeed)
             ompl::RNG::setSeed(seed);
-        ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_WARN : ompl::msg::LOG_WARN);
+        ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
 
         problem = cirrt::loadProblem(problemPath);
-        // the problem file's entry of this planner (its parameters and name), if it lists it
+        // The problem file's entry of this planner (its parameters and name): the entry whose name (`type.name`)
+        // is --planner, else the first entry of that type, else the planner's defaults.
         cirrt::PlannerEntry entry;
-        entry.type = plannerName;
-        const std::string type = cirrt::resolvePlannerName(plannerName);
+        bool found = false;
+        for (const auto &e : problem.planners)
+            if (!found && !e.name.empty() && lower(e.name) == plannerName)
+            {
+                entry = e;
+                found = true;
+            }
+        const std::string type = cirrt::resolvePlannerName(found ? entry.type : plannerName);
         for (const auto &e : problem.planners)
         {
+            if (found)
+                break;
             std::string t;
             try
             {
@@ -154,8 +164,13 @@ int main(int argc, char **argv)
                 continue;  // another planner's problem; not ours to judge here
             }
             if (t == type)
+            {
                 entry = e;
+                found = true;
+            }
         }
+        if (!found)
+            entry.type = type;
         if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
             throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
                            "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");
@@ -175,7 +190,16 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    const ompl::base::PlannerStatus status = planner->solve(time);
+    ompl::base::PlannerStatus status;
+    try
+    {
+        status = planner->solve(time);
+    }
+    catch (const std::exception &e)  // values the checks let through but the planner cannot work with
+    {
+        std::cerr << "cirrt_plan: planning failed: " << e.what() << "\n";
+        return 2;
+    }
     const bool solved = setup->pdef->hasExactSolution();
     const bool approximate = !solved && setup->pdef->hasApproximateSolution();
     auto *cirrt = dynamic_cast<cirrt::CIRRTstar *>(planner.get());

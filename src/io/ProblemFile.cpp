@@ -289,6 +289,9 @@ namespace
             if (std::isnan(x) || (std::isinf(x) && !(allowInfinity && x > 0.0)))
                 fail(e, std::string(allowInfinity ? "expected a number (or inf)" : "expected a finite number") +
                             ", got '" + e.value + "'");
+            // larger magnitudes are no vehicle's or room's, and overflow the primitives' coefficients
+            if (std::isfinite(x) && std::abs(x) > 1e6)
+                fail(e, "out of range: the magnitude must be at most 1e6, got '" + e.value + "'");
             switch (range)
             {
                 case Range::Any:
@@ -526,6 +529,9 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
 
 cirrt::Problem cirrt::loadProblem(const std::string &path)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        throw ProblemFileError(path + ": is a directory, not a problem file");
     std::ifstream in(path);
     if (!in)
         throw ProblemFileError(path + ": cannot open the problem file");

@@ -131,6 +131,9 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
     r.si = cirrt::isControlPlanner(full) ? cirrt::makeControlSpaceInformation(r.setup, problem) : r.setup.si;
     r.pdef = cirrt::makeGoalRegionProblemDefinition(r.si, problem, problem.goalThreshold);
     r.planner = cirrt::allocatePlanner(full, r.si);
+    // the problem's contact time tolerance is CIRRTstar's (an entry's parameter may still override it)
+    if (auto *ours = dynamic_cast<cirrt::CIRRTstar *>(r.planner.get()))
+        ours->setContactTimeTolerance(problem.contactTimeTolerance);
     for (std::size_t k = 0; k < entry.parameters.size(); ++k)
     {
         const auto &[key, value] = entry.parameters[k];
@@ -147,10 +150,13 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
                     known += (known.empty() ? "" : ", ") + n;
                 why = "unknown parameter (" + r.planner->getName() + " has: " + known + ")";
             }
+            else if (r.planner->params()[key].getRangeSuggestion() == "0,1" && value != "0" && value != "1" &&
+                     value != "true" && value != "false")
+                why = "expected 0 or 1 (or true or false)";  // OMPL would read anything else as true
             else if (!r.planner->params().setParam(key, value))
                 why = "bad value";
         }
-        catch (const ompl::Exception &e)
+        catch (const std::exception &e)  // ompl::Exception from our setters, std::runtime_error from OMPL's
         {
             why = e.what();
         }
