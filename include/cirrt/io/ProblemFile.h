@@ -96,7 +96,7 @@ namespace cirrt
         /** \brief Time tolerance of the contact time (s), key collision.time_tolerance. */
         double contactTimeTolerance{1e-3};
         /** \brief Key goal.threshold: planners that cannot reach the goal state exactly (OMPL's stock planners)
-            get a goal region of the states with |p - p_goal| + |v - v_goal| + |a - a_goal| <= this (SI units
+            get a goal region of the states with |p - p_goal| + |v - v_goal| + |a - a_goal| < this (SI units
             summed); default 0.5. CIRRTstar reaches the goal state exactly. */
         double goalThreshold{0.5};
         /** \brief [benchmark] time_limit: time per run (s). */
