@@ -375,8 +375,9 @@ TEST(CIRRTstar, ANewGoalIsNotSolvedByTheOldTrajectory)
     EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);  // one iteration cannot reach the new goal
     EXPECT_TRUE(std::isinf(p->getBestTime()));
     p->solve(iterations(p, p->getIterationCount() + 3000));
-    ASSERT_TRUE(p->getBestTrajectory());
-    const auto &last = p->getBestTrajectory()->getSegments().back().primitive;
+    const auto trajectory = p->getBestTrajectory();
+    ASSERT_TRUE(trajectory);
+    const auto &last = trajectory->getSegments().back().primitive;
     EXPECT_LT((last.position(last.getDuration()) - Vector3(5.5, 0.5, 0)).norm(), 1e-6);
 }
 
