@@ -35,12 +35,15 @@ def main(argv):
         try:
             db = sqlite3.connect("file:%s?mode=ro" % path, uri=True)
             runs = db.execute(
-                "SELECT plannerConfigs.name, runs.solved, runs.trajectory_duration, runs.nodes FROM runs "
-                "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id").fetchall()
+                "SELECT experiments.name, plannerConfigs.name, runs.solved, runs.trajectory_duration, runs.nodes "
+                "FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id "
+                "JOIN experiments ON runs.experimentid = experiments.id").fetchall()
         except sqlite3.Error as e:
             print("benchmark_table.py: %s: %s" % (path, e), file=sys.stderr)
             return 2
-        for name, solved, duration, nodes in runs:
+        for problem, planner, solved, duration, nodes in runs:
+            # one row per problem and planner (a database may hold several problems)
+            name = planner if len({r[0] for r in runs}) == 1 else "%s: %s" % (problem, planner)
             if name not in order:
                 order.append(name)
             r = rows.setdefault((name, budget), {"n": 0, "solved": 0, "durations": [], "nodes": []})

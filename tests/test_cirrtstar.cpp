@@ -388,6 +388,7 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
     EXPECT_THROW(p.setTimeHorizon(1e308), ompl::Exception);
     EXPECT_THROW(p.setTimeHorizon(-1), ompl::Exception);
     EXPECT_THROW(p.setContactTimeTolerance(1e300), ompl::Exception);
+    EXPECT_THROW(p.setContactTimeTolerance(1e-300), ompl::Exception);  // was a stack overflow
     EXPECT_THROW(p.setGoalBias(std::nan("")), ompl::Exception);
     p.setTimeHorizon(5000);  // accepted, and capped to the state space's time bound (10 s) when sampling
     p.setProblemDefinition(t.pdef);

@@ -367,6 +367,7 @@ TEST(RapidCollisionDetector, RejectsBadParameters)
     EXPECT_THROW(RapidCollisionDetector(nullptr), ompl::Exception);
     EXPECT_THROW(RapidCollisionDetector(world, -0.1), ompl::Exception);
     EXPECT_THROW(RapidCollisionDetector(world, 0.1, 0.0), ompl::Exception);
+    EXPECT_THROW(RapidCollisionDetector(world, 0.1, 1e-300), ompl::Exception);
     EXPECT_THROW(RapidCollisionDetector(world, 0.1, std::numeric_limits<double>::infinity()), ompl::Exception);
 }
 

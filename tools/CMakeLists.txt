@@ -90,6 +90,14 @@ if(CIRRT_BUILD_TESTS)
     add_test(NAME CirrtBenchmark.ShardsPartitionTheRuns
         COMMAND sh -c "rm -rf $1 && \"$0\" $2 --output $1/full --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 0/2 --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 1/2 --jobs 2 >/dev/null 2>&1 && /usr/bin/python3 $3/check_shards.py $1/full/tiny.log $1/tiny.shard-0-of-2.log $1/tiny.shard-1-of-2.log"
                 $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/shards ${data}/tiny_benchmark.cfg ${checks})
+    # a killed run is a crash in the log (and the database still builds); SIGINT stops everything, cleanly
+    add_test(NAME CirrtBenchmark.KilledRunsAndInterruptions
+        COMMAND /usr/bin/python3 ${checks}/check_interruptions.py $<TARGET_FILE:cirrt_benchmark>
+                ${data}/ci_only_benchmark.cfg ${bench_dir}/interruptions)
+    # a shard without runs of a config writes no log and is no error
+    add_test(NAME CirrtBenchmark.EmptyShard
+        COMMAND cirrt_benchmark ${data}/ci_only_benchmark.cfg --runs 1 --shard 5/10 --output ${bench_dir}/empty)
+    set_tests_properties(CirrtBenchmark.EmptyShard PROPERTIES PASS_REGULAR_EXPRESSION "no runs in shard 5/10")
     # bad configs and options: exit status 2, the message naming the file, line and key
     foreach(case
             "section|${data}/bad_bench_section.cfg|line 9: unknown section"
@@ -100,13 +108,16 @@ if(CIRRT_BUILD_TESTS)
             "world|${data}/bad_bench_world.cfg|line 2: key 'world'.*no_such_world.yaml"
             "shard|${data}/tiny_benchmark.cfg|--shard|2/2|--shard: expected 0 <= I < N"
             "runs|${data}/tiny_benchmark.cfg|--runs|0|--runs"
-            "no_config|--jobs|2|no config file")
+            "no_config|--jobs|2|no config file"
+            "duplicate_names|${data}/bad_bench_duplicate.cfg|lines 10 and 11: two planners named 'CIRRTstar'"
+            "two_configs_one_name|${data}/tiny_benchmark.cfg|${data}/ci_only_benchmark.cfg|both are problem 'tiny'"
+            "unwritable_output|${data}/ci_only_benchmark.cfg|--output|/proc/cirrt|cannot create or write")
         string(REPLACE "|" ";" fields "${case}")
         list(GET fields 0 name)
         list(GET fields -1 message)
         list(REMOVE_AT fields 0 -1)
         add_test(NAME CirrtBenchmark.BadInputExits2_${name}
-            COMMAND sh -c "\"$0\" \"$@\" --output ${bench_dir}/bad 2>&1; test $? -eq 2 && echo EXIT2"
+            COMMAND sh -c "\"$0\" --output ${bench_dir}/bad \"$@\" 2>&1; test $? -eq 2 && echo EXIT2"
                     $<TARGET_FILE:cirrt_benchmark> ${fields})
         set_tests_properties(CirrtBenchmark.BadInputExits2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}(.|\n)*EXIT2")
     endforeach()

@@ -32,6 +32,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -40,6 +41,14 @@
 
 namespace
 {
+    /** Set by SIGINT and SIGTERM: stop the runs, clean up, exit. */
+    volatile std::sig_atomic_t interrupted = 0;
+
+    extern "C" void onSignal(int)
+    {
+        interrupted = 1;
+    }
+
     const char *usage =
         "usage: cirrt_benchmark CONFIG.cfg... [--output DIR] [--runs N] [--time SEC] [--jobs N] [--shard I/N]\n"
         "                       [--db FILE]\n"
@@ -92,7 +101,11 @@ namespace
         if (pid < 0)
             bad("cannot fork", false);
         if (pid == 0)
+        {
+            std::signal(SIGINT, SIG_DFL);
+            std::signal(SIGTERM, SIG_DFL);
             std::_Exit(body());
+        }
         int status = 0;
         waitpid(pid, &status, 0);
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -173,6 +186,8 @@ int main(int argc, char **argv)
     if (configPaths.empty())
         bad("no config file given");
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
 
     // Read and check every config before running anything. The planners are tried in a child process: the
     // parent must not draw a random number before it forks the runs (their seeds would not take).
@@ -226,21 +241,42 @@ int main(int argc, char **argv)
         c.runs = static_cast<unsigned int>(haveRuns ? runs : c.problem.runCount);
         c.time = haveTime ? time : c.problem.timeLimit;
         const std::filesystem::path dir =
-            haveOutput ? std::filesystem::path(output) :
-            c.problem.output.empty() ? std::filesystem::current_path() :
-                                       std::filesystem::path(c.problem.source).parent_path() / c.problem.output;
+            haveOutput                 ? std::filesystem::path(output)
+            : c.problem.output.empty() ? std::filesystem::current_path()
+                                       : std::filesystem::path(c.problem.source).parent_path() / c.problem.output;
         std::error_code ec;
         std::filesystem::create_directories(dir, ec);
-        if (ec || !std::filesystem::is_directory(dir))
+        const std::filesystem::path probe = dir / (".cirrt_benchmark." + std::to_string(getpid()));
+        if (ec || !std::filesystem::is_directory(dir) || !std::ofstream(probe))
         {
             std::filesystem::remove_all(scratch);
-            bad(dir.string() + ": cannot create the output directory", false);
+            bad(dir.string() + ": cannot create or write the output directory", false);
         }
-        c.log = (dir / (c.problem.name + (shards > 1 ? ".shard-" + std::to_string(shard) + "-of-" +
-                                                           std::to_string(shards) :
-                                                       std::string()) +
-                        ".log"))
-                    .string();
+        std::filesystem::remove(probe, ec);
+        // every planner of a config needs its own name in the log, or their runs would be merged
+        for (std::size_t a = 0; a < c.names.size(); ++a)
+            for (std::size_t b = a + 1; b < c.names.size(); ++b)
+                if (c.names[a] == c.names[b])
+                {
+                    std::filesystem::remove_all(scratch);
+                    bad(path + ": lines " + std::to_string(c.problem.planners[a].line) + " and " +
+                            std::to_string(c.problem.planners[b].line) + ": two planners named '" + c.names[a] +
+                            "' (give one a different '" + c.problem.planners[b].type + ".name')",
+                        false);
+                }
+        for (const auto &other : configs)
+            if (other.problem.name == c.problem.name)
+            {
+                std::filesystem::remove_all(scratch);
+                bad(path + " and " + other.problem.source + ": both are problem '" + c.problem.name +
+                        "' (their logs would overwrite each other; set a different [problem] name)",
+                    false);
+            }
+        c.log =
+            (dir / (c.problem.name +
+                    (shards > 1 ? ".shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) : std::string()) +
+                    ".log"))
+                .string();
         configs.push_back(std::move(c));
     }
 
@@ -257,13 +293,26 @@ int main(int argc, char **argv)
 
     // run them, jobs at a time, each in a fresh process
     const auto started = std::chrono::steady_clock::now();
-    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    const auto elapsed = [&]
+    { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
     std::map<pid_t, std::pair<std::size_t, std::chrono::steady_clock::time_point>> running;
     std::vector<int> exitStatus(work.size(), -1);
     std::size_t next = 0, done = 0;
     progressBar(0, work.size(), 0.0);
     while (done < work.size())
     {
+        if (interrupted)
+        {
+            // stop the runs in flight, wait for them, and leave nothing behind
+            for (const auto &entry : running)
+                kill(entry.first, SIGTERM);
+            for (const auto &entry : running)
+                waitpid(entry.first, nullptr, 0);
+            std::filesystem::remove_all(scratch);
+            std::fprintf(stderr, "\ncirrt_benchmark: interrupted after %zu of %zu runs; no log written\n", done,
+                         work.size());
+            return 130;
+        }
         while (running.size() < jobs && next < work.size())
         {
             const Job &job = work[next];
@@ -274,11 +323,14 @@ int main(int argc, char **argv)
                 bad("cannot fork", false);
             if (pid == 0)
             {
+                std::signal(SIGINT, SIG_DFL);
+                std::signal(SIGTERM, SIG_DFL);
+                ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // no per-run warnings over the progress bar
                 try
                 {
                     const Config &c = configs[job.config];
-                    const cirrt::BenchmarkRun run = cirrt::runBenchmarkOnce(
-                        c.problem, c.problem.planners[job.entry], c.time, c.problem.memLimit, 1 + job.run);
+                    const cirrt::BenchmarkRun run = cirrt::runBenchmarkOnce(c.problem, c.problem.planners[job.entry],
+                                                                            c.time, c.problem.memLimit, 1 + job.run);
                     std::ofstream out(job.result);
                     out << cirrt::toJson(run).dump();
                     out.close();  // _Exit runs no destructor
@@ -299,7 +351,8 @@ int main(int argc, char **argv)
             // a run that takes far longer than its time limit has hung: stop it
             for (const auto &[child, info] : running)
             {
-                const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - info.second).count();
+                const double age =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - info.second).count();
                 if (age > 2.0 * configs[work[info.first].config].time + 30.0)
                     kill(child, SIGKILL);
             }
@@ -325,8 +378,7 @@ int main(int argc, char **argv)
         ompl::geometric::SimpleSetup ss(setup.si);
         cirrt::MulticopterBenchmark benchmark(ss, c.problem.name, c.time, c.problem.memLimit, c.runs);
         std::ostringstream info;
-        info << "Problem file " << c.problem.source << " (cirrt_benchmark, shard " << shard << "/" << shards
-             << "):\n"
+        info << "Problem file " << c.problem.source << " (cirrt_benchmark, shard " << shard << "/" << shards << "):\n"
              << std::ifstream(c.problem.source).rdbuf();
         benchmark.setSetupInfo(info.str());
         benchmark.addExperimentParameter("shard", "INTEGER", std::to_string(shard));
@@ -356,8 +408,7 @@ int main(int argc, char **argv)
                 // the run's process failed: OMPL's crash status, so the database keeps the run
                 result = 1;
                 run.plannerName = c.names[job.entry];
-                run.properties["status ENUM"] =
-                    std::to_string(static_cast<int>(ompl::base::PlannerStatus::CRASH));
+                run.properties["status ENUM"] = std::to_string(static_cast<int>(ompl::base::PlannerStatus::CRASH));
                 run.properties["solved BOOLEAN"] = "0";
                 run.properties["time REAL"] = std::to_string(c.time);
                 run.properties["seed INTEGER"] = std::to_string(1 + job.run);
@@ -367,8 +418,16 @@ int main(int argc, char **argv)
             }
             benchmark.addRun(run);
         }
+        if (std::none_of(work.begin(), work.end(), [k](const Job &job) { return job.config == k; }))
+        {
+            std::cout << c.problem.source << ": no runs in shard " << shard << "/" << shards << ", no log\n";
+            continue;
+        }
         benchmark.finish(elapsed(), 1);
-        if (!benchmark.saveResultsToFile(c.log.c_str()))
+        std::error_code ec;
+        std::filesystem::remove(c.log, ec);
+        // OMPL's writer falls back to a file of its own naming when it cannot open the one given: check
+        if (!benchmark.saveResultsToFile(c.log.c_str()) || !std::filesystem::exists(c.log))
         {
             std::cerr << "cirrt_benchmark: " << c.log << ": cannot write the log\n";
             result = 1;
@@ -381,13 +440,26 @@ int main(int argc, char **argv)
 
     if (!db.empty() && !logs.empty())
     {
-        std::string command = "ompl_benchmark_statistics";
-        for (const auto &log : logs)
-            command += " '" + log + "'";
-        command += " -d '" + db + "' > /dev/null";
-        if (std::system(command.c_str()) != 0)
+        // Debian's ompl_benchmark_statistics LOG... -d DB, run directly (no shell: any file name works)
+        std::vector<std::string> args = {"ompl_benchmark_statistics"};
+        args.insert(args.end(), logs.begin(), logs.end());
+        args.insert(args.end(), {"-d", db});
+        const int status = inChild(
+            [&]
+            {
+                std::vector<char *> argv;
+                for (auto &a : args)
+                    argv.push_back(a.data());
+                argv.push_back(nullptr);
+                if (std::freopen("/dev/null", "w", stdout) == nullptr)
+                    return 127;
+                execvp(argv[0], argv.data());
+                std::perror("cirrt_benchmark: ompl_benchmark_statistics (Debian's ompl-demos)");
+                return 127;
+            });
+        if (status != 0)
         {
-            std::cerr << "cirrt_benchmark: building the database failed: " << command << "\n";
+            std::cerr << "cirrt_benchmark: building the database " << db << " failed (exit status " << status << ")\n";
             return 1;
         }
         std::cout << "wrote " << db << "\n";

@@ -37,8 +37,8 @@ cirrt::RapidCollisionDetector::RapidCollisionDetector(WorldPtr world, double veh
         s << "a world is required";
     else if (!(vehicleRadius >= 0.0) || !std::isfinite(vehicleRadius))
         s << "vehicle radius must be finite and non-negative, got " << vehicleRadius;
-    else if (!(timeTolerance > 0.0) || !std::isfinite(timeTolerance))
-        s << "time tolerance must be positive and finite, got " << timeTolerance;
+    else if (!(timeTolerance >= 1e-9 && timeTolerance <= 1e3))
+        s << "time tolerance must be in [1e-9, 1e3] s, got " << timeTolerance;
     if (!s.str().empty())
         throw ompl::Exception("RapidCollisionDetector: " + s.str());
 }

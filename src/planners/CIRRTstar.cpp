@@ -103,8 +103,8 @@ void cirrt::CIRRTstar::setPrescreen(bool prescreen)
 
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 {
-    if (!(tolerance > 0.0 && tolerance <= 1.0))
-        throw ompl::Exception(getName() + ": contact_time_tolerance must be in (0, 1] s, got " +
+    if (!(tolerance >= 1e-6 && tolerance <= 1.0))
+        throw ompl::Exception(getName() + ": contact_time_tolerance must be in [1e-6, 1] s, got " +
                               formatNumber(tolerance));
     contactTimeTolerance_ = tolerance;
     if (validator_)

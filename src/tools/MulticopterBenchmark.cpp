@@ -28,6 +28,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -165,8 +166,17 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
     }
     if (!entry.name.empty())
         r.planner->setName(entry.name);
+    else if (cirrt::isControlPlanner(full))
+        r.planner->setName(r.planner->getName() + " (jerk)");  // Planner Arena drops "control_" and "geometric_"
     r.planner->setProblemDefinition(r.pdef);
-    r.planner->setup();
+    try
+    {
+        r.planner->setup();  // OMPL checks some parameters only here
+    }
+    catch (const std::exception &e)
+    {
+        throw ompl::Exception(where(entry.line) + ": " + e.what());
+    }
     r.logName = dynamic_cast<const cirrt::CIRRTstar *>(r.planner.get()) != nullptr
                     ? r.planner->getName()
                     : (cirrt::isControlPlanner(full) ? "control_" : "geometric_") + r.planner->getName();
@@ -218,7 +228,8 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
             s[name] = value();
         if (!reportsBestCost)
         {
-            const ompl::base::PathPtr path = r.pdef->hasSolution() ? r.pdef->getSolutionPath() : nullptr;
+            // only exact solutions: an approximate path does not reach the goal, its duration is no result
+            const ompl::base::PathPtr path = r.pdef->hasExactSolution() ? r.pdef->getSolutionPath() : nullptr;
             s["best cost REAL"] = format(path ? figures(path).duration : std::numeric_limits<double>::infinity());
         }
         s["time REAL"] = format(ompl::time::seconds(ompl::time::now() - start));
@@ -238,7 +249,7 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
                 !wake.wait_for(lock, std::chrono::duration<double>(progressInterval), [&] { return finished.load(); }))
             {
                 run.progress.push_back(sample());
-                if (r.pdef->hasSolution())
+                if (r.pdef->hasExactSolution())
                     noteSolution();
                 if (ompl::machine::getProcessMemoryUsage() > memoryStart + memoryLimit)
                     outOfMemory = true;
@@ -278,16 +289,20 @@ cirrt::BenchmarkRun cirrt::runBenchmarkOnce(const Problem &problem, const Planne
     PathFigures f;
     if (solved)
     {
-        noteSolution();
         const ompl::base::PathPtr path = r.pdef->getSolutionPath();
-        f = figures(path);
         p["approximate solution BOOLEAN"] = r.pdef->hasApproximateSolution() ? "1" : "0";
         p["solution difference REAL"] = format(r.pdef->getSolutionDifference());
         p["solution length REAL"] = format(path->length());
         p["correct solution BOOLEAN"] = path->check() ? "1" : "0";
-        p["trajectory duration REAL"] = format(f.duration);
-        p["jerk cost REAL"] = format(f.jerkCost);
-        p["time to first solution REAL"] = format(firstSolution.load());
+        if (r.pdef->hasExactSolution())
+        {
+            // the trajectory figures are those of a trajectory that reaches the goal
+            noteSolution();
+            f = figures(path);
+            p["trajectory duration REAL"] = format(f.duration);
+            p["jerk cost REAL"] = format(f.jerkCost);
+            p["time to first solution REAL"] = format(firstSolution.load());
+        }
     }
     p["contacts INTEGER"] = std::to_string(f.contacts);
     ompl::base::PlannerData data(r.si);
@@ -373,11 +388,9 @@ void cirrt::MulticopterBenchmark::addRun(const BenchmarkRun &run)
         exp_.planners.emplace_back();
         experiment = &exp_.planners.back();
         experiment->name = run.plannerName;
-        experiment->common = run.parameters;
-        if (!run.progress.empty())
-            for (const auto &entry : run.progress.front())
-                experiment->progressPropertyNames.push_back(entry.first);
     }
+    if (experiment->common.empty())
+        experiment->common = run.parameters;  // from the first run that has them (a failed run has none)
     experiment->runs.push_back(run.properties);
     experiment->runsProgressData.push_back(run.progress);
 }
@@ -391,6 +404,26 @@ void cirrt::MulticopterBenchmark::finish(double totalDuration, std::uint_fast32_
 {
     exp_.totalDuration = totalDuration;
     exp_.seed = seed;
+    // OMPL's log gives one list of progress properties per planner: every sample of every run must have them all
+    // (a failed run's record has fewer); a missing value is "inf" for the best cost, else 0
+    for (auto &e : exp_.planners)
+    {
+        std::set<std::string> names;
+        for (const auto &run : e.runsProgressData)
+            for (const auto &sample : run)
+                for (const auto &entry : sample)
+                    names.insert(entry.first);
+        e.progressPropertyNames.assign(names.begin(), names.end());
+        for (auto &run : e.runsProgressData)
+        {
+            if (run.empty())
+                run.emplace_back();
+            for (auto &sample : run)
+                for (const auto &name : names)
+                    if (!sample.count(name))
+                        sample[name] = name == "best cost REAL" ? "inf" : "0";
+        }
+    }
 }
 
 bool cirrt::MulticopterBenchmark::saveResultsToStream(std::ostream &out) const

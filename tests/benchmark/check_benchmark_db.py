@@ -9,7 +9,7 @@ import sqlite3
 import subprocess
 import sys
 
-PLANNERS = {"CIRRTstar", "CE-RRT*", "control_SST", "geometric_RRTstar"}
+PLANNERS = {"CIRRTstar", "CE-RRT*", "control_SST (jerk)", "geometric_RRTstar"}
 COLUMNS = {"trajectory_duration", "jerk_cost", "contacts", "nodes", "collision_nodes", "collision_checks",
            "primitives", "time_to_first_solution", "seed", "solved", "approximate_solution", "status", "time"}
 

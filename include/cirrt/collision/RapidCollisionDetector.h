@@ -84,7 +84,8 @@ namespace cirrt
     {
     public:
         /** \throws ompl::Exception without a world, with a negative or non-finite vehicle radius, or a time
-            tolerance that is not positive and finite. */
+            tolerance outside [1e-9, 1e3] s (below it the bisection reaches sections shorter than the rounding of
+            their times). */
         RapidCollisionDetector(WorldPtr world, double vehicleRadius = 0.0, double timeTolerance = 1e-3);
 
         /** \brief The first contact of the primitive over [0, T]. */

@@ -106,8 +106,8 @@ namespace cirrt
             return prescreen_;
         }
 
-        /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default): the
-            pre-collision state is at most this long before the true contact. */
+        /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
+            [1e-6, 1]): the pre-collision state is at most this long before the true contact. */
         void setContactTimeTolerance(double tolerance);
         double getContactTimeTolerance() const
         {

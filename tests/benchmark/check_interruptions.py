@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Checks how cirrt_benchmark survives a killed run and an interrupted parent:
+1. a worker killed with SIGKILL: the run is recorded with OMPL's crash status, the log still parses into a
+   database, and the exit status is 1;
+2. SIGINT to the parent: exit status 130, every worker stopped, the scratch directory removed, no log.
+
+Usage: check_interruptions.py CIRRT_BENCHMARK CONFIG.cfg OUTPUT_DIR"""
+import os
+import signal
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def children(pid):
+    try:
+        with open("/proc/%d/task/%d/children" % (pid, pid)) as f:
+            return [int(c) for c in f.read().split()]
+    except OSError:
+        return []
+
+
+def wait_for_children(pid, timeout=20.0):
+    end = time.time() + timeout
+    while time.time() < end:
+        c = children(pid)
+        if c:
+            return c
+        time.sleep(0.02)
+    raise AssertionError("no worker started")
+
+
+def main(argv):
+    if len(argv) != 4:
+        print(__doc__, file=sys.stderr)
+        return 2
+    tool, config, out = argv[1:]
+    os.makedirs(out, exist_ok=True)
+    # 1. a killed run: 3 runs of 1 s, one at a time; kill the first worker
+    db = os.path.join(out, "killed.db")
+    if os.path.exists(db):
+        os.remove(db)
+    p = subprocess.Popen([tool, config, "--runs", "3", "--time", "1", "--jobs", "1", "--output",
+                          os.path.join(out, "killed"), "--db", db], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    worker = wait_for_children(p.pid)[0]
+    time.sleep(0.3)
+    os.kill(worker, signal.SIGKILL)
+    stdout, stderr = p.communicate(timeout=120)
+    assert p.returncode == 1, (p.returncode, stderr.decode()[-500:])
+    assert b"failed" in stderr, stderr.decode()[-500:]
+    con = sqlite3.connect(db)
+    statuses = [s for (s,) in con.execute("SELECT status FROM runs")]
+    crash = [v for (v,) in con.execute("SELECT value FROM enums WHERE name = 'status' AND description = 'Crash'")]
+    assert len(statuses) == 3 and crash and statuses.count(crash[0]) >= 1, (statuses, crash)
+    assert con.execute("SELECT COUNT(*) FROM progress").fetchone()[0] > 0
+    print("killed run: recorded as a crash,", len(statuses), "runs in the database")
+
+    # 2. SIGINT to the parent while runs are in flight
+    p = subprocess.Popen([tool, config, "--runs", "4", "--time", "2", "--jobs", "2", "--output",
+                          os.path.join(out, "interrupted")], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    workers = wait_for_children(p.pid)
+    time.sleep(0.3)
+    os.kill(p.pid, signal.SIGINT)
+    _, stderr = p.communicate(timeout=60)
+    assert p.returncode == 130, (p.returncode, stderr.decode()[-500:])
+    for w in workers:
+        assert not os.path.exists("/proc/%d" % w) or open("/proc/%d/stat" % w).read().split()[2] == "Z", w
+    scratch = os.path.join(tempfile.gettempdir(), "cirrt_benchmark.%d" % p.pid)
+    assert not os.path.exists(scratch), scratch
+    assert not os.path.exists(os.path.join(out, "interrupted", "tiny.log"))
+    print("interrupted: exit 130, workers stopped, scratch removed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
