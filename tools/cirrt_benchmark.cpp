@@ -152,6 +152,9 @@ int main(int argc, char **argv)
         else if (arg == "--runs")
         {
             runs = integer(arg, value(), 1);
+            if (runs > 10000000)
+                bad("--runs: at most 10^7 runs per planner and call (shard larger experiments), got " +
+                    std::to_string(runs));
             haveRuns = true;
         }
         else if (arg == "--time")
@@ -191,9 +194,11 @@ int main(int argc, char **argv)
 
     // Read and check every config before running anything. The planners are tried in a child process: the
     // parent must not draw a random number before it forks the runs (their seeds would not take).
-    const std::filesystem::path scratch =
-        std::filesystem::temp_directory_path() / ("cirrt_benchmark." + std::to_string(getpid()));
-    std::filesystem::create_directories(scratch);
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / ("cirrt_benchmark." + std::to_string(getpid()) + ".XXXXXX")).string();
+    if (mkdtemp(pattern.data()) == nullptr)
+        bad("cannot create a scratch directory in " + std::filesystem::temp_directory_path().string(), false);
+    const std::filesystem::path scratch = pattern;
     std::vector<Config> configs;
     for (const auto &path : configPaths)
     {

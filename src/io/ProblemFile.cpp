@@ -77,7 +77,7 @@ namespace
             {"benchmark.time_limit", "time per run (s)"},
             {"benchmark.mem_limit", "memory per run (MB)"},
             {"benchmark.run_count", "runs per planner"},
-            {"benchmark.output", "directory or prefix of the results"},
+            {"benchmark.output", "directory of the results"},
         };
         return keys;
     }

@@ -5,6 +5,7 @@
 2. SIGINT to the parent: exit status 130, every worker stopped, the scratch directory removed, no log.
 
 Usage: check_interruptions.py CIRRT_BENCHMARK CONFIG.cfg OUTPUT_DIR"""
+import glob
 import os
 import signal
 import sqlite3
@@ -67,8 +68,8 @@ def main(argv):
     assert p.returncode == 130, (p.returncode, stderr.decode()[-500:])
     for w in workers:
         assert not os.path.exists("/proc/%d" % w) or open("/proc/%d/stat" % w).read().split()[2] == "Z", w
-    scratch = os.path.join(tempfile.gettempdir(), "cirrt_benchmark.%d" % p.pid)
-    assert not os.path.exists(scratch), scratch
+    left = glob.glob(os.path.join(tempfile.gettempdir(), "cirrt_benchmark.%d.*" % p.pid))
+    assert not left, left
     assert not os.path.exists(os.path.join(out, "interrupted", "tiny.log"))
     print("interrupted: exit 130, workers stopped, scratch removed")
     return 0

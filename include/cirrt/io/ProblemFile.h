@@ -105,7 +105,8 @@ namespace cirrt
         double memLimit{1000.0};
         /** \brief [benchmark] run_count: runs per planner. */
         unsigned int runCount{10};
-        /** \brief [benchmark] output: directory or file prefix of the results; empty by default. */
+        /** \brief [benchmark] output: directory of the results (relative to the problem file's directory);
+            empty by default (cirrt_benchmark then writes to its working directory or its --output). */
         std::string output;
         /** \brief The [planner] section, in file order. */
         std::vector<PlannerEntry> planners;
