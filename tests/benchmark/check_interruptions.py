@@ -33,6 +33,30 @@ def wait_for_children(pid, timeout=20.0):
     raise AssertionError("no worker started")
 
 
+def runs_in_flight(pid, timeout=30.0):
+    """The parent's children that have lived 0.4 s: run workers (each runs for 1 s or more), not the short child
+    that checks the planner entries first."""
+    end = time.time() + timeout
+    while time.time() < end:
+        first = set(wait_for_children(pid, timeout))
+        time.sleep(0.4)
+        alive = [c for c in children(pid) if c in first]
+        if alive:
+            return alive
+    raise AssertionError("no run in flight")
+
+
+def kill_a_run(pid, sig):
+    end = time.time() + 30.0
+    while time.time() < end:
+        try:
+            os.kill(runs_in_flight(pid)[0], sig)
+            return
+        except ProcessLookupError:
+            continue  # it ended just before; take the next
+    raise AssertionError("could not kill a run")
+
+
 def main(argv):
     if len(argv) != 4:
         print(__doc__, file=sys.stderr)
@@ -45,9 +69,7 @@ def main(argv):
         os.remove(db)
     p = subprocess.Popen([tool, config, "--runs", "3", "--time", "1", "--jobs", "1", "--output",
                           os.path.join(out, "killed"), "--db", db], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    worker = wait_for_children(p.pid)[0]
-    time.sleep(0.3)
-    os.kill(worker, signal.SIGKILL)
+    kill_a_run(p.pid, signal.SIGKILL)
     stdout, stderr = p.communicate(timeout=120)
     assert p.returncode == 1, (p.returncode, stderr.decode()[-500:])
     assert b"failed" in stderr, stderr.decode()[-500:]
@@ -61,8 +83,7 @@ def main(argv):
     # 2. SIGINT to the parent while runs are in flight
     p = subprocess.Popen([tool, config, "--runs", "4", "--time", "2", "--jobs", "2", "--output",
                           os.path.join(out, "interrupted")], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    workers = wait_for_children(p.pid)
-    time.sleep(0.3)
+    workers = runs_in_flight(p.pid)
     os.kill(p.pid, signal.SIGINT)
     _, stderr = p.communicate(timeout=60)
     assert p.returncode == 130, (p.returncode, stderr.decode()[-500:])
