@@ -3,9 +3,11 @@
 #include "cirrt/io/ProblemFile.h"
 
 #include <gtest/gtest.h>
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/util/Exception.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +35,11 @@ namespace
     /** A scratch directory with the worlds the test files use. */
     fs::path scratchDirectory()
     {
-        const fs::path dir = fs::path(::testing::TempDir()) / "cirrt_problem_file_test";
+        // one directory per process and test: CTest runs the tests in parallel, and other builds may too
+        const auto *test = ::testing::UnitTest::GetInstance()->current_test_info();
+        const fs::path dir =
+            fs::path(::testing::TempDir()) / ("cirrt_problem_file_test." + std::to_string(getpid()) + "." +
+                                              (test != nullptr ? std::string(test->name()) : std::string("global")));
         fs::create_directories(dir);
         std::ofstream(dir / "walls.yaml") << "bounds: {min: [0, 0, -1], max: [6, 6, 1]}\n"
                                              "obstacles:\n"

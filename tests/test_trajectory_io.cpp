@@ -7,8 +7,10 @@
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <gtest/gtest.h>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Exception.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -691,7 +693,7 @@ TEST_F(TrajectoryIO, WriteJsonFileAndReadItBack)
     MulticopterTrajectory trajectory(si);
     buildTrajectory(trajectory, 3);
     const Json j = cirrt::trajectoryToJson(trajectory, "CIRRTstar", true, gravity);
-    const std::string path = ::testing::TempDir() + "cirrt_trajectory_io_test.json";
+    const std::string path = ::testing::TempDir() + "cirrt_trajectory_io_test." + std::to_string(getpid()) + ".json";
     cirrt::writeJsonFile(j, path);
     std::ifstream in(path);
     std::stringstream text;

@@ -5,7 +5,9 @@
 #include "cirrt/collision/World.h"
 
 #include <gtest/gtest.h>
+
 #include <ompl/util/Exception.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -230,7 +232,7 @@ obstacles:
 
 TEST(World, LoadsAFile)
 {
-    const std::string path = ::testing::TempDir() + "/cirrt_world_test.yaml";
+    const std::string path = ::testing::TempDir() + "/cirrt_world_test." + std::to_string(getpid()) + ".yaml";
     {
         std::ofstream out(path);
         out << "obstacles:\n  - sphere: {center: [0, 0, 0], radius: 1}\n";
