@@ -15,6 +15,18 @@ namespace cirrt_test
 {
     using Vector3 = Eigen::Vector3d;
 
+    /** The tunnel of the seed paper (Sec. IV) as a world file: its three walls, tall in z, in a 6 m square. */
+    inline constexpr const char *tunnelWorld = R"(
+bounds: {min: [0, 0, -1], max: [6, 6, 1]}
+obstacles:
+  - name: back_wall
+    box: {center: [0.25, 2.0, 0.0], size: [0.5, 2.0, 2.0]}
+  - name: top_wall
+    box: {center: [2.5, 2.75, 0.0], size: [4.0, 0.5, 2.0]}
+  - name: bottom_wall
+    box: {center: [2.5, 1.25, 0.0], size: [4.0, 0.5, 2.0]}
+)";
+
     /** Uniform random 3-vector in [-r, r]^3. */
     inline Vector3 uniformVector(std::mt19937_64 &rng, double r)
     {

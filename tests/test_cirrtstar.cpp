@@ -38,17 +38,7 @@ namespace
 
         Tunnel()
         {
-            world = cirrt::World::parse(R"(
-bounds: {min: [0, 0, -1], max: [6, 6, 1]}
-obstacles:
-  - name: back_wall
-    box: {center: [0.25, 2.0, 0.0], size: [0.5, 2.0, 2.0]}
-  - name: top_wall
-    box: {center: [2.5, 2.75, 0.0], size: [4.0, 0.5, 2.0]}
-  - name: bottom_wall
-    box: {center: [2.5, 1.25, 0.0], size: [4.0, 0.5, 2.0]}
-)",
-                                        "tunnel");
+            world = cirrt::World::parse(cirrt_test::tunnelWorld, "tunnel");
             space = std::make_shared<MulticopterStateSpace>(2, 10.0);
             ompl::base::RealVectorBounds b(2);
             b.setLow(0.0);

@@ -92,6 +92,13 @@ namespace
         std::string result;  // file the worker writes
     };
 
+    /** In a child: SIGINT and SIGTERM end it (the parent's handler only sets its flag). */
+    void defaultSignals()
+    {
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+    }
+
     /** Run \e body in a child process; its exit status (or 128 + signal). */
     int inChild(const std::function<int()> &body)
     {
@@ -102,8 +109,7 @@ namespace
             bad("cannot fork", false);
         if (pid == 0)
         {
-            std::signal(SIGINT, SIG_DFL);
-            std::signal(SIGTERM, SIG_DFL);
+            defaultSignals();
             std::_Exit(body());
         }
         int status = 0;
@@ -328,8 +334,7 @@ int main(int argc, char **argv)
                 bad("cannot fork", false);
             if (pid == 0)
             {
-                std::signal(SIGINT, SIG_DFL);
-                std::signal(SIGTERM, SIG_DFL);
+                defaultSignals();
                 ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // no per-run warnings over the progress bar
                 try
                 {
