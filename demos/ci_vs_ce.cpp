@@ -68,18 +68,10 @@ int main(int argc, char **argv)
             planner->setup();
             const bool solved = planner->solve(time) == ompl::base::PlannerStatus::EXACT_SOLUTION;
             const auto trajectory = planner->getBestTrajectory();
-            cirrt::MulticopterTrajectory empty(setup.si);
-            nlohmann::json plan = cirrt::trajectoryToJson(trajectory ? *trajectory : empty, planner->getName(), solved,
-                                                          Eigen::Vector3d(0, 0, -problem.gravity));
-            plan["world"] = cirrt::worldToJson(*problem.world);
             ompl::base::PlannerData data(setup.si);
             planner->getPlannerData(data);
-            plan["tree"] = cirrt::plannerDataToJson(data);
-            const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
-            plan["problem"] = {{"name", problem.name},
-                               {"start", vec(problem.start.position)},
-                               {"goal", vec(problem.goal.position)},
-                               {"vehicle_radius", problem.vehicleRadius}};
+            const nlohmann::json plan =
+                cirrt::planToJson(problem, setup.si, trajectory.get(), planner->getName(), solved, data);
             const std::string path = std::string(argv[2]) + (inclusive ? "-ci.json" : "-ce.json");
             cirrt::writeJsonFile(plan, path);
             std::printf("%s %s: %s, trajectory time %.3f s, %zu nodes (%zu collision nodes), %zu contacts -> %s\n",

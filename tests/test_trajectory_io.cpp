@@ -830,3 +830,24 @@ TEST_F(TrajectoryIO, BoxSphereAndHullWithTheirFields)
     EXPECT_TRUE(cirrt::worldToJson(unbounded)["bounds"].is_null());
     EXPECT_EQ(cirrt::worldToJson(unbounded)["obstacles"], Json::array());
 }
+
+TEST_F(TrajectoryIO, PlanFileHoldsTrajectoryWorldTreeAndProblem)
+{
+    // what plot_plan.py reads: the tunnel problem file, an unsolved plan (no trajectory) and an empty tree
+    const std::string cfg = std::string(__FILE__).substr(0, std::string(__FILE__).rfind('/')) +
+                            "/../benchmark_configs/tunnel.cfg";
+    const cirrt::Problem problem = cirrt::loadProblem(cfg);
+    const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+    const ompl::base::PlannerData tree(setup.si);
+    const nlohmann::json plan = cirrt::planToJson(problem, setup.si, nullptr, "CIRRTstar", false, tree);
+    EXPECT_EQ(plan.at("format"), "cirrt.trajectory.v1");
+    EXPECT_EQ(plan.at("solved"), false);
+    EXPECT_TRUE(plan.at("segments").empty());
+    EXPECT_EQ(plan.at("gravity"), nlohmann::json::array({0.0, 0.0, -problem.gravity}));
+    EXPECT_EQ(plan.at("world").at("obstacles").size(), problem.world->getObstacleCount());
+    EXPECT_TRUE(plan.at("tree").at("vertices").empty());
+    EXPECT_EQ(plan.at("problem").at("name"), "tunnel");
+    EXPECT_EQ(plan.at("problem").at("start"), nlohmann::json::array({1.0, 2.0, 0.0}));
+    EXPECT_EQ(plan.at("problem").at("goal"), nlohmann::json::array({4.0, 5.0, 0.0}));
+    EXPECT_EQ(plan.at("problem").at("vehicle_radius"), 0.1);
+}

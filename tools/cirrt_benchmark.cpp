@@ -99,8 +99,8 @@ namespace
         std::signal(SIGTERM, SIG_DFL);
     }
 
-    /** Run \e body in a child process; its exit status (or 128 + signal). */
-    int inChild(const std::function<int()> &body)
+    /** fork() with the streams flushed (or they are written twice); the child ends on SIGINT and SIGTERM. */
+    pid_t spawn()
     {
         std::cout.flush();
         std::cerr.flush();
@@ -108,10 +108,16 @@ namespace
         if (pid < 0)
             bad("cannot fork", false);
         if (pid == 0)
-        {
             defaultSignals();
+        return pid;
+    }
+
+    /** Run \e body in a child process; its exit status (or 128 + signal). */
+    int inChild(const std::function<int()> &body)
+    {
+        const pid_t pid = spawn();
+        if (pid == 0)
             std::_Exit(body());
-        }
         int status = 0;
         waitpid(pid, &status, 0);
         return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -327,14 +333,9 @@ int main(int argc, char **argv)
         while (running.size() < jobs && next < work.size())
         {
             const Job &job = work[next];
-            std::cout.flush();
-            std::cerr.flush();
-            const pid_t pid = fork();
-            if (pid < 0)
-                bad("cannot fork", false);
+            const pid_t pid = spawn();
             if (pid == 0)
             {
-                defaultSignals();
                 ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // no per-run warnings over the progress bar
                 try
                 {

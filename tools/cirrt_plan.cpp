@@ -232,16 +232,8 @@ int main(int argc, char **argv)
             planPath = plotPath + ".json";
         if (!planPath.empty())
         {
-            cirrt::MulticopterTrajectory empty(setup->si);
-            nlohmann::json plan =
-                cirrt::trajectoryToJson(trajectory ? *trajectory : empty, planner->getName(), solved, gravity);
-            plan["world"] = cirrt::worldToJson(*problem.world);
-            plan["tree"] = cirrt::plannerDataToJson(data);
-            const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
-            plan["problem"] = {{"name", problem.name},
-                               {"start", vec(problem.start.position)},
-                               {"goal", vec(problem.goal.position)},
-                               {"vehicle_radius", problem.vehicleRadius}};
+            const nlohmann::json plan =
+                cirrt::planToJson(problem, setup->si, trajectory.get(), planner->getName(), solved, data);
             cirrt::writeJsonFile(plan, planPath);
         }
         if (!csvPath.empty() && trajectory)

@@ -484,3 +484,20 @@ void cirrt::writeJsonFile(const nlohmann::json &json, const std::string &path)
     if (!file)
         throw ompl::Exception("writeJsonFile: cannot write '" + path + "'");
 }
+
+nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
+                                 const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
+                                 const ompl::base::PlannerData &tree)
+{
+    const MulticopterTrajectory empty(si);
+    nlohmann::json plan = trajectoryToJson(trajectory != nullptr ? *trajectory : empty, planner, solved,
+                                           Eigen::Vector3d(0, 0, -problem.gravity));
+    plan["world"] = worldToJson(*problem.world);
+    plan["tree"] = plannerDataToJson(tree);
+    const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+    plan["problem"] = {{"name", problem.name},
+                       {"start", vec(problem.start.position)},
+                       {"goal", vec(problem.goal.position)},
+                       {"vehicle_radius", problem.vehicleRadius}};
+    return plan;
+}

@@ -7,6 +7,7 @@
 #define CIRRT_IO_TRAJECTORY_IO_
 
 #include "cirrt/collision/World.h"
+#include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
 
 #include <ompl/base/PlannerData.h>
@@ -102,6 +103,13 @@ namespace cirrt
     /** \brief Write \e json to the file \e path, pretty-printed with a 2-space indent and a final newline.
         \throws ompl::Exception naming the path if it cannot be written. */
     void writeJsonFile(const nlohmann::json &json, const std::string &path);
+
+    /** \brief A plan file, what demos/plot_plan.py draws: the trajectory JSON of \e trajectory (an empty one when
+        null) with "world" (worldToJson), "tree" (plannerDataToJson of \e tree) and "problem" (name, start and
+        goal positions, vehicle radius) of \e problem. */
+    nlohmann::json planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
+                              const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
+                              const ompl::base::PlannerData &tree);
 }  // namespace cirrt
 
 #endif
