@@ -304,3 +304,131 @@ TEST(InputFeasibility, TerminatesWithTinyMinimumSections)
         EXPECT_NO_THROW(checker.check(p));
     }
 }
+
+namespace
+{
+    /** Largest violation of the jerk bounds found by sampling at step dt (0 if none). */
+    double sampledJerkViolation(const MinimumJerkPrimitive &p, const Vector3 &jmin, const Vector3 &jmax,
+                                double dt = 1e-4)
+    {
+        const Vector3 &alpha = p.alpha(), &beta = p.beta(), &gamma = p.gamma();
+        const Vector3 halfAlpha = alpha / 2;
+        const int n = static_cast<int>(std::ceil(p.getDuration() / dt));
+        double worst = 0.0;
+        for (int k = 0; k <= n; ++k)
+        {
+            const double t = std::min(p.getDuration(), k * dt);
+            const Vector3 j = gamma + t * (beta + t * halfAlpha);
+            worst = std::max({worst, (jmin - j).maxCoeff(), (j - jmax).maxCoeff()});
+        }
+        return worst;
+    }
+}  // namespace
+
+TEST(InputFeasibility, JerkBoundsAgreeWithDenseSampling)
+{
+    // Thrust and rate limits off (a pure triple integrator), random asymmetric per-axis jerk bounds per case:
+    // every Feasible verdict must show no sampled violation, every JerkOutOfBounds one a sampled violation
+    // (up to what the jerk can change between samples, half a step times max |dj/dt|).
+    const double inf = std::numeric_limits<double>::infinity();
+    std::mt19937_64 rng(61);
+    std::uniform_real_distribution<double> factor(0.5, 1.5);
+#ifdef CIRRT_SANITIZED_BUILD
+    const int cases = 10000;
+#else
+    const int cases = 100000;
+#endif
+    struct Case
+    {
+        cirrt_test::RandomCase c;
+        Vector3 jmin, jmax;
+        InputFeasibility verdict;
+    };
+    std::vector<Case> all(cases);
+    int feasibleCount = 0;
+    for (Case &k : all)
+    {
+        k.c = cirrt_test::randomCase(rng);
+        // bounds near the jerk's own scale (its size at the ends and the middle), so both verdicts and many
+        // near-tangent cases occur
+        const MinimumJerkPrimitive p = k.c.primitive();
+        for (int i = 0; i < 3; ++i)
+        {
+            const double scale =
+                std::max({std::abs(p.jerk(0)[i]), std::abs(p.jerk(k.c.T / 2)[i]), std::abs(p.jerk(k.c.T)[i])});
+            k.jmin[i] = -scale * factor(rng);
+            k.jmax[i] = scale * factor(rng);
+        }
+        InputFeasibilityChecker checker(0.0, inf, inf, 0.002);
+        checker.setJerkBounds(k.jmin, k.jmax);
+        EXPECT_TRUE(checker.hasJerkBounds());
+        k.verdict = checker.check(k.c.primitive());
+        ASSERT_TRUE(k.verdict == InputFeasibility::Feasible || k.verdict == InputFeasibility::JerkOutOfBounds)
+            << toString(k.verdict);
+        feasibleCount += k.verdict == InputFeasibility::Feasible;
+    }
+    std::atomic<int> falseFeasible{0}, unconfirmed{0};
+    auto verify = [&](int first, int stride)
+    {
+        for (int i = first; i < cases; i += stride)
+        {
+            const MinimumJerkPrimitive p = all[i].c.primitive();
+            const double violation = sampledJerkViolation(p, all[i].jmin, all[i].jmax);
+            // |dj/dt| = |beta + alpha t| is largest at an end
+            const double slope = std::max((p.beta()).cwiseAbs().maxCoeff(),
+                                          (p.beta() + p.alpha() * p.getDuration()).cwiseAbs().maxCoeff());
+            if (all[i].verdict == InputFeasibility::Feasible && violation > 1e-9)
+                ++falseFeasible;
+            if (all[i].verdict == InputFeasibility::JerkOutOfBounds && violation < -(5e-5 * slope + 1e-9))
+                ++unconfirmed;
+        }
+    };
+    std::thread worker(verify, 1, 2);
+    verify(0, 2);
+    worker.join();
+    std::cout << "[ stats    ] " << cases << " random primitives under random jerk bounds: " << feasibleCount
+              << " feasible, " << cases - feasibleCount << " out of bounds" << std::endl;
+    EXPECT_EQ(falseFeasible.load(), 0);
+    EXPECT_EQ(unconfirmed.load(), 0);
+    // both verdicts are common in this distribution
+    EXPECT_GT(feasibleCount, cases / 20);
+    EXPECT_LT(feasibleCount, cases * 19 / 20);
+}
+
+TEST(InputFeasibility, JerkBoundsByHand)
+{
+    // From rest to (1, 0, 0) at rest in 1 s: j_x(t) = 60 - 360 t + 360 t^2, extremes 60 at the ends and -30 at
+    // the vertex t = 0.5; j_y = j_z = 0.
+    const double inf = std::numeric_limits<double>::infinity();
+    const Vector3 z = Vector3::Zero();
+    const MinimumJerkPrimitive p(z, z, z, Vector3(1, 0, 0), z, z, 1.0);
+    ASSERT_NEAR(p.jerk(0.0)[0], 60.0, 1e-9);
+    ASSERT_NEAR(p.jerk(0.5)[0], -30.0, 1e-9);
+    const auto verdict = [&](double lo, double hi, double t1 = 0.0, double t2 = 1.0)
+    {
+        InputFeasibilityChecker checker(0.0, inf, inf, 0.002);
+        checker.setJerkBounds(Vector3(lo, -1, -1), Vector3(hi, 1, 1));
+        return checker.check(p, t1, t2);
+    };
+    EXPECT_EQ(verdict(-30.001, 60.001), InputFeasibility::Feasible);
+    EXPECT_EQ(verdict(-29.999, 60.001), InputFeasibility::JerkOutOfBounds);  // only the vertex violates
+    EXPECT_EQ(verdict(-30.001, 59.999), InputFeasibility::JerkOutOfBounds);  // only the ends violate
+    // a section without the vertex: on [0.6, 0.9] j_x runs from -26.4 to 27.6
+    EXPECT_EQ(verdict(-26.5, 27.7, 0.6, 0.9), InputFeasibility::Feasible);
+    EXPECT_EQ(verdict(-26.3, 27.7, 0.6, 0.9), InputFeasibility::JerkOutOfBounds);
+    EXPECT_EQ(verdict(-26.5, 27.5, 0.6, 0.9), InputFeasibility::JerkOutOfBounds);
+    // the jerk bounds add to the thrust and rate limits, which this primitive satisfies
+    InputFeasibilityChecker both(5.0, 30.0, 20.0, 0.002);
+    EXPECT_FALSE(both.hasJerkBounds());
+    EXPECT_EQ(both.check(p), InputFeasibility::Feasible);
+    both.setJerkBounds(Vector3::Constant(-10), Vector3::Constant(10));
+    EXPECT_EQ(both.check(p), InputFeasibility::JerkOutOfBounds);
+    EXPECT_STREQ(toString(InputFeasibility::JerkOutOfBounds), "jerk out of bounds");
+    // bad bounds: NaN, or an interval without 0
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(both.setJerkBounds(Vector3(nan, -1, -1), Vector3::Ones()), ompl::Exception);
+    EXPECT_THROW(both.setJerkBounds(Vector3(0.5, -1, -1), Vector3::Ones()), ompl::Exception);
+    EXPECT_THROW(both.setJerkBounds(-Vector3::Ones(), Vector3(1, -0.5, 1)), ompl::Exception);
+    both.setJerkBounds(Vector3::Constant(-inf), Vector3::Constant(inf));
+    EXPECT_FALSE(both.hasJerkBounds());
+}

@@ -26,6 +26,8 @@ const char *cirrt::toString(InputFeasibility result)
             return "thrust too low";
         case InputFeasibility::RateTooHigh:
             return "rate too high";
+        case InputFeasibility::JerkOutOfBounds:
+            return "jerk out of bounds";
         case InputFeasibility::Indeterminate:
             return "indeterminate";
     }
@@ -75,6 +77,21 @@ cirrt::InputFeasibilityChecker::InputFeasibilityChecker(double minThrust, double
         throw ompl::Exception("InputFeasibilityChecker: " + s.str());
 }
 
+void cirrt::InputFeasibilityChecker::setJerkBounds(const Vector3 &minJerk, const Vector3 &maxJerk)
+{
+    for (int i = 0; i < 3; ++i)
+        if (!(minJerk[i] <= 0.0) || !(maxJerk[i] >= 0.0))
+        {
+            std::ostringstream s;
+            s << "InputFeasibilityChecker: the jerk bounds of axis "
+              << "xyz"[i] << " must contain 0, got [" << minJerk[i] << ", " << maxJerk[i] << "]";
+            throw ompl::Exception(s.str());
+        }
+    jmin_ = minJerk;
+    jmax_ = maxJerk;
+    hasJerkBounds_ = std::isfinite(jmin_.minCoeff()) || std::isfinite(jmax_.maxCoeff());
+}
+
 cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkPrimitive &primitive) const
 {
     return check(primitive, 0.0, primitive.getDuration());
@@ -110,6 +127,27 @@ cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkP
     c.alpha = primitive.alpha();
     c.beta = primitive.beta();
     c.gamma = primitive.gamma();
+    if (hasJerkBounds_)
+    {
+        // Per-axis jerk, exact: j_i(t) = gamma_i + beta_i t + alpha_i t^2 / 2 is extreme over [t1, t2] at the ends
+        // or at its vertex t = -beta_i / alpha_i.
+        for (int i = 0; i < 3; ++i)
+        {
+            const auto j = [&](double t) { return c.gamma[i] + t * (c.beta[i] + t * c.alpha[i] / 2); };
+            double lo = std::min(j(t1), j(t2)), hi = std::max(j(t1), j(t2));
+            if (c.alpha[i] != 0.0)
+            {
+                const double vertex = -c.beta[i] / c.alpha[i];
+                if (vertex > t1 && vertex < t2)
+                {
+                    lo = std::min(lo, j(vertex));
+                    hi = std::max(hi, j(vertex));
+                }
+            }
+            if (lo < jmin_[i] || hi > jmax_[i])
+                return InputFeasibility::JerkOutOfBounds;
+        }
+    }
     c.halfBeta = c.beta / 2;
     c.sixthAlpha = c.alpha / 6;
     c.halfAlpha = c.alpha / 2;

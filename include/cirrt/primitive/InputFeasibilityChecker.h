@@ -8,6 +8,8 @@
 
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
+#include <limits>
+
 namespace cirrt
 {
     /** \brief Verdict of the input feasibility test. */
@@ -22,7 +24,10 @@ namespace cirrt
         /** \brief The body rate exceeds wmax somewhere (proven at an evaluated time). */
         RateTooHigh,
         /** \brief Neither proven: a section shorter than the minimum section duration was reached. */
-        Indeterminate
+        Indeterminate,
+        /** \brief A jerk component leaves its per-axis bounds somewhere (exact; see
+            InputFeasibilityChecker::setJerkBounds()). */
+        JerkOutOfBounds
     };
 
     /** \brief Return the name of a verdict ("feasible", "thrust too high", ...). */
@@ -55,7 +60,13 @@ namespace cirrt
         per call on the stack, and check() is \c const and thread-safe.
 
         When the earlier half is Indeterminate the later half is still tested, so that a violation proven
-        anywhere on the primitive is reported rather than hidden behind an undecided section. */
+        anywhere on the primitive is reported rather than hidden behind an undecided section.
+
+        Optional per-axis jerk bounds \f$j_{min,i} \le j_i(t) \le j_{max,i}\f$ (setJerkBounds(); none by
+        default) are tested first and exactly: each component \f$j_i(t) = \gamma_i + \beta_i t + \alpha_i t^2/2\f$ is
+        a quadratic, whose extrema over a section are at its ends or at the vertex \f$t = -\beta_i/\alpha_i\f$. With
+        them, the thrust and rate limits switched off (\f$f_{min} = 0\f$, \f$f_{max} = \omega_{max} = \infty\f$)
+        pose a pure jerk-bounded triple integrator (the dynamics of OMPL 2.0's multicopter demo). */
     class InputFeasibilityChecker
     {
     public:
@@ -70,6 +81,30 @@ namespace cirrt
             and finite, or \e gravity is not finite. */
         InputFeasibilityChecker(double minThrust, double maxThrust, double maxBodyRate, double minSectionDuration,
                                 const Vector3 &gravity = MinimumJerkPrimitive::defaultGravity());
+
+        /** \brief Bound each jerk component to [\e minJerk[i], \e maxJerk[i]] m/s^3 (the z entries are ignored by
+            planar problems, whose primitives have no z jerk). Infinite entries leave that side unbounded.
+            \throws ompl::Exception if an entry is NaN, a lower bound is positive or an upper bound negative (a
+            vehicle at rest must be feasible: 0 lies in every interval). */
+        void setJerkBounds(const Vector3 &minJerk, const Vector3 &maxJerk);
+
+        /** \brief True when some jerk bound is finite. */
+        bool hasJerkBounds() const
+        {
+            return hasJerkBounds_;
+        }
+
+        /** \brief Lower jerk bounds per axis (m/s^3; -infinity: none). */
+        const Vector3 &getMinJerk() const
+        {
+            return jmin_;
+        }
+
+        /** \brief Upper jerk bounds per axis (m/s^3; +infinity: none). */
+        const Vector3 &getMaxJerk() const
+        {
+            return jmax_;
+        }
 
         /** \brief Test the whole primitive. */
         InputFeasibility check(const MinimumJerkPrimitive &primitive) const;
@@ -123,6 +158,9 @@ namespace cirrt
         double wmax_;
         double minSection_;
         Vector3 gravity_;
+        Vector3 jmin_{Vector3::Constant(-std::numeric_limits<double>::infinity())};
+        Vector3 jmax_{Vector3::Constant(std::numeric_limits<double>::infinity())};
+        bool hasJerkBounds_{false};
     };
 }  // namespace cirrt
 
