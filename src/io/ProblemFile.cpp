@@ -22,6 +22,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace po = boost::program_options;
 
@@ -72,6 +73,21 @@ namespace
             {"problem.collision.max_normal_speed", "largest survivable normal impact speed (m/s)"},
             {"problem.collision.time_tolerance", "contact time tolerance (s)"},
             {"problem.goal.threshold", "goal region threshold of planners that cannot reach the goal state exactly"},
+            {"problem.goal.tolerance", "goal position tolerance (m), 0: exact position"},
+            {"problem.goal.velocity", "goal velocity: fixed or free"},
+            {"problem.goal.acceleration", "goal acceleration: fixed or free"},
+            {"problem.vehicle.jerk.min.x", "lower jerk bound x (m/s^3)"},
+            {"problem.vehicle.jerk.min.y", "lower jerk bound y (m/s^3)"},
+            {"problem.vehicle.jerk.min.z", "lower jerk bound z (m/s^3)"},
+            {"problem.vehicle.jerk.max.x", "upper jerk bound x (m/s^3)"},
+            {"problem.vehicle.jerk.max.y", "upper jerk bound y (m/s^3)"},
+            {"problem.vehicle.jerk.max.z", "upper jerk bound z (m/s^3)"},
+            {"problem.sampling.min.x", "lower bound of sampled positions x (m)"},
+            {"problem.sampling.min.y", "lower bound of sampled positions y (m)"},
+            {"problem.sampling.min.z", "lower bound of sampled positions z (m)"},
+            {"problem.sampling.max.x", "upper bound of sampled positions x (m)"},
+            {"problem.sampling.max.y", "upper bound of sampled positions y (m)"},
+            {"problem.sampling.max.z", "upper bound of sampled positions z (m)"},
             {"problem.time_horizon", "time bound of the state space (s)"},
             {"problem.gravity", "magnitude of gravity, along -z (m/s^2)"},
             {"benchmark.time_limit", "time per run (s)"},
@@ -457,7 +473,38 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
     p.kappa = r.real("problem.collision.kappa", p.kappa, Range::NonNegative);
     p.maxNormalSpeed = r.real("problem.collision.max_normal_speed", p.maxNormalSpeed, Range::Positive, true);
     p.contactTimeTolerance = r.real("problem.collision.time_tolerance", p.contactTimeTolerance, Range::Positive);
-    p.goalThreshold = r.real("problem.goal.threshold", p.goalThreshold, Range::Positive);
+    p.goalThreshold = r.real("problem.goal.threshold", p.goalThreshold, Range::NonNegative);
+    p.goalTolerance = r.real("problem.goal.tolerance", p.goalTolerance, Range::NonNegative);
+    for (const auto &[key, letter, flag] : {std::make_tuple("velocity", "v", &p.goalVelocityFree),
+                                            std::make_tuple("acceleration", "a", &p.goalAccelerationFree)})
+    {
+        const Entry *e = r.find(std::string("problem.goal.") + key);
+        if (e == nullptr)
+            continue;
+        if (e->value != "free" && e->value != "fixed")
+            r.fail(*e, "expected 'free' or 'fixed', got '" + e->value + "'");
+        *flag = e->value == "free";
+        if (*flag)
+            for (const char *axis : axisNames)
+                if (const Entry *given = r.find(std::string("problem.goal.") + letter + axis))
+                    r.fail(*given, std::string("the goal ") + key + " is free (goal." + key + " = free at line " +
+                                       std::to_string(e->line) + "): remove this key, got '" + given->value + "'");
+    }
+    for (int m = 0; m < 2; ++m)
+        for (unsigned int i = 0; i < 3; ++i)
+        {
+            const Entry *e = r.find(std::string("problem.vehicle.jerk.") + (m == 0 ? "min." : "max.") + axisNames[i]);
+            if (e == nullptr)
+                continue;
+            if (i >= p.dimension)
+                r.fail(*e, "must be absent in a 2D problem (dimension = 2), got '" + e->value + "'");
+            const double x = r.real(*e);
+            if (m == 0 ? !(x < 0.0) : !(x > 0.0))
+                r.fail(*e, std::string("a ") + (m == 0 ? "lower" : "upper") + " jerk bound must be " +
+                               (m == 0 ? "negative" : "positive") + " (a vehicle at rest must be feasible), got '" +
+                               e->value + "'");
+            (m == 0 ? p.jerkMin : p.jerkMax)[i] = x;
+        }
     p.timeHorizon = r.real("problem.time_horizon", p.timeHorizon, Range::Positive);
     p.gravity = r.real("problem.gravity", p.gravity, Range::Positive);
 
@@ -472,12 +519,21 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
     // [planner]
     readPlanners(source, entries, p);
 
-    // The volume: every given value must be a number before the world is read.
-    std::optional<double> volume[2][3];
+    // The volume and the sampling box: every given value must be a number before the world is read.
+    std::optional<double> volume[2][3], sampling[2][3];
     for (int m = 0; m < 2; ++m)
         for (int i = 0; i < 3; ++i)
-            if (const Entry *e = r.find(std::string("problem.volume.") + (m == 0 ? "min." : "max.") + axisNames[i]))
+        {
+            const std::string side = std::string(m == 0 ? "min." : "max.") + axisNames[i];
+            if (const Entry *e = r.find("problem.volume." + side))
                 volume[m][i] = r.real(*e);
+            if (const Entry *e = r.find("problem.sampling." + side))
+            {
+                if (i >= static_cast<int>(p.dimension))
+                    r.fail(*e, "must be absent in a 2D problem (dimension = 2), got '" + e->value + "'");
+                sampling[m][i] = r.real(*e);
+            }
+        }
 
     // The world.
     const Entry *world = r.find("problem.world");
@@ -523,6 +579,27 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
         }
         p.volumeMin[i] = *volume[0][i];
         p.volumeMax[i] = *volume[1][i];
+
+        // the sampling box: inside the volume, by default the volume
+        const std::string axis = axisNames[i];
+        p.samplingMin[i] = sampling[0][i].value_or(p.volumeMin[i]);
+        p.samplingMax[i] = sampling[1][i].value_or(p.volumeMax[i]);
+        for (int m = 0; m < 2; ++m)
+        {
+            const Entry *e = r.find(std::string("problem.sampling.") + (m == 0 ? "min." : "max.") + axis);
+            const double x = m == 0 ? p.samplingMin[i] : p.samplingMax[i];
+            if (e != nullptr && !(x >= p.volumeMin[i] && x <= p.volumeMax[i]))
+                r.fail(*e, "must lie in the volume [" + format(p.volumeMin[i]) + ", " + format(p.volumeMax[i]) +
+                               "] on axis " + axis + ", got '" + e->value + "'");
+        }
+        if (!(p.samplingMin[i] < p.samplingMax[i]))
+        {
+            const Entry *e = r.find("problem.sampling.max." + axis);
+            if (e == nullptr)
+                e = r.find("problem.sampling.min." + axis);
+            r.fail(*e, "sampling.min." + axis + " (" + format(p.samplingMin[i]) + ") must be below sampling.max." +
+                           axis + " (" + format(p.samplingMax[i]) + ")");
+        }
     }
     return p;
 }
@@ -583,6 +660,16 @@ namespace
     }
 }  // namespace
 
+std::shared_ptr<cirrt::MulticopterGoalRegion> cirrt::makeGoalRegion(const ompl::base::SpaceInformationPtr &si,
+                                                                    const Problem &problem, double threshold)
+{
+    auto region = std::make_shared<MulticopterGoalRegion>(si, problem.goal, threshold);
+    region->setPositionTolerance(problem.goalTolerance);
+    region->setVelocityFree(problem.goalVelocityFree);
+    region->setAccelerationFree(problem.goalAccelerationFree);
+    return region;
+}
+
 cirrt::ProblemSetup cirrt::makeProblemSetup(const Problem &problem)
 {
     if (!problem.world)
@@ -599,9 +686,23 @@ cirrt::ProblemSetup cirrt::makeProblemSetup(const Problem &problem)
     space->setVelocityBounds(-problem.velocityMax, problem.velocityMax);
     space->setAccelerationBounds(-problem.accelerationMax, problem.accelerationMax);
 
+    const bool samplingSet = problem.samplingMin.head(d) != problem.samplingMax.head(d);  // else the volume
+    if (samplingSet && (problem.samplingMin.head(d) != problem.volumeMin.head(d) ||
+                        problem.samplingMax.head(d) != problem.volumeMax.head(d)))
+    {
+        ompl::base::RealVectorBounds sampling(d);
+        for (unsigned int i = 0; i < d; ++i)
+        {
+            sampling.setLow(i, problem.samplingMin[i]);
+            sampling.setHigh(i, problem.samplingMax[i]);
+        }
+        space->setPositionSamplingBounds(sampling);
+    }
+
     auto si = std::make_shared<ompl::base::SpaceInformation>(space);
-    const InputFeasibilityChecker inputs(problem.thrustMin, problem.thrustMax, problem.rateMax, 0.002,
-                                         Eigen::Vector3d(0.0, 0.0, -problem.gravity));
+    InputFeasibilityChecker inputs(problem.thrustMin, problem.thrustMax, problem.rateMax, 0.002,
+                                   Eigen::Vector3d(0.0, 0.0, -problem.gravity));
+    inputs.setJerkBounds(problem.jerkMin, problem.jerkMax);
     auto detector = std::make_shared<const RapidCollisionDetector>(problem.world, problem.vehicleRadius,
                                                                    problem.contactTimeTolerance);
     auto model =
@@ -626,8 +727,13 @@ cirrt::ProblemSetup cirrt::makeProblemSetup(const Problem &problem)
     requireValid(problem, setup, "goal", goal);
 
     setup.pdef->addStartState(start);
-    auto goalState = std::make_shared<ompl::base::GoalState>(si);
-    goalState->setState(goal);
-    setup.pdef->setGoal(goalState);
+    if (problem.goalTolerance == 0.0 && !problem.goalVelocityFree && !problem.goalAccelerationFree)
+    {
+        auto goalState = std::make_shared<ompl::base::GoalState>(si);
+        goalState->setState(goal);
+        setup.pdef->setGoal(goalState);
+    }
+    else
+        setup.pdef->setGoal(makeGoalRegion(si, problem, 0.0));
     return setup;
 }

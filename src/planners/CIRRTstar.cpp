@@ -46,10 +46,9 @@ namespace
     }
 }  // namespace
 
-cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool collisionInclusive,
-                            const std::string &name)
-  : ompl::base::Planner(si, name.empty() ? (collisionInclusive ? "CIRRTstar" : "CERRTstar") : name)
-  , collisionInclusive_(collisionInclusive)
+cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool collisionInclusive, const std::string &name)
+    : ompl::base::Planner(si, name.empty() ? (collisionInclusive ? "CIRRTstar" : "CERRTstar") : name),
+      collisionInclusive_(collisionInclusive)
 {
     specs_.approximateSolutions = false;
     specs_.optimizingPaths = true;
@@ -160,17 +159,37 @@ void cirrt::CIRRTstar::clear()
     haveSteerCosts_ = false;
 }
 
-double cirrt::CIRRTstar::connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2)
+double cirrt::CIRRTstar::connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2,
+                                     EndStateConstraint constraint)
 {
+    if (constraint != EndStateConstraint::PositionVelocityAcceleration)
+        return connect(from, t1, to, t2, constraint).getCost();
     return MinimumJerkPrimitive::fullySpecifiedCost(from.position, from.velocity, from.acceleration, to.position,
                                                     to.velocity, to.acceleration, t2 - t1);
 }
 
 cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
-                                                      double t2)
+                                                      double t2, EndStateConstraint constraint)
 {
     return MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position, to.velocity,
-                                to.acceleration, t2 - t1);
+                                to.acceleration, t2 - t1, constraint);
+}
+
+bool cirrt::CIRRTstar::GoalSpecification::operator==(const GoalSpecification &other) const
+{
+    return sameState(state, other.state) && tolerance == other.tolerance && constraint == other.constraint;
+}
+
+bool cirrt::CIRRTstar::inGoal(const KinematicState &s) const
+{
+    const unsigned int d = space_->getSpatialDimension();
+    const bool velocityFixed = goal_.constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                               goal_.constraint == EndStateConstraint::PositionVelocity;
+    const bool accelerationFixed = goal_.constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                                   goal_.constraint == EndStateConstraint::PositionAcceleration;
+    return (s.position - goal_.state.position).head(d).norm() <= goal_.tolerance &&
+           (!velocityFixed || s.velocity.head(d) == goal_.state.velocity.head(d)) &&
+           (!accelerationFixed || s.acceleration.head(d) == goal_.state.acceleration.head(d));
 }
 
 std::size_t cirrt::CIRRTstar::prescreenCount() const
@@ -210,18 +229,30 @@ void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
 {
     goal = rng_.uniform01() < goalBias_;
     time = rng_.uniformReal(0.0, tEnd_);
+    const unsigned int d = space_->getSpatialDimension();
     if (goal)
     {
-        state = goalState_;
+        // a goal position uniform in the ball of the tolerance (the free components follow the parent)
+        state = goal_.state;
+        if (goal_.tolerance > 0.0)
+        {
+            Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+            do
+                for (unsigned int i = 0; i < d; ++i)
+                    direction[i] = rng_.gaussian01();
+            while (!(direction.norm() > 1e-12));
+            const double radius = goal_.tolerance * std::pow(rng_.uniform01(), 1.0 / d);
+            state.position += direction * (radius / direction.norm());
+        }
         return;
     }
-    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
+    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
                                                      &space_->getAccelerationBounds()};
     Eigen::Vector3d *out[3] = {&state.position, &state.velocity, &state.acceleration};
     for (int c = 0; c < 3; ++c)
     {
         out[c]->setZero();
-        for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
+        for (unsigned int i = 0; i < d; ++i)
             (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
     }
 }
@@ -236,7 +267,7 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     for (const Node &n : nodes_)
     {
         double c = std::numeric_limits<double>::infinity();
-        if (sampled.time - n.time > minimumDuration)
+        if (sampled.time - n.time > minimumDuration && !n.leaf())
         {
             ++primitives_;
             c = connectCost(n.departure(), n.time, sampled.state, sampled.time);
@@ -294,7 +325,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
     for (Node &n : nodes_)
     {
         const std::size_t i = index++;
-        if (!(node.time - n.time > minimumDuration))
+        if (!(node.time - n.time > minimumDuration) || n.leaf())
             continue;
         double c;
         if (haveSteerCosts_)
@@ -302,7 +333,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
         else
         {
             ++primitives_;
-            c = connectCost(n.departure(), n.time, node.state, node.time);
+            c = connectCost(n.departure(), n.time, node.state, node.time, node.constraint);
         }
         candidates_.push_back({&n, c, prescreen_ ? c : n.cost + c});
     }
@@ -316,6 +347,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
     std::size_t feasibleCount = 0, taken = 0;
     node.parent = nullptr;
     node.cost = std::numeric_limits<double>::infinity();
+    KinematicState arrival = node.state;  // the end state of the chosen primitive (a leaf's free components)
     for (auto end = candidates_.end(); end != candidates_.begin(); --end)
     {
         if (++taken % terminationStride == 0 && ptc())
@@ -324,26 +356,37 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
         const Candidate &c = *(end - 1);
         if (!(c.node->cost + c.primitiveCost < node.cost))
             continue;  // cannot improve: skipped before any check
-        if (!feasible(connect(c.node->departure(), c.node->time, node.state, node.time)))
+        const MinimumJerkPrimitive p =
+            connect(c.node->departure(), c.node->time, node.state, node.time, node.constraint);
+        if (!feasible(p))
             continue;
+        if (node.leaf())
+            arrival = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
         node.parent = c.node;
         node.cost = c.node->cost + c.primitiveCost;
         node.edgeCost = c.primitiveCost;
         if (!prescreen_ || ++feasibleCount >= k)
             break;
     }
+    if (node.leaf())
+    {
+        node.state.velocity = arrival.velocity;
+        node.state.acceleration = arrival.acceleration;
+    }
     return node.parent != nullptr;
 }
 
 void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
 {
+    if (node.leaf())
+        return;  // never a parent
     candidates_.clear();
     for (Node &n : nodes_)
     {
         if (!(n.time - node.time > minimumDuration))
             continue;
         ++primitives_;
-        const double c = connectCost(node.departure(), node.time, n.state, n.time);
+        const double c = connectCost(node.departure(), node.time, n.state, n.time, n.constraint);
         if (node.cost + c < n.cost)
             candidates_.push_back({&n, c, c});  // only those that would lower n's cost are candidates
     }
@@ -360,9 +403,18 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         Node *n = c.node;
         if (!(node.cost + c.primitiveCost < n->cost))
             continue;
-        if (!feasible(connect(node.departure(), node.time, n->state, n->time)))
+        const MinimumJerkPrimitive p = connect(node.departure(), node.time, n->state, n->time, n->constraint);
+        if (!feasible(p))
             continue;
         ++feasibleCount;
+        if (n->leaf())
+        {
+            // a leaf's free components follow its new parent (it has no children to keep consistent)
+            n->state.velocity = p.velocity(p.getDuration());
+            n->state.acceleration = p.acceleration(p.getDuration());
+            n->omplState->as<MulticopterStateSpace::StateType>()->setFromVectors(n->state.position, n->state.velocity,
+                                                                                 n->state.acceleration);
+        }
         // re-parent n under node and update the costs of its descendants
         auto &siblings = n->parent->children;
         siblings.erase(std::find(siblings.begin(), siblings.end(), n));
@@ -384,25 +436,38 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    if (const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
-        goalState_ = fromOmpl(goal->getState());
+    GoalSpecification goal;
+    if (const auto *state = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
+        goal.state = fromOmpl(state->getState());
     else if (const auto *region = dynamic_cast<const MulticopterGoalRegion *>(pdef_->getGoal().get()))
-        goalState_ = region->getGoalState();  // the region's centre, reached exactly
+    {
+        // the region itself, reached exactly (its threshold is for planners that cannot)
+        goal.state = region->getGoalState();
+        goal.tolerance = region->getPositionTolerance();
+        goal.constraint = region->getEndStateConstraint();
+    }
     else
     {
         OMPL_ERROR("%s: the goal must be an ompl::base::GoalState or a cirrt::MulticopterGoalRegion",
                    getName().c_str());
         return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
-    if (haveGoal_ && !sameState(goalState_, previousGoal_))
+    goal_ = goal;
+    if (haveGoal_ && !(goal_ == previousGoal_))
     {
-        // a new goal: the goal nodes of the old one no longer count
-        for (Node &n : nodes_)
-            n.goal = false;
+        // a new goal: the goal nodes are those in the new region
         best_ = nullptr;
         published_ = nullptr;
+        for (Node &n : nodes_)
+        {
+            n.goal = inGoal(n.state);
+            if (n.goal && (best_ == nullptr || n.time < best_->time))
+                best_ = &n;
+        }
+        if (best_ != nullptr)
+            reportBest();
     }
-    previousGoal_ = goalState_;
+    previousGoal_ = goal_;
     haveGoal_ = true;
     if (scratch_ == nullptr)
         scratch_ = si_->allocState();
@@ -432,35 +497,28 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     {
         ++iterations_;
         Node n;
-        sample(n.state, n.time, n.goal);
+        bool goalSample = false;
+        sample(n.state, n.time, goalSample);
         n.time += startTime;
-        if (!n.goal && collisionInclusive_ && !collisionNode(n))
+        if (goalSample)
+            n.constraint = goal_.constraint;
+        if (!goalSample && collisionInclusive_ && !collisionNode(n))
             continue;
-        if (!n.goal && !isValidNode(n))
+        if (!goalSample && !isValidNode(n))
         {
             haveSteerCosts_ = false;
             continue;
         }
         if (!connectMinCostPath(n, ptc))
             continue;
+        // the best end node is the earliest node in the goal region, goal sample or not
+        n.goal = goalSample || inGoal(n.state);
         Node *added = addNode(n);
         rewire(*added, ptc);
         if (added->goal && (best_ == nullptr || added->time < best_->time))
         {
             best_ = added;
-            tEnd_ = added->time - startTime;
-            // reported at once, so that a termination condition on the solution (or a user watching the
-            // problem definition) sees it
-            published_ = getBestTrajectory();
-            pdef_->addSolutionPath(published_, false, 0.0, getName());
-            if (const auto &callback = pdef_->getIntermediateSolutionCallback())
-            {
-                std::vector<const ompl::base::State *> states;
-                for (const Node *k = best_; k != nullptr; k = k->parent)
-                    states.push_back(k->omplState);
-                std::reverse(states.begin(), states.end());
-                callback(this, states, ompl::base::Cost(getBestTime()));
-            }
+            reportBest();
         }
     }
 
@@ -473,6 +531,23 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
                 getName().c_str(), nodes_.size(), collisionNodes_, static_cast<unsigned long long>(iterations_),
                 getBestTime());
     return best_ == nullptr ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::EXACT_SOLUTION;
+}
+
+void cirrt::CIRRTstar::reportBest()
+{
+    tEnd_ = best_->time - nodes_.front().time;
+    // reported at once, so that a termination condition on the solution (or a user watching the problem
+    // definition) sees it
+    published_ = getBestTrajectory();
+    pdef_->addSolutionPath(published_, false, 0.0, getName());
+    if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+    {
+        std::vector<const ompl::base::State *> states;
+        for (const Node *k = best_; k != nullptr; k = k->parent)
+            states.push_back(k->omplState);
+        std::reverse(states.begin(), states.end());
+        callback(this, states, ompl::base::Cost(getBestTime()));
+    }
 }
 
 double cirrt::CIRRTstar::getBestTime() const
@@ -505,7 +580,8 @@ cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const
             c.obstacle = world.getObstacle(to.obstacle).getName();
             collision = c;
         }
-        trajectory->append(from.time, connect(from.departure(), from.time, to.state, to.time), collision);
+        trajectory->append(from.time, connect(from.departure(), from.time, to.state, to.time, to.constraint),
+                           collision);
     }
     return trajectory;
 }
@@ -531,10 +607,10 @@ void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
     }
     for (const Node &n : nodes_)
         if (n.parent != nullptr)
-            data.addEdge(ompl::base::PlannerDataVertex(vertexOf(*n.parent),
-                                                       n.parent->collision ? POST_COLLISION : REGULAR),
-                         ompl::base::PlannerDataVertex(n.omplState, n.collision ? COLLISION : REGULAR),
-                         ompl::base::PlannerDataEdge(), ompl::base::Cost(n.edgeCost));
+            data.addEdge(
+                ompl::base::PlannerDataVertex(vertexOf(*n.parent), n.parent->collision ? POST_COLLISION : REGULAR),
+                ompl::base::PlannerDataVertex(n.omplState, n.collision ? COLLISION : REGULAR),
+                ompl::base::PlannerDataEdge(), ompl::base::Cost(n.edgeCost));
     data.properties["iterations INTEGER"] = std::to_string(iterations_);
     data.properties["nodes INTEGER"] = std::to_string(nodes_.size());
     data.properties["collision nodes INTEGER"] = std::to_string(collisionNodes_);

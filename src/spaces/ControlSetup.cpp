@@ -15,7 +15,9 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -48,12 +50,21 @@ ompl::control::SpaceInformationPtr cirrt::makeControlSpaceInformation(const Prob
             "makeControlSpaceInformation: control durations must satisfy 1 <= min <= max steps, got " +
             std::to_string(minSteps) + " and " + std::to_string(maxSteps));
     const unsigned int d = setup.space->getSpatialDimension();
-    const double jmax = jerkBound(d, setup.inputs.getMinThrust(), setup.inputs.getMaxBodyRate());
-
+    // the rate box (none when the rate is unbounded), intersected with the per-axis jerk bounds; a side that stays
+    // unbounded gets the arbitrary finite 100 m/s^3 of jerkBound()
+    const double inf = std::numeric_limits<double>::infinity();
+    const double rate = std::isinf(setup.inputs.getMaxBodyRate())
+                            ? inf
+                            : jerkBound(d, setup.inputs.getMinThrust(), setup.inputs.getMaxBodyRate());
     auto controls = std::make_shared<ompl::control::RealVectorControlSpace>(setup.space, d);
     ompl::base::RealVectorBounds bounds(d);
-    bounds.setLow(-jmax);
-    bounds.setHigh(jmax);
+    for (unsigned int i = 0; i < d; ++i)
+    {
+        const double low = std::max(-rate, setup.inputs.getMinJerk()[i]);
+        const double high = std::min(rate, setup.inputs.getMaxJerk()[i]);
+        bounds.setLow(i, std::isinf(low) ? -100.0 : low);
+        bounds.setHigh(i, std::isinf(high) ? 100.0 : high);
+    }
     controls->setBounds(bounds);
 
     auto si = std::make_shared<ompl::control::SpaceInformation>(setup.space, controls);
@@ -77,7 +88,7 @@ ompl::base::ProblemDefinitionPtr cirrt::makeGoalRegionProblemDefinition(const om
     start->setFromVectors(problem.start.position, problem.start.velocity, problem.start.acceleration);
     start->setTime(0.0);
     pdef->addStartState(start);
-    pdef->setGoal(std::make_shared<MulticopterGoalRegion>(si, problem.goal, threshold));
+    pdef->setGoal(makeGoalRegion(si, problem, threshold));
     pdef->setOptimizationObjective(std::make_shared<TrajectoryDurationObjective>(si));
     return pdef;
 }

@@ -10,6 +10,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -29,18 +31,76 @@ cirrt::MulticopterGoalRegion::MulticopterGoalRegion(const ompl::base::SpaceInfor
     setThreshold(threshold);
 }
 
+void cirrt::MulticopterGoalRegion::setPositionTolerance(double tolerance)
+{
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+    {
+        std::ostringstream s;
+        s << "MulticopterGoalRegion: the position tolerance must be finite and non-negative, got " << tolerance;
+        throw ompl::Exception(s.str());
+    }
+    tolerance_ = tolerance;
+}
+
+cirrt::EndStateConstraint cirrt::MulticopterGoalRegion::getEndStateConstraint() const
+{
+    if (velocityFree_)
+        return accelerationFree_ ? EndStateConstraint::Position : EndStateConstraint::PositionAcceleration;
+    return accelerationFree_ ? EndStateConstraint::PositionVelocity : EndStateConstraint::PositionVelocityAcceleration;
+}
+
+bool cirrt::MulticopterGoalRegion::contains(const KinematicState &state) const
+{
+    const unsigned int d = space_->getSpatialDimension();
+    return (state.position - goal_.position).head(d).norm() <= tolerance_ &&
+           (velocityFree_ || state.velocity.head(d) == goal_.velocity.head(d)) &&
+           (accelerationFree_ || state.acceleration.head(d) == goal_.acceleration.head(d));
+}
+
 double cirrt::MulticopterGoalRegion::distanceGoal(const ompl::base::State *st) const
 {
     const auto *s = st->as<MulticopterStateSpace::StateType>();
     const unsigned int d = s->getDimension();
-    return (s->position() - goal_.position.head(d)).norm() + (s->velocity() - goal_.velocity.head(d)).norm() +
-           (s->acceleration() - goal_.acceleration.head(d)).norm();
+    double distance = std::max(0.0, (s->position() - goal_.position.head(d)).norm() - tolerance_);
+    if (!velocityFree_)
+        distance += (s->velocity() - goal_.velocity.head(d)).norm();
+    if (!accelerationFree_)
+        distance += (s->acceleration() - goal_.acceleration.head(d)).norm();
+    return distance;
+}
+
+bool cirrt::MulticopterGoalRegion::isSatisfied(const ompl::base::State *st, double *distance) const
+{
+    const double d = distanceGoal(st);
+    if (distance != nullptr)
+        *distance = d;
+    return d == 0.0 || d < threshold_;
 }
 
 void cirrt::MulticopterGoalRegion::sampleGoal(ompl::base::State *st) const
 {
+    const unsigned int d = space_->getSpatialDimension();
+    KinematicState g = goal_;
+    if (tolerance_ > 0.0)
+    {
+        // uniform in the ball: a uniform direction, and a radius with density proportional to r^(d-1)
+        Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+        do
+            for (unsigned int i = 0; i < d; ++i)
+                direction[i] = rng_.gaussian01();
+        while (!(direction.norm() > 1e-12));
+        const double radius = tolerance_ * std::pow(rng_.uniform01(), 1.0 / d);
+        g.position.head(d) += direction.head(d) * (radius / direction.norm());
+    }
+    const std::pair<bool, const ompl::base::RealVectorBounds *> free[2] = {
+        {velocityFree_, &space_->getVelocityBounds()}, {accelerationFree_, &space_->getAccelerationBounds()}};
+    Eigen::Vector3d *component[2] = {&g.velocity, &g.acceleration};
+    for (int c = 0; c < 2; ++c)
+        if (free[c].first)
+            for (unsigned int i = 0; i < d; ++i)
+                (*component[c])[i] = rng_.uniformReal(free[c].second->low[i], free[c].second->high[i]);
     auto *s = st->as<MulticopterStateSpace::StateType>();
-    s->setFromVectors(goal_.position, goal_.velocity, goal_.acceleration);
+    s->setFromVectors(g.position, g.velocity, g.acceleration);
     s->setTime(rng_.uniformReal(0.0, space_->getTimeHorizon()));
 }
 

@@ -6,6 +6,7 @@
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/StateSampler.h>
 #include <ompl/tools/config/MagicConstants.h>
 #include <ompl/util/Exception.h>
 
@@ -99,6 +100,27 @@ void cirrt::MulticopterStateSpace::setPositionBounds(const ompl::base::RealVecto
 {
     checkBounds("position", bounds, dimension_);
     as<ompl::base::RealVectorStateSpace>(POSITION)->setBounds(bounds);
+}
+
+void cirrt::MulticopterStateSpace::setPositionSamplingBounds(const ompl::base::RealVectorBounds &bounds)
+{
+    checkBounds("position sampling", bounds, dimension_);
+    for (unsigned int i = 0; i < dimension_; ++i)
+        if (!(bounds.low[i] < bounds.high[i]))
+            throw ompl::Exception("MulticopterStateSpace: the position sampling bounds of axis " + std::to_string(i) +
+                                  " have no extent");
+    samplingBounds_ = bounds;
+    hasSamplingBounds_ = true;
+}
+
+void cirrt::MulticopterStateSpace::clearPositionSamplingBounds()
+{
+    hasSamplingBounds_ = false;
+}
+
+const ompl::base::RealVectorBounds &cirrt::MulticopterStateSpace::getPositionSamplingBounds() const
+{
+    return hasSamplingBounds_ ? samplingBounds_ : getPositionBounds();
 }
 
 void cirrt::MulticopterStateSpace::setVelocityBounds(const ompl::base::RealVectorBounds &bounds)
@@ -247,6 +269,50 @@ ompl::base::State *cirrt::MulticopterStateSpace::allocState() const
     return state;
 }
 
+namespace
+{
+    /** OMPL's compound sampler, with the position of uniform samples drawn from the sampling box. */
+    class SamplingBoxSampler : public ompl::base::StateSampler
+    {
+    public:
+        SamplingBoxSampler(const cirrt::MulticopterStateSpace *space, ompl::base::StateSamplerPtr compound)
+            : ompl::base::StateSampler(space), multicopterSpace_(space), compound_(std::move(compound))
+        {
+        }
+
+        void sampleUniform(ompl::base::State *state) override
+        {
+            compound_->sampleUniform(state);
+            auto *s = state->as<cirrt::MulticopterStateSpace::StateType>();
+            const ompl::base::RealVectorBounds &box = multicopterSpace_->getPositionSamplingBounds();
+            for (unsigned int i = 0; i < multicopterSpace_->getSpatialDimension(); ++i)
+                s->position()[i] = rng_.uniformReal(box.low[i], box.high[i]);
+        }
+
+        void sampleUniformNear(ompl::base::State *state, const ompl::base::State *near, double distance) override
+        {
+            compound_->sampleUniformNear(state, near, distance);
+        }
+
+        void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override
+        {
+            compound_->sampleGaussian(state, mean, stdDev);
+        }
+
+    private:
+        const cirrt::MulticopterStateSpace *multicopterSpace_;
+        ompl::base::StateSamplerPtr compound_;
+    };
+}  // namespace
+
+ompl::base::StateSamplerPtr cirrt::MulticopterStateSpace::allocDefaultStateSampler() const
+{
+    ompl::base::StateSamplerPtr compound = CompoundStateSpace::allocDefaultStateSampler();
+    if (!hasSamplingBounds_)
+        return compound;
+    return std::make_shared<SamplingBoxSampler>(this, std::move(compound));
+}
+
 void cirrt::MulticopterStateSpace::registerProjections()
 {
     registerDefaultProjection(std::make_shared<PositionProjection>(this));
@@ -259,6 +325,16 @@ void cirrt::MulticopterStateSpace::setup()
         if (!(bounds.high[i] > bounds.low[i]))
             throw ompl::Exception("MulticopterStateSpace: position bounds are not set (axis " + std::to_string(i) +
                                   " has zero extent); call setPositionBounds() before setup()");
+    if (hasSamplingBounds_)
+        for (unsigned int i = 0; i < dimension_; ++i)
+            if (samplingBounds_.low[i] < bounds.low[i] || samplingBounds_.high[i] > bounds.high[i])
+            {
+                std::ostringstream s;
+                s << "MulticopterStateSpace: the position sampling bounds [" << samplingBounds_.low[i] << ", "
+                  << samplingBounds_.high[i] << "] of axis " << i << " are not inside the position bounds ["
+                  << bounds.low[i] << ", " << bounds.high[i] << "]";
+                throw ompl::Exception(s.str());
+            }
     CompoundStateSpace::setup();
 }
 

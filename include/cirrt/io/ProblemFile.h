@@ -13,6 +13,7 @@
 #include "cirrt/collision/World.h"
 #include "cirrt/primitive/InputFeasibilityChecker.h"
 #include "cirrt/primitive/KinematicState.h"
+#include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <ompl/base/ProblemDefinition.h>
@@ -21,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -95,10 +97,25 @@ namespace cirrt
         double gravity{9.81};
         /** \brief Time tolerance of the contact time (s), key collision.time_tolerance. */
         double contactTimeTolerance{1e-3};
-        /** \brief Key goal.threshold: planners that cannot reach the goal state exactly (OMPL's stock planners)
-            get a goal region of the states with |p - p_goal| + |v - v_goal| + |a - a_goal| < this (SI units
-            summed); default 0.5. CIRRTstar reaches the goal state exactly. */
+        /** \brief Key goal.threshold: planners that cannot reach the goal exactly (OMPL's stock planners) get
+            the goal region widened by this: the states whose MulticopterGoalRegion::distanceGoal() (position
+            error beyond goal.tolerance plus the errors of the fixed velocity and acceleration, SI units summed)
+            is below it; default 0.5, 0 = the goal region itself. CIRRTstar reaches the goal region exactly. */
         double goalThreshold{0.5};
+        /** \brief Key goal.tolerance: the goal position may be anywhere within this distance (m) of the goal's;
+            default 0 (the goal position exactly). */
+        double goalTolerance{0.0};
+        /** \brief Keys goal.velocity and goal.acceleration = free | fixed (default fixed): a free component may
+            take any value at the goal (its goal.v* or goal.a* keys must then be absent). */
+        bool goalVelocityFree{false}, goalAccelerationFree{false};
+        /** \brief Keys vehicle.jerk.min.x|y|z and vehicle.jerk.max.x|y|z: per-axis jerk bounds (m/s^3), absent =
+            unbounded (InputFeasibilityChecker::setJerkBounds()). */
+        Eigen::Vector3d jerkMin{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
+        Eigen::Vector3d jerkMax{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
+        /** \brief Keys sampling.min.* and sampling.max.*: the box planners sample positions from (inside the
+            volume; by default the volume, also when both are left zero in a Problem built in code). Trajectories may
+            leave it but never the volume. */
+        Eigen::Vector3d samplingMin{Eigen::Vector3d::Zero()}, samplingMax{Eigen::Vector3d::Zero()};
         /** \brief [benchmark] time_limit: time per run (s). */
         double timeLimit{1.0};
         /** \brief [benchmark] mem_limit: memory per run (MB). */
@@ -129,13 +146,16 @@ namespace cirrt
         std::shared_ptr<MulticopterStateSpace> space;
         /** \brief With the motion validator and the state validity checker set; setup() done. */
         ompl::base::SpaceInformationPtr si;
-        /** \brief The start state at time 0 and an ompl::base::GoalState (an exact goal) whose time is the time
-            horizon: the planner chooses the arrival time (CIRRTstar ignores the goal's time). */
+        /** \brief The start state at time 0 and the goal: an ompl::base::GoalState (an exact goal) whose time is
+            the time horizon when the goal has no tolerance and no free component (the planner chooses the
+            arrival time; CIRRTstar ignores the goal's time), else the MulticopterGoalRegion of makeGoalRegion()
+            with threshold 0 (the goal region itself). */
         ompl::base::ProblemDefinitionPtr pdef;
         std::shared_ptr<const RapidCollisionDetector> detector;
         std::shared_ptr<MulticopterMotionValidator> motionValidator;
         std::shared_ptr<MulticopterStateValidityChecker> validityChecker;
-        /** \brief Thrust and body rate limits, minimum section duration 0.002 s, gravity (0, 0, -gravity). */
+        /** \brief Thrust and body rate limits, jerk bounds, minimum section duration 0.002 s, gravity
+            (0, 0, -gravity). */
         InputFeasibilityChecker inputs;
         /** \brief RestitutionCollisionModel(restitution, kappa, maxNormalSpeed). */
         std::shared_ptr<const CollisionModel> collisionModel;
@@ -148,6 +168,11 @@ namespace cirrt
         \throws ompl::Exception when the components reject the problem's values (for a Problem not read from
         a file). */
     ProblemSetup makeProblemSetup(const Problem &problem);
+
+    /** \brief The goal region of \e problem (its goal, goal.tolerance, goal.velocity, goal.acceleration) widened
+        by \e threshold (see MulticopterGoalRegion). */
+    std::shared_ptr<MulticopterGoalRegion> makeGoalRegion(const ompl::base::SpaceInformationPtr &si,
+                                                          const Problem &problem, double threshold);
 }  // namespace cirrt
 
 #endif

@@ -163,6 +163,10 @@ namespace cirrt
             bool collision{false};
             KinematicState post;  // departure state of a collision node
             bool goal{false};
+            /** End-state constraint of the primitive from the parent: a goal sample of a region with a free
+                velocity or acceleration takes those from that primitive, so it changes with the parent; such a
+                node is a leaf (never a parent). */
+            EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
             Node *parent{nullptr};
             double cost{0.0};      // Cost(n): accumulated jerk cost from the start
             double edgeCost{0.0};  // C of the primitive from the parent
@@ -180,6 +184,12 @@ namespace cirrt
             {
                 return collision ? post : state;
             }
+
+            /** \brief Whether the node may not be a parent (see \e constraint). */
+            bool leaf() const
+            {
+                return constraint != EndStateConstraint::PositionVelocityAcceleration;
+            }
         };
 
         /** \brief A candidate connection of the current iteration (its primitive is rebuilt when checked: that
@@ -192,12 +202,18 @@ namespace cirrt
         };
 
         /** \brief Connect(n1, n2) of Alg. 1: the primitive from n1 (its post-collision state if a collision
-            node) to n2 over their time difference. */
-        static MinimumJerkPrimitive connect(const KinematicState &from, double t1, const KinematicState &to,
-                                            double t2);
+            node) to n2 over their time difference, with the end components \e constraint leaves free. */
+        static MinimumJerkPrimitive connect(
+            const KinematicState &from, double t1, const KinematicState &to, double t2,
+            EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration);
 
-        /** \brief C(Connect(n1, n2)) in closed form (MinimumJerkPrimitive::fullySpecifiedCost()). */
-        static double connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2);
+        /** \brief C(Connect(n1, n2)); in closed form (MinimumJerkPrimitive::fullySpecifiedCost()) for a fully
+            specified end state. */
+        static double connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2,
+                                  EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration);
+
+        /** \brief Whether \e state is in the goal region (the goal state itself for an ompl::base::GoalState). */
+        bool inGoal(const KinematicState &state) const;
 
         /** \brief Whether the node's state is valid (si's state validity checker); connections to an invalid
             one would all fail. */
@@ -215,6 +231,10 @@ namespace cirrt
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
 
+        /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
+            problem definition (and its intermediate solution callback). */
+        void reportBest();
+
         /** \brief k = 2 e log|T| of Sec. III-D (at least 1). */
         std::size_t prescreenCount() const;
 
@@ -224,7 +244,16 @@ namespace cirrt
 
         void freeMemory();
 
-        KinematicState goalState_;
+        /** \brief The goal: its state, position tolerance and the end constraint of primitives into it. */
+        struct GoalSpecification
+        {
+            KinematicState state;
+            double tolerance{0.0};
+            EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
+            bool operator==(const GoalSpecification &other) const;
+        };
+        GoalSpecification goal_;
+        GoalSpecification previousGoal_;
         bool haveGoal_{false};
         ompl::RNG rng_;
 
@@ -250,7 +279,6 @@ namespace cirrt
         std::vector<double> steerCosts_;  // costs of the steering pass, reused when the sample is kept as it is
         bool haveSteerCosts_{false};
         ompl::base::State *scratch_{nullptr};
-        KinematicState previousGoal_;
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
     };
 }  // namespace cirrt

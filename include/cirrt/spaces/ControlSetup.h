@@ -24,7 +24,8 @@ namespace cirrt
 
         It is an ompl::control::SpaceInformation on the same MulticopterStateSpace as \e setup (setup.space) with
         - a RealVectorControlSpace of the jerk, of the spatial dimension n, bounded per axis to
-          \f$[-j_{max}, j_{max}]\f$ (jerkBound());
+          \f$[-j_{max}, j_{max}]\f$ (jerkBound(); no such box when the body rate is unbounded) intersected with the
+          problem's per-axis jerk bounds (setup.inputs); a side left unbounded by both gets 100 m/s^3;
         - the TripleIntegratorPropagator;
         - a MulticopterStateValidityChecker (the problem's world and vehicle radius, setup.inputs for the thrust
           limits and gravity), which also applies the state space's bounds, including the time horizon;
@@ -51,9 +52,9 @@ namespace cirrt
                                                                    unsigned int maxSteps = 10);
 
     /** \brief A problem definition of \e problem for the stock OMPL planners on \e si (the geometric setup.si or the
-        control space information of makeControlSpaceInformation()): the start state at time 0, a
-        MulticopterGoalRegion around the goal with \e threshold (the sum of the position, velocity and acceleration
-        errors, in SI units; satisfied strictly below it, as OMPL's GoalRegion), and the TrajectoryDurationObjective.
+        control space information of makeControlSpaceInformation()): the start state at time 0, the problem's
+        MulticopterGoalRegion (makeGoalRegion()) widened by \e threshold (satisfied in the region or strictly below
+        the threshold from it), and the TrajectoryDurationObjective.
         \throws ompl::Exception unless the space is a MulticopterStateSpace, or for a negative or NaN threshold. */
     ompl::base::ProblemDefinitionPtr makeGoalRegionProblemDefinition(const ompl::base::SpaceInformationPtr &si,
                                                                      const Problem &problem, double threshold);

@@ -7,6 +7,7 @@
 #define CIRRT_SPACES_MULTICOPTER_GOAL_REGION_
 
 #include "cirrt/primitive/KinematicState.h"
+#include "cirrt/primitive/MinimumJerkPrimitive.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/util/RandomNumbers.h>
@@ -17,39 +18,86 @@ namespace cirrt
 {
     class MulticopterStateSpace;
 
-    /** \brief A goal region around a multicopter state (position, velocity, acceleration) at any time, for the
-        stock OMPL planners that cannot reach a goal state exactly (control-based planners, which only propagate,
-        and geometric planners, whose states are sampled).
+    /** \brief A goal region of multicopter states (position, velocity, acceleration) at any time: the goal
+        position within a tolerance, and the goal velocity and acceleration each either fixed or free. This is
+        the goal type for every planner of a multicopter problem: CIRRTstar reaches the region exactly
+        (it connects to goal samples with the minimum-jerk primitive that leaves the free components free), and
+        OMPL's stock planners, which cannot reach a fixed component exactly, get the region widened by a
+        threshold.
 
-        The distance of a state to the goal is the sum of the Euclidean norms of the position, velocity and
-        acceleration errors, \f$\|p - p_g\| + \|v - v_g\| + \|a - a_g\|\f$ (SI units summed, as the state space's
-        distance with unit weights; the time is ignored: the planner chooses the arrival time). A state satisfies
-        the goal when that distance is less than the threshold (GoalRegion::isSatisfied(), which is strict: a state
-        exactly at the threshold is outside, and a threshold of 0 is never satisfied).
+        The region \f$G\f$ is the set of states with \f$\|p - p_g\| \le r\f$ (r: the position tolerance,
+        default 0), \f$v = v_g\f$ unless the velocity is free and \f$a = a_g\f$ unless the acceleration is free.
+        The distance of a state to it is
+        \f[ d = \max(0, \|p - p_g\| - r) + [v\ \mathrm{fixed}]\,\|v - v_g\| + [a\ \mathrm{fixed}]\,\|a - a_g\| \f]
+        (SI units summed, as the state space's distance with unit weights; the time is ignored: the planner
+        chooses the arrival time), which is 0 exactly on \f$G\f$. A state satisfies the goal when it is in
+        \f$G\f$ or its distance is below the threshold (OMPL's GoalRegion convention, strict). With a threshold of
+        0 the goal is \f$G\f$ itself; with the default all-fixed goal and r = 0, \f$G\f$ is one state and the
+        threshold alone makes a region of it.
 
-        sampleGoal() returns the goal's position, velocity and acceleration with a time drawn uniformly in
-        [0, horizon] (the time bound of the MulticopterStateSpace), from the region's own random number generator.
-        Those states have distance 0 to the goal, so a planner that connects one exactly has an exact solution. */
+        sampleGoal() returns states of \f$G\f$: a position uniform in the ball of radius r around the goal's
+        (the disc in planar spaces), the fixed components at the goal's values, the free ones uniform in the
+        state space's velocity or acceleration bounds, and a time uniform in [0, horizon], all from the region's
+        own random number generator. */
     class MulticopterGoalRegion : public ompl::base::GoalSampleableRegion
     {
     public:
-        /** \brief The region of the states within \e threshold of \e goal (z components are ignored in planar
-            spaces). \throws ompl::Exception unless the space is a MulticopterStateSpace, or if \e threshold is
-            negative or NaN. */
+        /** \brief The goal state \e goal (z components are ignored in planar spaces) with every component fixed
+            and no position tolerance, widened by \e threshold. \throws ompl::Exception unless the space is a
+            MulticopterStateSpace, or if \e threshold is negative or NaN. */
         MulticopterGoalRegion(const ompl::base::SpaceInformationPtr &si, const KinematicState &goal, double threshold);
 
         ~MulticopterGoalRegion() override = default;
 
-        /** \brief \f$\|p - p_g\| + \|v - v_g\| + \|a - a_g\|\f$; the time of \e st is ignored. */
+        /** \brief Any position within \e tolerance (m) of the goal's is in the region (default 0).
+            \throws ompl::Exception if \e tolerance is negative, NaN or infinite. */
+        void setPositionTolerance(double tolerance);
+        double getPositionTolerance() const
+        {
+            return tolerance_;
+        }
+
+        /** \brief Leave the velocity free (default false: fixed at the goal's). */
+        void setVelocityFree(bool free)
+        {
+            velocityFree_ = free;
+        }
+        bool isVelocityFree() const
+        {
+            return velocityFree_;
+        }
+
+        /** \brief Leave the acceleration free (default false: fixed at the goal's). */
+        void setAccelerationFree(bool free)
+        {
+            accelerationFree_ = free;
+        }
+        bool isAccelerationFree() const
+        {
+            return accelerationFree_;
+        }
+
+        /** \brief The end-state constraint of a minimum-jerk primitive that ends in the region: the position
+            and the fixed components fixed, the free ones free. */
+        EndStateConstraint getEndStateConstraint() const;
+
+        /** \brief Whether \e state is in the region \f$G\f$ (exact; no threshold). */
+        bool contains(const KinematicState &state) const;
+
+        /** \brief The distance d of the class description; the time of \e st is ignored. */
         double distanceGoal(const ompl::base::State *st) const override;
 
-        /** \brief The goal's position, velocity and acceleration at a time uniform in [0, horizon]. */
+        /** \brief In \f$G\f$, or closer than the threshold. */
+        bool isSatisfied(const ompl::base::State *st, double *distance) const override;
+        using ompl::base::GoalRegion::isSatisfied;
+
+        /** \brief A state of \f$G\f$ at a time uniform in [0, horizon] (see the class description). */
         void sampleGoal(ompl::base::State *st) const override;
 
         /** \brief Unbounded: every time gives another goal state. */
         unsigned int maxSampleCount() const override;
 
-        /** \brief Seed the region's own random number generator (sampleGoal() draws the times from it). */
+        /** \brief Seed the region's own random number generator (sampleGoal() draws from it). */
         void setSeed(std::uint_fast32_t seed)
         {
             rng_.setLocalSeed(seed);
@@ -61,7 +109,7 @@ namespace cirrt
             return rng_.getLocalSeed();
         }
 
-        /** \brief The goal's position, velocity and acceleration. */
+        /** \brief The goal's position, velocity and acceleration (the free components' values are unused). */
         const KinematicState &getGoalState() const
         {
             return goal_;
@@ -70,6 +118,9 @@ namespace cirrt
     private:
         const MulticopterStateSpace *space_;
         KinematicState goal_;
+        double tolerance_{0.0};
+        bool velocityFree_{false};
+        bool accelerationFree_{false};
         mutable ompl::RNG rng_;
     };
 }  // namespace cirrt

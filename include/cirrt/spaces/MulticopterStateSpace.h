@@ -172,6 +172,20 @@ namespace cirrt
         /** \brief Time runs in [0, \e horizon]. \throws ompl::Exception unless \e horizon is positive and finite. */
         void setTimeHorizon(double horizon);
 
+        /** \brief Sample positions from \e bounds instead of the position bounds (a box inside them: samples
+            where the planner may look for nodes, while trajectories may use the whole position bounds). The
+            default state sampler and CIRRTstar use them. \throws ompl::Exception on a size mismatch or
+            low >= high; setup() throws if the box is not inside the position bounds. */
+        void setPositionSamplingBounds(const ompl::base::RealVectorBounds &bounds);
+        /** \brief Sample positions from the position bounds again (the default). */
+        void clearPositionSamplingBounds();
+        /** \brief The box positions are sampled from: the sampling bounds if set, else the position bounds. */
+        const ompl::base::RealVectorBounds &getPositionSamplingBounds() const;
+        bool hasPositionSamplingBounds() const
+        {
+            return hasSamplingBounds_;
+        }
+
         const ompl::base::RealVectorBounds &getPositionBounds() const;
         const ompl::base::RealVectorBounds &getVelocityBounds() const;
         const ompl::base::RealVectorBounds &getAccelerationBounds() const;
@@ -205,6 +219,10 @@ namespace cirrt
 
         ompl::base::State *allocState() const override;
 
+        /** \brief Uniform samples take their position from getPositionSamplingBounds() (the other components
+            and the near and Gaussian samples as OMPL's compound sampler). */
+        ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+
         void registerProjections() override;
         void setup() override;
 
@@ -214,6 +232,8 @@ namespace cirrt
     private:
         unsigned int dimension_;
         double backwardTimeFactor_{10.0};
+        ompl::base::RealVectorBounds samplingBounds_{1};
+        bool hasSamplingBounds_{false};
     };
 }  // namespace cirrt
 
