@@ -15,6 +15,7 @@ set(CIRRT_TEST_SOURCES
     test_trajectory_io.cpp
     test_cirrtstar.cpp
     test_stock_components.cpp
+    test_goal_regions.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

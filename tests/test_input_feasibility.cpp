@@ -431,4 +431,10 @@ TEST(InputFeasibility, JerkBoundsByHand)
     EXPECT_THROW(both.setJerkBounds(-Vector3::Ones(), Vector3(1, -0.5, 1)), ompl::Exception);
     both.setJerkBounds(Vector3::Constant(-inf), Vector3::Constant(inf));
     EXPECT_FALSE(both.hasJerkBounds());
+    // one finite bound is enough (a planar problem leaves z unbounded)
+    both.setJerkBounds(Vector3(-inf, -inf, -inf), Vector3(inf, 59.0, inf));
+    EXPECT_TRUE(both.hasJerkBounds());
+    both.setJerkBounds(Vector3(-1, -inf, -inf), Vector3::Constant(inf));
+    EXPECT_TRUE(both.hasJerkBounds());
+    EXPECT_EQ(both.check(p), InputFeasibility::JerkOutOfBounds);
 }

@@ -420,3 +420,61 @@ TEST(MinimumJerkPrimitive, ClosedFormCostOfTheFullySpecifiedPrimitive)
         EXPECT_NEAR(closed, p.getCost(), 1e-9 * std::max(1.0, p.getCost())) << i;
     }
 }
+
+TEST(MinimumJerkPrimitive, ClosedFormCostOfThePositionOnlyPrimitive)
+{
+    std::mt19937_64 rng(67);
+    for (int i = 0; i < 10000; ++i)
+    {
+        const auto c = cirrt_test::randomCase(rng);
+        const cirrt::MinimumJerkPrimitive p = c.primitive(EndStateConstraint::Position);
+        const double closed = cirrt::MinimumJerkPrimitive::positionOnlyCost(c.p0, c.v0, c.a0, c.pf, c.T);
+        const double quadrature = cirrt_test::integrate([&](double t) { return p.jerk(t).squaredNorm(); }, 0.0, c.T);
+        EXPECT_NEAR(closed, quadrature, 1e-9 * std::max(1.0, quadrature)) << i;
+    }
+}
+
+TEST(MinimumJerkPrimitive, FreeEndComponentsAreOptimalAmongNearbyEndStates)
+{
+    // A primitive that leaves end components free is the cheapest of all primitives to its fixed end components:
+    // the fully specified primitive to the same fixed components and any nearby values of the free ones (its own
+    // end values moved by up to 1 %, 10 % and 100 % of their scale) costs at least as much, and exactly as much at
+    // its own end values. The fixed components hold at T.
+    std::mt19937_64 rng(68);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (EndStateConstraint constraint :
+         {EndStateConstraint::Position, EndStateConstraint::PositionVelocity, EndStateConstraint::PositionAcceleration})
+    {
+        const Fixed fixed = fixedComponents(constraint);
+        for (int i = 0; i < 2000; ++i)
+        {
+            const auto c = cirrt_test::randomCase(rng);
+            const MinimumJerkPrimitive p = c.primitive(constraint);
+            const double T = c.T;
+            const Vector3 pT = p.position(T), vT = p.velocity(T), aT = p.acceleration(T);
+            EXPECT_LT(relativeError(pT, c.pf), 1e-9);
+            if (fixed.v)
+            {
+                EXPECT_LT(relativeError(vT, c.vf), 1e-9);
+            }
+            if (fixed.a)
+            {
+                EXPECT_LT(relativeError(aT, c.af), 1e-9);
+            }
+            const double J = p.getCost();
+            EXPECT_NEAR(MinimumJerkPrimitive::fullySpecifiedCost(c.p0, c.v0, c.a0, pT, vT, aT, T), J,
+                        1e-9 * std::max(1.0, J));
+            for (double scale : {0.01, 0.1, 1.0})
+                for (int k = 0; k < 5; ++k)
+                {
+                    Vector3 v = vT, a = aT;
+                    if (!fixed.v)
+                        v += scale * (1.0 + vT.norm()) * Vector3(normal(rng), normal(rng), normal(rng));
+                    if (!fixed.a)
+                        a += scale * (1.0 + aT.norm()) * Vector3(normal(rng), normal(rng), normal(rng));
+                    const double other = MinimumJerkPrimitive::fullySpecifiedCost(c.p0, c.v0, c.a0, pT, v, a, T);
+                    EXPECT_GE(other, J * (1 - 1e-9) - 1e-12) << toString(constraint) << " scale " << scale;
+                }
+        }
+    }
+}

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace
@@ -61,6 +62,10 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<double>("time_horizon", this, &CIRRTstar::setTimeHorizon, &CIRRTstar::getTimeHorizon,
                          "0.:1.:1000000.");
     declareParam<bool>("prescreen", this, &CIRRTstar::setPrescreen, &CIRRTstar::getPrescreen, "0,1");
+    declareParam<double>("free_end_fraction", this, &CIRRTstar::setFreeEndFraction, &CIRRTstar::getFreeEndFraction,
+                         "0.:.05:1.");
+    declareParam<double>("propagation_fraction", this, &CIRRTstar::setPropagationFraction,
+                         &CIRRTstar::getPropagationFraction, "0.:.05:1.");
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
                          &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
 
@@ -80,6 +85,20 @@ void cirrt::CIRRTstar::setGoalBias(double goalBias)
     if (!(goalBias >= 0.0 && goalBias <= 1.0))
         throw ompl::Exception(getName() + ": goal_bias must be in [0, 1], got " + formatNumber(goalBias));
     goalBias_ = goalBias;
+}
+
+void cirrt::CIRRTstar::setFreeEndFraction(double fraction)
+{
+    if (!(fraction >= 0.0 && fraction <= 1.0))
+        throw ompl::Exception(getName() + ": free_end_fraction must be in [0, 1], got " + formatNumber(fraction));
+    freeEndFraction_ = fraction;
+}
+
+void cirrt::CIRRTstar::setPropagationFraction(double fraction)
+{
+    if (!(fraction >= 0.0 && fraction <= 1.0))
+        throw ompl::Exception(getName() + ": propagation_fraction must be in [0, 1], got " + formatNumber(fraction));
+    propagationFraction_ = fraction;
 }
 
 void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
@@ -124,6 +143,11 @@ void cirrt::CIRRTstar::setup()
     validator_ = std::make_shared<MulticopterMotionValidator>(
         si_, std::make_shared<RapidCollisionDetector>(d.getWorld(), d.getVehicleRadius(), contactTimeTolerance_),
         validator->getInputFeasibilityChecker(), validator->getCollisionModel());
+    const unsigned int n = space_->getSpatialDimension();
+    const auto box = validator_->getInputFeasibilityChecker().getJerkBox(n);
+    jerkLow_ = box.first;
+    jerkHigh_ = box.second;
+    haveJerkBox_ = jerkLow_.head(n).allFinite() && jerkHigh_.head(n).allFinite();
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
 }
@@ -162,6 +186,9 @@ void cirrt::CIRRTstar::clear()
 double cirrt::CIRRTstar::connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2,
                                      EndStateConstraint constraint)
 {
+    if (constraint == EndStateConstraint::Position)
+        return MinimumJerkPrimitive::positionOnlyCost(from.position, from.velocity, from.acceleration, to.position,
+                                                      t2 - t1);
     if (constraint != EndStateConstraint::PositionVelocityAcceleration)
         return connect(from, t1, to, t2, constraint).getCost();
     return MinimumJerkPrimitive::fullySpecifiedCost(from.position, from.velocity, from.acceleration, to.position,
@@ -225,10 +252,11 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     return n;
 }
 
-void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
+void cirrt::CIRRTstar::sample(Node &node, bool &goal)
 {
+    KinematicState &state = node.state;
     goal = rng_.uniform01() < goalBias_;
-    time = rng_.uniformReal(0.0, tEnd_);
+    node.time = rng_.uniformReal(0.0, tEnd_);
     const unsigned int d = space_->getSpatialDimension();
     if (goal)
     {
@@ -244,6 +272,25 @@ void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
             const double radius = goal_.tolerance * std::pow(rng_.uniform01(), 1.0 / d);
             state.position += direction * (radius / direction.norm());
         }
+        node.constraint = goal_.constraint;
+        node.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
+        return;
+    }
+    if (propagationFraction_ > 0.0 && haveJerkBox_ && rng_.uniform01() < propagationFraction_)
+    {
+        // (out of the bounds: a uniform sample instead, so that the mix of samples stays as set)
+        if (samplePropagated(node))
+            return;
+    }
+    if (freeEndFraction_ > 0.0 && rng_.uniform01() < freeEndFraction_)
+    {
+        // a position and a time; the velocity and acceleration (placeholders: 0) follow the parent
+        node.constraint = EndStateConstraint::Position;
+        state.velocity.setZero();
+        state.acceleration.setZero();
+        for (unsigned int i = 0; i < d; ++i)
+            state.position[i] = rng_.uniformReal(space_->getPositionSamplingBounds().low[i],
+                                                 space_->getPositionSamplingBounds().high[i]);
         return;
     }
     const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
@@ -257,6 +304,44 @@ void cirrt::CIRRTstar::sample(KinematicState &state, double &time, bool &goal)
     }
 }
 
+bool cirrt::CIRRTstar::samplePropagated(Node &node)
+{
+    const unsigned int d = space_->getSpatialDimension();
+    const double startTime = nodes_.front().time;
+    const Node *from = nullptr;
+    for (int attempt = 0; attempt < 8 && from == nullptr; ++attempt)
+    {
+        const Node &n = nodes_[rng_.uniformInt(0, static_cast<int>(nodes_.size()) - 1)];
+        if (!n.leaf && n.time - startTime < tEnd_)
+            from = &n;
+    }
+    if (from == nullptr)
+        return false;
+    Eigen::Vector3d jerk = Eigen::Vector3d::Zero();
+    for (unsigned int i = 0; i < d; ++i)
+    {
+        // inside the box by a hair, so that rounding keeps the arc within the bounds
+        const double low = jerkLow_[i] * (1 - 1e-6), high = jerkHigh_[i] * (1 - 1e-6);
+        jerk[i] = rng_.uniform01() < 0.5 ? (rng_.uniform01() < 0.5 ? low : high) : rng_.uniformReal(low, high);
+    }
+    const double tau = rng_.uniformReal(0.0, tEnd_ / 4);
+    if (!(tau > minimumDuration))
+        return false;
+    const KinematicState &s = from->departure();
+    node.state.position = s.position + tau * (s.velocity + tau * (s.acceleration / 2 + tau * jerk / 6));
+    node.state.velocity = s.velocity + tau * (s.acceleration + tau * jerk / 2);
+    node.state.acceleration = s.acceleration + tau * jerk;
+    node.time = from->time + tau - startTime;  // (solve() adds the start time)
+    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
+                                                     &space_->getAccelerationBounds()};
+    const Eigen::Vector3d *values[3] = {&node.state.position, &node.state.velocity, &node.state.acceleration};
+    for (int c = 0; c < 3; ++c)
+        for (unsigned int i = 0; i < d; ++i)
+            if (!((*values[c])[i] >= bounds[c]->low[i] && (*values[c])[i] <= bounds[c]->high[i]))
+                return false;
+    return true;
+}
+
 bool cirrt::CIRRTstar::collisionNode(Node &sampled)
 {
     // the closest node: the lowest primitive cost among the earlier nodes (the costs are kept for
@@ -267,10 +352,10 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     for (const Node &n : nodes_)
     {
         double c = std::numeric_limits<double>::infinity();
-        if (sampled.time - n.time > minimumDuration && !n.leaf())
+        if (sampled.time - n.time > minimumDuration && !n.leaf)
         {
             ++primitives_;
-            c = connectCost(n.departure(), n.time, sampled.state, sampled.time);
+            c = connectCost(n.departure(), n.time, sampled.state, sampled.time, sampled.constraint);
             if (c < lowest)
             {
                 lowest = c;
@@ -281,7 +366,8 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     }
     if (closest == nullptr)
         return false;
-    const MinimumJerkPrimitive p = connect(closest->departure(), closest->time, sampled.state, sampled.time);
+    const MinimumJerkPrimitive p =
+        connect(closest->departure(), closest->time, sampled.state, sampled.time, sampled.constraint);
     ++checks_;
     const CollisionResult hit = validator_->getDetector().firstContact(p);
     if (hit.status != CollisionStatus::Contact)
@@ -300,6 +386,7 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
         return false;  // not survivable: the sample is discarded
     sampled.state = contact.preContact;
     sampled.time = closest->time + contact.time;
+    sampled.constraint = EndStateConstraint::PositionVelocityAcceleration;  // the state is the contact's
     sampled.collision = true;
     sampled.post = *post;
     sampled.obstacle = contact.obstacle;
@@ -325,7 +412,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
     for (Node &n : nodes_)
     {
         const std::size_t i = index++;
-        if (!(node.time - n.time > minimumDuration) || n.leaf())
+        if (!(node.time - n.time > minimumDuration) || n.leaf)
             continue;
         double c;
         if (haveSteerCosts_)
@@ -347,7 +434,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
     std::size_t feasibleCount = 0, taken = 0;
     node.parent = nullptr;
     node.cost = std::numeric_limits<double>::infinity();
-    KinematicState arrival = node.state;  // the end state of the chosen primitive (a leaf's free components)
+    KinematicState arrival = node.state;  // the end state of the chosen primitive (for the free components)
     for (auto end = candidates_.end(); end != candidates_.begin(); --end)
     {
         if (++taken % terminationStride == 0 && ptc())
@@ -360,7 +447,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
             connect(c.node->departure(), c.node->time, node.state, node.time, node.constraint);
         if (!feasible(p))
             continue;
-        if (node.leaf())
+        if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
             arrival = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
         node.parent = c.node;
         node.cost = c.node->cost + c.primitiveCost;
@@ -368,7 +455,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
         if (!prescreen_ || ++feasibleCount >= k)
             break;
     }
-    if (node.leaf())
+    if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
     {
         node.state.velocity = arrival.velocity;
         node.state.acceleration = arrival.acceleration;
@@ -378,7 +465,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
 
 void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
 {
-    if (node.leaf())
+    if (node.leaf)
         return;  // never a parent
     candidates_.clear();
     for (Node &n : nodes_)
@@ -386,7 +473,9 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         if (!(n.time - node.time > minimumDuration))
             continue;
         ++primitives_;
-        const double c = connectCost(node.departure(), node.time, n.state, n.time, n.constraint);
+        // to a leaf with its free components free; to any other node's full state
+        const double c = connectCost(node.departure(), node.time, n.state, n.time,
+                                     n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
         if (node.cost + c < n.cost)
             candidates_.push_back({&n, c, c});  // only those that would lower n's cost are candidates
     }
@@ -403,11 +492,14 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         Node *n = c.node;
         if (!(node.cost + c.primitiveCost < n->cost))
             continue;
-        const MinimumJerkPrimitive p = connect(node.departure(), node.time, n->state, n->time, n->constraint);
+        const EndStateConstraint constraint =
+            n->leaf ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
+        const MinimumJerkPrimitive p = connect(node.departure(), node.time, n->state, n->time, constraint);
         if (!feasible(p))
             continue;
         ++feasibleCount;
-        if (n->leaf())
+        n->constraint = constraint;
+        if (n->leaf)
         {
             // a leaf's free components follow its new parent (it has no children to keep consistent)
             n->state.velocity = p.velocity(p.getDuration());
@@ -498,10 +590,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         ++iterations_;
         Node n;
         bool goalSample = false;
-        sample(n.state, n.time, goalSample);
+        sample(n, goalSample);
         n.time += startTime;
-        if (goalSample)
-            n.constraint = goal_.constraint;
         if (!goalSample && collisionInclusive_ && !collisionNode(n))
             continue;
         if (!goalSample && !isValidNode(n))

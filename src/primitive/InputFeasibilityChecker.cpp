@@ -89,7 +89,16 @@ void cirrt::InputFeasibilityChecker::setJerkBounds(const Vector3 &minJerk, const
         }
     jmin_ = minJerk;
     jmax_ = maxJerk;
-    hasJerkBounds_ = std::isfinite(jmin_.minCoeff()) || std::isfinite(jmax_.maxCoeff());
+    hasJerkBounds_ = jmin_.array().isFinite().any() || jmax_.array().isFinite().any();
+}
+
+std::pair<cirrt::InputFeasibilityChecker::Vector3, cirrt::InputFeasibilityChecker::Vector3>
+cirrt::InputFeasibilityChecker::getJerkBox(unsigned int dimension) const
+{
+    const double rate = std::isinf(wmax_) ? std::numeric_limits<double>::infinity()
+                                          : fmin_ * wmax_ / std::sqrt(static_cast<double>(dimension));
+    Vector3 low = jmin_.cwiseMax(-rate), high = jmax_.cwiseMin(rate);
+    return {low, high};
 }
 
 cirrt::InputFeasibility cirrt::InputFeasibilityChecker::check(const MinimumJerkPrimitive &primitive) const

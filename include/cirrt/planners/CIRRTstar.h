@@ -106,6 +106,31 @@ namespace cirrt
             return prescreen_;
         }
 
+        /** \brief The fraction of the non-goal samples that fix only a position and a time (default 0, the
+            paper's full-state samples): they are connected with the primitive that leaves the end velocity and
+            acceleration free (EndStateConstraint::Position), which gives them those of their parent's
+            cheapest continuation. Under tight input limits (the jerk bounds of hysst_tunnel.cfg) most random
+            full states are out of reach, and these samples keep the tree growing. */
+        void setFreeEndFraction(double fraction);
+        double getFreeEndFraction() const
+        {
+            return freeEndFraction_;
+        }
+
+        /** \brief The fraction of the non-goal samples drawn from the reachable set (default 0, the paper's
+            uniform samples): a random tree node (earlier than t*_end) is propagated exactly with a random
+            constant jerk from InputFeasibilityChecker::getJerkBox() (each component at a bound or uniform
+            between them, even odds) for a time uniform in (0, t*_end / 4]; the end state is the sample (if it
+            lies in the sampling box and the velocity and acceleration bounds). The minimum-jerk primitive between
+            two states of a constant-jerk arc is that arc, so such a sample can be reached within the jerk limits
+            by construction, where a uniform full state rarely is. Without a finite jerk box the samples are
+            uniform. */
+        void setPropagationFraction(double fraction);
+        double getPropagationFraction() const
+        {
+            return propagationFraction_;
+        }
+
         /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
             [1e-6, 1]): the pre-collision state is at most this long before the true contact. */
         void setContactTimeTolerance(double tolerance);
@@ -163,10 +188,12 @@ namespace cirrt
             bool collision{false};
             KinematicState post;  // departure state of a collision node
             bool goal{false};
-            /** End-state constraint of the primitive from the parent: a goal sample of a region with a free
-                velocity or acceleration takes those from that primitive, so it changes with the parent; such a
-                node is a leaf (never a parent). */
+            /** End-state constraint of the primitive from the parent: the components it leaves free were taken
+                from that primitive when the node was connected. */
             EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
+            /** A goal sample with free components: they follow its parent also when it is rewired, so it is
+                never a parent itself. */
+            bool leaf{false};
             Node *parent{nullptr};
             double cost{0.0};      // Cost(n): accumulated jerk cost from the start
             double edgeCost{0.0};  // C of the primitive from the parent
@@ -183,12 +210,6 @@ namespace cirrt
             const KinematicState &departure() const
             {
                 return collision ? post : state;
-            }
-
-            /** \brief Whether the node may not be a parent (see \e constraint). */
-            bool leaf() const
-            {
-                return constraint != EndStateConstraint::PositionVelocityAcceleration;
             }
         };
 
@@ -219,8 +240,9 @@ namespace cirrt
             one would all fail. */
         bool isValidNode(const Node &node);
 
-        /** \brief Sample() of Sec. III-C. */
-        void sample(KinematicState &state, double &time, bool &goal);
+        /** \brief Sample() of Sec. III-C, into the state, time and constraint of \e node; \e goal tells a goal
+            sample. */
+        void sample(Node &node, bool &goal);
 
         /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. */
         bool collisionNode(Node &sampled);
@@ -234,6 +256,9 @@ namespace cirrt
         /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
             problem definition (and its intermediate solution callback). */
         void reportBest();
+
+        /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
+        bool samplePropagated(Node &node);
 
         /** \brief k = 2 e log|T| of Sec. III-D (at least 1). */
         std::size_t prescreenCount() const;
@@ -262,6 +287,10 @@ namespace cirrt
         double timeHorizon_{0.0};
         bool prescreen_{true};
         double contactTimeTolerance_{1e-3};
+        double freeEndFraction_{0.0};
+        double propagationFraction_{0.0};
+        Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
+        bool haveJerkBox_{false};
 
         std::shared_ptr<MulticopterMotionValidator> validator_;
         const MulticopterStateSpace *space_{nullptr};

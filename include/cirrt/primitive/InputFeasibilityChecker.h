@@ -9,6 +9,7 @@
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
 #include <limits>
+#include <utility>
 
 namespace cirrt
 {
@@ -105,6 +106,13 @@ namespace cirrt
         {
             return jmax_;
         }
+
+        /** \brief A box [low, high] of jerks (per axis, the first \e dimension entries) such that every jerk in it
+            satisfies the jerk bounds and, at every state whose thrust is at least f_min, the body-rate bound:
+            the jerk bounds intersected with \f$[-j_r, j_r]\f$, \f$j_r = f_{min} \omega_{max} / \sqrt{n}\f$ (then
+            \f$\|j\| / f \le \omega_{max}\f$), which is absent when \f$\omega_{max}\f$ is infinite. Sides left
+            unbounded are infinite. */
+        std::pair<Vector3, Vector3> getJerkBox(unsigned int dimension) const;
 
         /** \brief Test the whole primitive. */
         InputFeasibility check(const MinimumJerkPrimitive &primitive) const;

@@ -184,6 +184,18 @@ namespace cirrt
                    (T2 * T2 * T);
         }
 
+        /** \brief getCost() of the primitive from (p0, v0, a0) to the end position pf in time T with the end
+            velocity and acceleration free (EndStateConstraint::Position), without building it: the jerk is
+            \f$j(t) = 10 \Delta p (T - t)^2 / T^5\f$, so \f$J = 20 \Delta p^2 / T^5\f$ (T-RO 2015, Sec. V; \f$\Delta
+           p\f$ as in fullySpecifiedCost()). */
+        static double positionOnlyCost(const Vector3 &p0, const Vector3 &v0, const Vector3 &a0, const Vector3 &pf,
+                                       double T)
+        {
+            const Vector3 dp = pf - p0 - v0 * T - a0 * (T * T / 2);
+            const double T2 = T * T;
+            return 20 * dp.squaredNorm() / (T2 * T2 * T);
+        }
+
         /** \brief The vector \f$a(t) - g\f$ that the thrust must produce, mass-normalised. */
         Vector3 thrustVector(double t, const Vector3 &gravity = defaultGravity()) const
         {
