@@ -245,7 +245,7 @@ TEST(GoalRegion, CIRRTstarSolvesTheHysstProblemWithinOneSecond)
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, problem.planners.front());
         auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
         ASSERT_NE(planner, nullptr);
-        EXPECT_EQ(planner->getPropagationFraction(), 0.5);
+        EXPECT_EQ(planner->getPropagationFraction(), 0.8);
         planner->setSeed(seed);
         ASSERT_EQ(planner->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
         const auto trajectory = planner->getBestTrajectory();
@@ -311,7 +311,7 @@ TEST(GoalRegion, SamplingParametersAreChecked)
     const cirrt::Problem problem = cirrt::loadProblem(hysstConfig());
     cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, problem.planners.front());
     auto &planner = *setup.planner;
-    for (const char *name : {"free_end_fraction", "propagation_fraction"})
+    for (const char *name : {"free_end_fraction", "propagation_fraction", "propagation_path_bias"})
     {
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
         EXPECT_THROW(planner.params().setParam(name, "1.5"), ompl::Exception) << name;

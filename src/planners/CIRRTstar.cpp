@@ -61,6 +61,8 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
                        &CIRRTstar::getCollisionInclusive, "0,1");
     declareParam<double>("time_horizon", this, &CIRRTstar::setTimeHorizon, &CIRRTstar::getTimeHorizon,
                          "0.:1.:1000000.");
+    declareParam<double>("propagation_path_bias", this, &CIRRTstar::setPropagationPathBias,
+                         &CIRRTstar::getPropagationPathBias, "0.:.05:1.");
     declareParam<bool>("prescreen", this, &CIRRTstar::setPrescreen, &CIRRTstar::getPrescreen, "0,1");
     declareParam<double>("free_end_fraction", this, &CIRRTstar::setFreeEndFraction, &CIRRTstar::getFreeEndFraction,
                          "0.:.05:1.");
@@ -99,6 +101,13 @@ void cirrt::CIRRTstar::setPropagationFraction(double fraction)
     if (!(fraction >= 0.0 && fraction <= 1.0))
         throw ompl::Exception(getName() + ": propagation_fraction must be in [0, 1], got " + formatNumber(fraction));
     propagationFraction_ = fraction;
+}
+
+void cirrt::CIRRTstar::setPropagationPathBias(double bias)
+{
+    if (!(bias >= 0.0 && bias <= 1.0))
+        throw ompl::Exception(getName() + ": propagation_path_bias must be in [0, 1], got " + formatNumber(bias));
+    propagationPathBias_ = bias;
 }
 
 void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
@@ -148,6 +157,9 @@ void cirrt::CIRRTstar::setup()
     jerkLow_ = box.first;
     jerkHigh_ = box.second;
     haveJerkBox_ = jerkLow_.head(n).allFinite() && jerkHigh_.head(n).allFinite();
+    jerkMin_ = validator_->getInputFeasibilityChecker().getMinJerk();
+    jerkMax_ = validator_->getInputFeasibilityChecker().getMaxJerk();
+    haveJerkBounds_ = validator_->getInputFeasibilityChecker().hasJerkBounds();
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
 }
@@ -304,11 +316,57 @@ void cirrt::CIRRTstar::sample(Node &node, bool &goal)
     }
 }
 
+bool cirrt::CIRRTstar::jerkReachable(const KinematicState &from, const KinematicState &to, double T,
+                                     EndStateConstraint constraint) const
+{
+    if (!haveJerkBounds_)
+        return true;
+    const bool velocityFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                               constraint == EndStateConstraint::PositionVelocity;
+    const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                                   constraint == EndStateConstraint::PositionAcceleration;
+    // p(T) - (p0 + v0 T + a0 T^2 / 2) = int_0^T (T - s)^2 / 2 j(s) ds lies in [jmin, jmax] T^3 / 6, and so on; a
+    // relative margin keeps rounding from dropping a connection that is feasible at its bound
+    const double margin = 1e-9;
+    const double T2 = T * T;
+    for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
+    {
+        const double lo = jerkMin_[i] * (1 + margin), hi = jerkMax_[i] * (1 + margin);
+        const double dp = to.position[i] - from.position[i] - T * (from.velocity[i] + T * from.acceleration[i] / 2);
+        if (dp < lo * T2 * T / 6 || dp > hi * T2 * T / 6)
+            return false;
+        if (velocityFixed)
+        {
+            const double dv = to.velocity[i] - from.velocity[i] - T * from.acceleration[i];
+            if (dv < lo * T2 / 2 || dv > hi * T2 / 2)
+                return false;
+        }
+        if (accelerationFixed)
+        {
+            const double da = to.acceleration[i] - from.acceleration[i];
+            if (da < lo * T || da > hi * T)
+                return false;
+        }
+    }
+    return true;
+}
+
 bool cirrt::CIRRTstar::samplePropagated(Node &node)
 {
     const unsigned int d = space_->getSpatialDimension();
     const double startTime = nodes_.front().time;
     const Node *from = nullptr;
+    if (best_ != nullptr && rng_.uniform01() < propagationPathBias_)
+    {
+        // a node of the best trajectory (not its goal node): refines the best trajectory's neighbourhood
+        std::size_t depth = 0;
+        for (const Node *k = best_->parent; k != nullptr; k = k->parent)
+            ++depth;
+        std::size_t pick = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(depth) - 1));
+        from = best_->parent;
+        while (pick-- > 0)
+            from = from->parent;
+    }
     for (int attempt = 0; attempt < 8 && from == nullptr; ++attempt)
     {
         const Node &n = nodes_[rng_.uniformInt(0, static_cast<int>(nodes_.size()) - 1)];
@@ -324,7 +382,7 @@ bool cirrt::CIRRTstar::samplePropagated(Node &node)
         const double low = jerkLow_[i] * (1 - 1e-6), high = jerkHigh_[i] * (1 - 1e-6);
         jerk[i] = rng_.uniform01() < 0.5 ? (rng_.uniform01() < 0.5 ? low : high) : rng_.uniformReal(low, high);
     }
-    const double tau = rng_.uniformReal(0.0, tEnd_ / 4);
+    const double tau = rng_.uniformReal(0.0, tEnd_ / 2);
     if (!(tau > minimumDuration))
         return false;
     const KinematicState &s = from->departure();
@@ -332,6 +390,8 @@ bool cirrt::CIRRTstar::samplePropagated(Node &node)
     node.state.velocity = s.velocity + tau * (s.acceleration + tau * jerk / 2);
     node.state.acceleration = s.acceleration + tau * jerk;
     node.time = from->time + tau - startTime;  // (solve() adds the start time)
+    if (!(node.time <= tEnd_))
+        return false;  // too late to improve the best trajectory
     const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
                                                      &space_->getAccelerationBounds()};
     const Eigen::Vector3d *values[3] = {&node.state.position, &node.state.velocity, &node.state.acceleration};
@@ -412,7 +472,8 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
     for (Node &n : nodes_)
     {
         const std::size_t i = index++;
-        if (!(node.time - n.time > minimumDuration) || n.leaf)
+        if (!(node.time - n.time > minimumDuration) || n.leaf ||
+            !jerkReachable(n.departure(), node.state, node.time - n.time, node.constraint))
             continue;
         double c;
         if (haveSteerCosts_)
@@ -472,10 +533,12 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
     {
         if (!(n.time - node.time > minimumDuration))
             continue;
-        ++primitives_;
         // to a leaf with its free components free; to any other node's full state
-        const double c = connectCost(node.departure(), node.time, n.state, n.time,
-                                     n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
+        const EndStateConstraint constraint = n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
+        if (!jerkReachable(node.departure(), n.state, n.time - node.time, constraint))
+            continue;
+        ++primitives_;
+        const double c = connectCost(node.departure(), node.time, n.state, n.time, constraint);
         if (node.cost + c < n.cost)
             candidates_.push_back({&n, c, c});  // only those that would lower n's cost are candidates
     }

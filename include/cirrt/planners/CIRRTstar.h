@@ -41,8 +41,15 @@ namespace cirrt
 
         The space information's motion validator must be a MulticopterMotionValidator (it supplies the input
         limits, the world, the vehicle radius and the collision model); the goal must be an
-        ompl::base::GoalState (an exact goal state; its time is ignored) or a MulticopterGoalRegion, whose goal
-        state the planner reaches exactly.
+        ompl::base::GoalState (an exact goal state; its time is ignored) or a MulticopterGoalRegion, which the
+        planner reaches exactly whatever its threshold: goal samples take a position uniform in the region's
+        tolerance ball and are connected with the minimum-jerk primitive that leaves the region's free end
+        components free (such a goal node is a leaf: its free components follow its parent when it is rewired),
+        and every node that lands in the region is a goal node; the best is the earliest.
+
+        Two sampling extensions, off by default (the paper's uniform full-state samples), help under tight input
+        limits: setPropagationFraction() (samples from the reachable set) and setFreeEndFraction() (samples of a
+        position and a time only).
 
         Parameters: see the constructor's declareParam calls and the README. Progress properties: "best cost"
         (best trajectory time), "iterations", "nodes", "collision nodes". */
@@ -120,15 +127,26 @@ namespace cirrt
         /** \brief The fraction of the non-goal samples drawn from the reachable set (default 0, the paper's
             uniform samples): a random tree node (earlier than t*_end) is propagated exactly with a random
             constant jerk from InputFeasibilityChecker::getJerkBox() (each component at a bound or uniform
-            between them, even odds) for a time uniform in (0, t*_end / 4]; the end state is the sample (if it
-            lies in the sampling box and the velocity and acceleration bounds). The minimum-jerk primitive between
-            two states of a constant-jerk arc is that arc, so such a sample can be reached within the jerk limits
-            by construction, where a uniform full state rarely is. Without a finite jerk box the samples are
+            between them, even odds) for a time uniform in (0, t*_end / 2]; the end state is the sample (if it
+            lies in the sampling box, the velocity and acceleration bounds and before t*_end). Once a trajectory
+            exists, the node is one of the best trajectory's with probability setPropagationPathBias(). The minimum-jerk
+           primitive between two states of a constant-jerk arc is that arc, so such a sample can be reached within the
+           jerk limits by construction, where a uniform full state rarely is. Without a finite jerk box the samples are
             uniform. */
         void setPropagationFraction(double fraction);
         double getPropagationFraction() const
         {
             return propagationFraction_;
+        }
+
+        /** \brief Of the samples of setPropagationFraction(), the fraction propagated from a node of the best
+            trajectory so far (uniform over its nodes but the last) rather than from any node (default 0.5; no
+            effect while there is no trajectory or without propagation): it refines the best trajectory, whose
+            nodes are a vanishing fraction of a large tree. */
+        void setPropagationPathBias(double bias);
+        double getPropagationPathBias() const
+        {
+            return propagationPathBias_;
         }
 
         /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
@@ -257,6 +275,14 @@ namespace cirrt
             problem definition (and its intermediate solution callback). */
         void reportBest();
 
+        /** \brief A necessary condition of any connection under the jerk bounds of the input feasibility checker
+            (true without them): per axis, each fixed end component minus its coasting value at constant
+            acceleration lies within the jerk bounds integrated over the duration, \f$j T^3/6\f$ for the position,
+            \f$j T^2/2\f$ for the velocity, \f$j T\f$ for the acceleration. Candidates that fail it are dropped
+            before they are ranked or checked. */
+        bool jerkReachable(const KinematicState &from, const KinematicState &to, double T,
+                           EndStateConstraint constraint) const;
+
         /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
         bool samplePropagated(Node &node);
 
@@ -289,8 +315,11 @@ namespace cirrt
         double contactTimeTolerance_{1e-3};
         double freeEndFraction_{0.0};
         double propagationFraction_{0.0};
+        double propagationPathBias_{0.5};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         bool haveJerkBox_{false};
+        Eigen::Vector3d jerkMin_{Eigen::Vector3d::Zero()}, jerkMax_{Eigen::Vector3d::Zero()};
+        bool haveJerkBounds_{false};
 
         std::shared_ptr<MulticopterMotionValidator> validator_;
         const MulticopterStateSpace *space_{nullptr};
