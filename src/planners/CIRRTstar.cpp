@@ -221,14 +221,8 @@ bool cirrt::CIRRTstar::GoalSpecification::operator==(const GoalSpecification &ot
 
 bool cirrt::CIRRTstar::inGoal(const KinematicState &s) const
 {
-    const unsigned int d = space_->getSpatialDimension();
-    const bool velocityFixed = goal_.constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                               goal_.constraint == EndStateConstraint::PositionVelocity;
-    const bool accelerationFixed = goal_.constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                                   goal_.constraint == EndStateConstraint::PositionAcceleration;
-    return (s.position - goal_.state.position).head(d).norm() <= goal_.tolerance &&
-           (!velocityFixed || s.velocity.head(d) == goal_.state.velocity.head(d)) &&
-           (!accelerationFixed || s.acceleration.head(d) == goal_.state.acceleration.head(d));
+    return MulticopterGoalRegion::contains(goal_.state, goal_.tolerance, goal_.constraint, s,
+                                           space_->getSpatialDimension());
 }
 
 std::size_t cirrt::CIRRTstar::prescreenCount() const
@@ -275,15 +269,7 @@ void cirrt::CIRRTstar::sample(Node &node, bool &goal)
         // a goal position uniform in the ball of the tolerance (the free components follow the parent)
         state = goal_.state;
         if (goal_.tolerance > 0.0)
-        {
-            Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-            do
-                for (unsigned int i = 0; i < d; ++i)
-                    direction[i] = rng_.gaussian01();
-            while (!(direction.norm() > 1e-12));
-            const double radius = goal_.tolerance * std::pow(rng_.uniform01(), 1.0 / d);
-            state.position += direction * (radius / direction.norm());
-        }
+            state.position += MulticopterGoalRegion::sampleBall(rng_, d, goal_.tolerance);
         node.constraint = goal_.constraint;
         node.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
         return;

@@ -51,10 +51,30 @@ cirrt::EndStateConstraint cirrt::MulticopterGoalRegion::getEndStateConstraint() 
 
 bool cirrt::MulticopterGoalRegion::contains(const KinematicState &state) const
 {
-    const unsigned int d = space_->getSpatialDimension();
-    return (state.position - goal_.position).head(d).norm() <= tolerance_ &&
-           (velocityFree_ || state.velocity.head(d) == goal_.velocity.head(d)) &&
-           (accelerationFree_ || state.acceleration.head(d) == goal_.acceleration.head(d));
+    return contains(goal_, tolerance_, getEndStateConstraint(), state, space_->getSpatialDimension());
+}
+
+bool cirrt::MulticopterGoalRegion::contains(const KinematicState &goal, double tolerance, EndStateConstraint constraint,
+                                            const KinematicState &state, unsigned int d)
+{
+    const bool velocityFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                               constraint == EndStateConstraint::PositionVelocity;
+    const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
+                                   constraint == EndStateConstraint::PositionAcceleration;
+    return (state.position - goal.position).head(d).norm() <= tolerance &&
+           (!velocityFixed || state.velocity.head(d) == goal.velocity.head(d)) &&
+           (!accelerationFixed || state.acceleration.head(d) == goal.acceleration.head(d));
+}
+
+Eigen::Vector3d cirrt::MulticopterGoalRegion::sampleBall(ompl::RNG &rng, unsigned int d, double radius)
+{
+    // a uniform direction, and a distance with density proportional to r^(d-1)
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    do
+        for (unsigned int i = 0; i < d; ++i)
+            direction[i] = rng.gaussian01();
+    while (!(direction.norm() > 1e-12));
+    return direction * (radius * std::pow(rng.uniform01(), 1.0 / d) / direction.norm());
 }
 
 double cirrt::MulticopterGoalRegion::distanceGoal(const ompl::base::State *st) const
@@ -82,16 +102,7 @@ void cirrt::MulticopterGoalRegion::sampleGoal(ompl::base::State *st) const
     const unsigned int d = space_->getSpatialDimension();
     KinematicState g = goal_;
     if (tolerance_ > 0.0)
-    {
-        // uniform in the ball: a uniform direction, and a radius with density proportional to r^(d-1)
-        Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-        do
-            for (unsigned int i = 0; i < d; ++i)
-                direction[i] = rng_.gaussian01();
-        while (!(direction.norm() > 1e-12));
-        const double radius = tolerance_ * std::pow(rng_.uniform01(), 1.0 / d);
-        g.position.head(d) += direction.head(d) * (radius / direction.norm());
-    }
+        g.position += sampleBall(rng_, d, tolerance_);
     const std::pair<bool, const ompl::base::RealVectorBounds *> free[2] = {
         {velocityFree_, &space_->getVelocityBounds()}, {accelerationFree_, &space_->getAccelerationBounds()}};
     Eigen::Vector3d *component[2] = {&g.velocity, &g.acceleration};

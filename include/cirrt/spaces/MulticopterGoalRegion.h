@@ -84,6 +84,15 @@ namespace cirrt
         /** \brief Whether \e state is in the region \f$G\f$ (exact; no threshold). */
         bool contains(const KinematicState &state) const;
 
+        /** \brief Whether \e state is in the region of the goal state \e goal with position tolerance
+            \e tolerance whose fixed components are those \e constraint fixes (the first \e dimension axes). */
+        static bool contains(const KinematicState &goal, double tolerance, EndStateConstraint constraint,
+                             const KinematicState &state, unsigned int dimension);
+
+        /** \brief A point uniform in the ball of radius \e radius around the origin in the first \e dimension axes
+            (the disc in 2D; the other entries are 0), drawn from \e rng. */
+        static Eigen::Vector3d sampleBall(ompl::RNG &rng, unsigned int dimension, double radius);
+
         /** \brief The distance d of the class description; the time of \e st is ignored. */
         double distanceGoal(const ompl::base::State *st) const override;
 
