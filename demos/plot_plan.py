@@ -5,7 +5,7 @@ Usage: plot_plan.py OUT.png PLAN.json [PLAN.json ...] [--overlay] [--title TEXT]
 
 A plan file is a trajectory in the JSON format "cirrt.trajectory.v1" (cirrt::trajectoryToJson) with three
 optional keys: "world" (cirrt::worldToJson), "tree" (cirrt::plannerDataToJson) and
-"problem": {"name": .., "start": [x, y, z], "goal": [x, y, z]}.
+"problem": {"name": .., "start": [x, y, z], "goal": [x, y, z], "goal_tolerance": r}.
 
 By default each plan gets a panel, side by side (the seed paper's Fig. 5): obstacles, workspace bounds, the tree
 (regular vertices as green triangles, collision nodes as red dots, edges in light grey), the trajectory in blue
@@ -290,6 +290,10 @@ def draw_start_goal(ax, plan):
     if goal is not None:
         ax.plot(goal[0], goal[1], marker="*", markersize=15, markerfacecolor="gold", markeredgecolor="black",
                 linestyle="none", zorder=7)
+        tolerance = plan.get("problem", {}).get("goal_tolerance", 0.0)
+        if tolerance > 0:  # the goal region's position ball
+            ax.add_patch(Circle((goal[0], goal[1]), tolerance, fill=False, edgecolor="goldenrod",
+                                linestyle="--", linewidth=1.5, zorder=8))
 
 
 def draw_trajectory(ax, plan, color, label=None):

@@ -498,6 +498,7 @@ nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::Space
     plan["problem"] = {{"name", problem.name},
                        {"start", vec(problem.start.position)},
                        {"goal", vec(problem.goal.position)},
+                       {"goal_tolerance", problem.goalTolerance},
                        {"vehicle_radius", problem.vehicleRadius}};
     return plan;
 }
