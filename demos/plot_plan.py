@@ -162,6 +162,10 @@ def _read_problem(doc):
     for end in ("start", "goal"):
         if problem.get(end) is not None:
             out[end] = _vector(problem[end], f"problem.{end}")
+    if problem.get("goal_tolerance") is not None:
+        out["goal_tolerance"] = _number(problem["goal_tolerance"], "problem.goal_tolerance")
+        if out["goal_tolerance"] < 0:
+            raise PlanError("problem.goal_tolerance: must not be negative")
     return out
 
 
@@ -293,7 +297,7 @@ def draw_start_goal(ax, plan):
         tolerance = plan.get("problem", {}).get("goal_tolerance", 0.0)
         if tolerance > 0:  # the goal region's position ball
             ax.add_patch(Circle((goal[0], goal[1]), tolerance, fill=False, edgecolor="goldenrod",
-                                linestyle="--", linewidth=1.5, zorder=8))
+                                linestyle="--", linewidth=1.5, zorder=9))
 
 
 def draw_trajectory(ax, plan, color, label=None):
