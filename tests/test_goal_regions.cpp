@@ -304,6 +304,32 @@ TEST(GoalRegion, FreeEndLeavesFollowTheirParentWhenRewired)
     EXPECT_GE(data.numGoalVertices(), 1u);
     for (unsigned int i = 0; i < data.numGoalVertices(); ++i)
         EXPECT_TRUE(setup.pdef->getGoal()->isSatisfied(data.getGoalVertex(i).getState()));
+    // every tree edge is the primitive from its parent's (departure) state to its child's whole stored state: the
+    // cost of the fully specified primitive between the two states equals the edge's cost, for the leaves too
+    // (the free-end primitive is the fully specified one to its own end state), also after they were rewired
+    std::size_t edges = 0, leaves = 0;
+    for (unsigned int v = 0; v < data.numVertices(); ++v)
+    {
+        std::vector<unsigned int> out;
+        data.getEdges(v, out);
+        for (unsigned int w : out)
+        {
+            if (data.getVertex(v).getTag() == cirrt::CIRRTstar::COLLISION)
+                continue;  // the zero-cost link of a collision vertex to its post-collision vertex
+            const auto *a = data.getVertex(v).getState()->as<MulticopterStateSpace::StateType>();
+            const auto *b = data.getVertex(w).getState()->as<MulticopterStateSpace::StateType>();
+            ompl::base::Cost cost;
+            ASSERT_TRUE(data.getEdgeWeight(v, w, &cost));
+            const double closed = cirrt::MinimumJerkPrimitive::fullySpecifiedCost(
+                a->position3(), a->velocity3(), a->acceleration3(), b->position3(), b->velocity3(), b->acceleration3(),
+                b->getTime() - a->getTime());
+            EXPECT_NEAR(closed, cost.value(), 1e-6 * std::max(1.0, cost.value()));
+            ++edges;
+            leaves += data.isGoalVertex(w) ? 1 : 0;
+        }
+    }
+    EXPECT_GT(edges, 100u);
+    EXPECT_GT(leaves, 10u);
 }
 
 TEST(GoalRegion, SamplingParametersAreChecked)
@@ -319,4 +345,27 @@ TEST(GoalRegion, SamplingParametersAreChecked)
         EXPECT_TRUE(planner.params().setParam(name, "0.25")) << name;
         EXPECT_EQ(planner.params()[name].getValue(), "0.25") << name;
     }
+}
+
+TEST(GoalRegion, ANewRegionAroundTheStartDoesNotMakeTheRootTheGoal)
+{
+    // A new goal region that contains the start: the root is no goal node (a trajectory lasts a positive time),
+    // and sampling from the best trajectory's nodes must cope with a best trajectory of one segment.
+    const cirrt::Problem problem = cirrt::loadProblem(hysstConfig());
+    cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, problem.planners.front());
+    auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    planner->setSeed(4);
+    planner->setPropagationPathBias(1.0);
+    planner->solve(ompl::base::PlannerTerminationCondition([&] { return planner->getIterationCount() >= 300; }));
+    ASSERT_TRUE(planner->getBestTrajectory());
+    cirrt::Problem wide = problem;
+    wide.goalTolerance = 5.0;
+    setup.pdef->clearSolutionPaths();
+    setup.pdef->setGoal(cirrt::makeGoalRegion(setup.si, wide, 0.0));
+    planner->solve(ompl::base::PlannerTerminationCondition([&] { return planner->getIterationCount() >= 900; }));
+    const auto trajectory = planner->getBestTrajectory();
+    ASSERT_TRUE(trajectory);
+    EXPECT_GT(trajectory->getSegments().size(), 0u);
+    EXPECT_GT(planner->getBestTime(), 0.0);
+    EXPECT_TRUE(trajectory->check());
 }

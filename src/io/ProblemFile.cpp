@@ -490,6 +490,10 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
                     r.fail(*given, std::string("the goal ") + key + " is free (goal." + key + " = free at line " +
                                        std::to_string(e->line) + "): remove this key, got '" + given->value + "'");
     }
+    if (p.goalThreshold == 0.0 && !(p.goalTolerance > 0.0 && p.goalVelocityFree && p.goalAccelerationFree))
+        r.fail(*r.find("problem.goal.threshold"),
+               "0 gives the planners that cannot reach a goal exactly a region without volume; it needs "
+               "goal.tolerance > 0, goal.velocity = free and goal.acceleration = free, got '0'");
     for (int m = 0; m < 2; ++m)
         for (unsigned int i = 0; i < 3; ++i)
         {

@@ -313,24 +313,30 @@ bool cirrt::CIRRTstar::jerkReachable(const KinematicState &from, const Kinematic
                                    constraint == EndStateConstraint::PositionAcceleration;
     // p(T) - (p0 + v0 T + a0 T^2 / 2) = int_0^T (T - s)^2 / 2 j(s) ds lies in [jmin, jmax] T^3 / 6, and so on; a
     // relative margin keeps rounding from dropping a connection that is feasible at its bound
-    const double margin = 1e-9;
+    // (the slack: the rounding of each difference, relative to the sizes of its terms)
+    constexpr double eps = 1e-9;
     const double T2 = T * T;
     for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
     {
-        const double lo = jerkMin_[i] * (1 + margin), hi = jerkMax_[i] * (1 + margin);
-        const double dp = to.position[i] - from.position[i] - T * (from.velocity[i] + T * from.acceleration[i] / 2);
-        if (dp < lo * T2 * T / 6 || dp > hi * T2 * T / 6)
+        const double lo = jerkMin_[i], hi = jerkMax_[i];
+        const double p0 = from.position[i], v0 = from.velocity[i], a0 = from.acceleration[i];
+        const double dp = to.position[i] - p0 - T * (v0 + T * a0 / 2);
+        const double slackP =
+            eps * (std::abs(to.position[i]) + std::abs(p0) + std::abs(v0) * T + std::abs(a0) * T2 + 1e-3);
+        if (dp + slackP < lo * T2 * T / 6 || dp - slackP > hi * T2 * T / 6)
             return false;
         if (velocityFixed)
         {
-            const double dv = to.velocity[i] - from.velocity[i] - T * from.acceleration[i];
-            if (dv < lo * T2 / 2 || dv > hi * T2 / 2)
+            const double dv = to.velocity[i] - v0 - T * a0;
+            const double slackV = eps * (std::abs(to.velocity[i]) + std::abs(v0) + std::abs(a0) * T + 1e-3);
+            if (dv + slackV < lo * T2 / 2 || dv - slackV > hi * T2 / 2)
                 return false;
         }
         if (accelerationFixed)
         {
-            const double da = to.acceleration[i] - from.acceleration[i];
-            if (da < lo * T || da > hi * T)
+            const double da = to.acceleration[i] - a0;
+            const double slackA = eps * (std::abs(to.acceleration[i]) + std::abs(a0) + 1e-3);
+            if (da + slackA < lo * T || da - slackA > hi * T)
                 return false;
         }
     }
@@ -345,13 +351,16 @@ bool cirrt::CIRRTstar::samplePropagated(Node &node)
     if (best_ != nullptr && rng_.uniform01() < propagationPathBias_)
     {
         // a node of the best trajectory (not its goal node): refines the best trajectory's neighbourhood
-        std::size_t depth = 0;
+        int depth = 0;  // nodes before the goal node (at least the root)
         for (const Node *k = best_->parent; k != nullptr; k = k->parent)
             ++depth;
-        std::size_t pick = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(depth) - 1));
-        from = best_->parent;
-        while (pick-- > 0)
-            from = from->parent;
+        if (depth > 0)
+        {
+            int pick = rng_.uniformInt(0, depth - 1);
+            from = best_->parent;
+            while (pick-- > 0)
+                from = from->parent;
+        }
     }
     for (int attempt = 0; attempt < 8 && from == nullptr; ++attempt)
     {
@@ -601,7 +610,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         published_ = nullptr;
         for (Node &n : nodes_)
         {
-            n.goal = inGoal(n.state);
+            // (never the root: a trajectory has a positive duration, as in the first solve())
+            n.goal = n.parent != nullptr && inGoal(n.state);
             if (n.goal && (best_ == nullptr || n.time < best_->time))
                 best_ = &n;
         }

@@ -45,7 +45,9 @@ namespace cirrt
         planner reaches exactly whatever its threshold: goal samples take a position uniform in the region's
         tolerance ball and are connected with the minimum-jerk primitive that leaves the region's free end
         components free (such a goal node is a leaf: its free components follow its parent when it is rewired),
-        and every node that lands in the region is a goal node; the best is the earliest.
+        and every node but the root that lands in the region is a goal node, collision nodes included (the
+        trajectory then ends at the pre-contact state, in the region, just before the contact); the best is the
+        earliest.
 
         Two sampling extensions, off by default (the paper's uniform full-state samples), help under tight input
         limits: setPropagationFraction() (samples from the reachable set) and setFreeEndFraction() (samples of a
@@ -117,7 +119,9 @@ namespace cirrt
             paper's full-state samples): they are connected with the primitive that leaves the end velocity and
             acceleration free (EndStateConstraint::Position), which gives them those of their parent's
             cheapest continuation. Under tight input limits (the jerk bounds of hysst_tunnel.cfg) most random
-            full states are out of reach, and these samples keep the tree growing. */
+            full states are out of reach, and these samples keep the tree growing. The validity pre-check of such
+            a sample sees it at rest (velocity and acceleration 0): a position where the vehicle cannot hover
+            (thrust limits that exclude g) is not sampled this way; the connection itself is checked in full. */
         void setFreeEndFraction(double fraction);
         double getFreeEndFraction() const
         {
