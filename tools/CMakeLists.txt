@@ -24,6 +24,11 @@ if(CIRRT_BUILD_TESTS)
     add_test(NAME CirrtPlan.EntryByName COMMAND cirrt_plan ${data}/two_entries.cfg --planner CE-RRT* --time 0.2 --seed 1)
     set_tests_properties(CirrtPlan.EntryByName PROPERTIES PASS_REGULAR_EXPRESSION
         "planner=CE-RRT\\* .*collision_nodes=0 ")
+    # a control planner's path (approximate on the tunnel) is reported with its figures, not nan
+    add_test(NAME CirrtPlan.ControlPlannerFigures
+        COMMAND cirrt_plan ${configs}/tunnel.cfg --planner control_sst --time 0.2 --seed 1)
+    set_tests_properties(CirrtPlan.ControlPlannerFigures PROPERTIES
+        PASS_REGULAR_EXPRESSION "planner=control_SST \\(jerk\\) trajectory_time=[0-9]" FAIL_REGULAR_EXPRESSION "nan")
     # exit status 1: not solved in time
     add_test(NAME CirrtPlan.UnreachableGoalExits1
         COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq 1" $<TARGET_FILE:cirrt_plan>

@@ -15,6 +15,7 @@
 #include "cirrt/tools/PlannerRegistry.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
@@ -207,9 +208,15 @@ int main(int argc, char **argv)
     if (cirrt != nullptr)
         trajectory = cirrt->getBestTrajectory();
     else if (setup->pdef->hasSolution())
-        if (const auto *path =
-                dynamic_cast<const ompl::geometric::PathGeometric *>(setup->pdef->getSolutionPath().get()))
+    {
+        const ompl::base::Path *solution = setup->pdef->getSolutionPath().get();
+        if (const auto *path = dynamic_cast<const ompl::geometric::PathGeometric *>(solution))
             trajectory = cirrt::MulticopterTrajectory::fromPathGeometric(*path);
+        // a control path is piecewise-constant jerk between its states, and the minimum-jerk primitive between two
+        // states of a constant-jerk arc is that arc: the same trajectory
+        else if (const auto *controls = dynamic_cast<const ompl::control::PathControl *>(solution))
+            trajectory = cirrt::MulticopterTrajectory::fromPathGeometric(controls->asGeometric());
+    }
     ompl::base::PlannerData data(setup->si);
     planner->getPlannerData(data);
     (void)status;
