@@ -84,30 +84,29 @@ cirrt::CIRRTstar::~CIRRTstar()
 
 void cirrt::CIRRTstar::setGoalBias(double goalBias)
 {
-    if (!(goalBias >= 0.0 && goalBias <= 1.0))
-        throw ompl::Exception(getName() + ": goal_bias must be in [0, 1], got " + formatNumber(goalBias));
-    goalBias_ = goalBias;
+    goalBias_ = probability("goal_bias", goalBias);
 }
 
 void cirrt::CIRRTstar::setFreeEndFraction(double fraction)
 {
-    if (!(fraction >= 0.0 && fraction <= 1.0))
-        throw ompl::Exception(getName() + ": free_end_fraction must be in [0, 1], got " + formatNumber(fraction));
-    freeEndFraction_ = fraction;
+    freeEndFraction_ = probability("free_end_fraction", fraction);
 }
 
 void cirrt::CIRRTstar::setPropagationFraction(double fraction)
 {
-    if (!(fraction >= 0.0 && fraction <= 1.0))
-        throw ompl::Exception(getName() + ": propagation_fraction must be in [0, 1], got " + formatNumber(fraction));
-    propagationFraction_ = fraction;
+    propagationFraction_ = probability("propagation_fraction", fraction);
 }
 
 void cirrt::CIRRTstar::setPropagationPathBias(double bias)
 {
-    if (!(bias >= 0.0 && bias <= 1.0))
-        throw ompl::Exception(getName() + ": propagation_path_bias must be in [0, 1], got " + formatNumber(bias));
-    propagationPathBias_ = bias;
+    propagationPathBias_ = probability("propagation_path_bias", bias);
+}
+
+double cirrt::CIRRTstar::probability(const char *parameter, double value) const
+{
+    if (!(value >= 0.0 && value <= 1.0))
+        throw ompl::Exception(getName() + ": " + parameter + " must be in [0, 1], got " + formatNumber(value));
+    return value;
 }
 
 void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)

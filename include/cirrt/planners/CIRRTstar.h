@@ -275,6 +275,9 @@ namespace cirrt
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
 
+        /** \brief \e value if it is in [0, 1]. \throws ompl::Exception naming \e parameter otherwise. */
+        double probability(const char *parameter, double value) const;
+
         /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
             problem definition (and its intermediate solution callback). */
         void reportBest();
