@@ -311,8 +311,8 @@ bool cirrt::CIRRTstar::jerkReachable(const KinematicState &from, const Kinematic
     const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
                                    constraint == EndStateConstraint::PositionAcceleration;
     // p(T) - (p0 + v0 T + a0 T^2 / 2) = int_0^T (T - s)^2 / 2 j(s) ds lies in [jmin, jmax] T^3 / 6, and so on; a
-    // relative margin keeps rounding from dropping a connection that is feasible at its bound
-    // (the slack: the rounding of each difference, relative to the sizes of its terms)
+    // slack of the rounding of each difference (relative to the sizes of its terms) keeps a connection that is
+    // feasible at its bound
     constexpr double eps = 1e-9;
     const double T2 = T * T;
     for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
