@@ -34,13 +34,7 @@ def summarise(paths):
     samples = {}
     seen = set()
     for path in paths:
-        try:
-            with open(path, newline="") as f:
-                rows = list(csv.DictReader(f))
-        except OSError as e:
-            fail("%s: cannot read: %s" % (path, e.strerror))
-        if not rows or any(c not in rows[0] for c in RUN_COLUMNS):
-            fail("%s: expected the columns %s" % (path, ", ".join(RUN_COLUMNS)))
+        rows = read_rows(path, RUN_COLUMNS)
         for i, row in enumerate(rows):
             key = (row["planner"], row["run"], row["time"])
             if key in seen:
@@ -67,14 +61,20 @@ def fail(message):
     sys.exit(2)
 
 
-def read(path):
+def read_rows(path, columns):
+    """The rows of the CSV file at `path`, which must have `columns`; exits 2 otherwise."""
     try:
         with open(path, newline="") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         fail("%s: cannot read: %s" % (path, e.strerror))
-    if not rows or any(c not in rows[0] for c in COLUMNS):
-        fail("%s: expected the columns %s" % (path, ", ".join(COLUMNS)))
+    if not rows or any(c not in rows[0] for c in columns):
+        fail("%s: expected the columns %s" % (path, ", ".join(columns)))
+    return rows
+
+
+def read(path):
+    rows = read_rows(path, COLUMNS)
     series = {}
     for i, row in enumerate(rows):
         try:
