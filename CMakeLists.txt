@@ -38,6 +38,7 @@ add_library(cirrt
     src/primitive/MinimumJerkPrimitive.cpp
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp
+    src/primitive/MinimumJerkCostBound.cpp
     src/spaces/MulticopterStateSpace.cpp
     src/spaces/TrajectoryDurationObjective.cpp
     src/spaces/MulticopterGoalRegion.cpp
@@ -50,6 +51,7 @@ add_library(cirrt
     src/collision/MulticopterMotionValidator.cpp
     src/collision/MulticopterStateValidityChecker.cpp
     src/planners/MulticopterTrajectory.cpp
+    src/planners/NeighbourIndex.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFile.cpp
     src/io/TrajectoryIO.cpp

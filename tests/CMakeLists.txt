@@ -16,6 +16,7 @@ set(CIRRT_TEST_SOURCES
     test_cirrtstar.cpp
     test_stock_components.cpp
     test_goal_regions.cpp
+    test_neighbour_index.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

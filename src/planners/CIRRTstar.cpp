@@ -68,6 +68,7 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
                          "0.:.05:1.");
     declareParam<double>("propagation_fraction", this, &CIRRTstar::setPropagationFraction,
                          &CIRRTstar::getPropagationFraction, "0.:.05:1.");
+    declareParam<bool>("neighbour_index", this, &CIRRTstar::setNeighbourIndex, &CIRRTstar::getNeighbourIndex, "0,1");
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
                          &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
 
@@ -127,6 +128,13 @@ void cirrt::CIRRTstar::setPrescreen(bool prescreen)
     prescreen_ = prescreen;
 }
 
+void cirrt::CIRRTstar::setNeighbourIndex(bool neighbourIndex)
+{
+    neighbourIndex_ = neighbourIndex;
+    if (!neighbourIndex_)
+        index_.reset();
+}
+
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 {
     if (!(tolerance >= 1e-6 && tolerance <= 1.0))
@@ -159,6 +167,7 @@ void cirrt::CIRRTstar::setup()
     jerkMin_ = validator_->getInputFeasibilityChecker().getMinJerk();
     jerkMax_ = validator_->getInputFeasibilityChecker().getMaxJerk();
     haveJerkBounds_ = validator_->getInputFeasibilityChecker().hasJerkBounds();
+    index_.reset();  // (built by solve() on this validator's limits)
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
 }
@@ -173,6 +182,8 @@ void cirrt::CIRRTstar::freeMemory()
             si_->freeState(n.omplPost);
     }
     nodes_.clear();
+    if (index_)
+        index_->clear();
     if (scratch_ != nullptr)
     {
         si_->freeState(scratch_);
@@ -191,19 +202,6 @@ void cirrt::CIRRTstar::clear()
     checks_ = 0;
     haveGoal_ = false;
     published_ = nullptr;
-    haveSteerCosts_ = false;
-}
-
-double cirrt::CIRRTstar::connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2,
-                                     EndStateConstraint constraint)
-{
-    if (constraint == EndStateConstraint::Position)
-        return MinimumJerkPrimitive::positionOnlyCost(from.position, from.velocity, from.acceleration, to.position,
-                                                      t2 - t1);
-    if (constraint != EndStateConstraint::PositionVelocityAcceleration)
-        return connect(from, t1, to, t2, constraint).getCost();
-    return MinimumJerkPrimitive::fullySpecifiedCost(from.position, from.velocity, from.acceleration, to.position,
-                                                    to.velocity, to.acceleration, t2 - t1);
 }
 
 cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
@@ -240,6 +238,7 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
 {
     nodes_.push_back(node);
     Node *n = &nodes_.back();
+    n->id = static_cast<std::uint32_t>(nodes_.size() - 1);
     n->omplState = si_->allocState();
     auto *s = n->omplState->as<MulticopterStateSpace::StateType>();
     s->setFromVectors(n->state.position, n->state.velocity, n->state.acceleration);
@@ -254,7 +253,49 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     }
     if (n->parent != nullptr)
         n->parent->children.push_back(n);
+    if (index_)
+        index_->add(n->id, n->time, n->departure(), n->state, n->cost,
+                    n->leaf ? n->constraint : EndStateConstraint::PositionVelocityAcceleration);
     return n;
+}
+
+void cirrt::CIRRTstar::updateIndex()
+{
+    if (!neighbourIndex_ || (index_ && index_->size() == nodes_.size()))
+        return;
+    index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration,
+                                              validator_->getInputFeasibilityChecker());
+    for (const Node &n : nodes_)
+        index_->add(n.id, n.time, n.departure(), n.state, n.cost,
+                    n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
+}
+
+void cirrt::CIRRTstar::beginLinear()
+{
+    taken_ = selected_ = 0;
+}
+
+bool cirrt::CIRRTstar::nextCandidate(Candidate &candidate, double threshold)
+{
+    if (index_)
+        return index_->next(search_, candidate, threshold);
+    if (taken_ == selected_)
+    {
+        // the next chunk in order (partial selection: no heap over every node)
+        if (selected_ == candidates_.size())
+            return false;
+        const auto before = [](const Candidate &a, const Candidate &b) {
+            return a.key < b.key || (a.key == b.key && a.id < b.id);
+        };
+        const std::size_t end = std::min(candidates_.size(), selected_ + std::max<std::size_t>(64, 2 * prescreenCount()));
+        const auto first = candidates_.begin() + static_cast<std::ptrdiff_t>(selected_);
+        const auto last = candidates_.begin() + static_cast<std::ptrdiff_t>(end);
+        std::nth_element(first, last - 1, candidates_.end(), before);
+        std::sort(first, last, before);
+        selected_ = end;
+    }
+    candidate = candidates_[taken_++];
+    return true;
 }
 
 void cirrt::CIRRTstar::sample(Node &node, bool &goal)
@@ -299,47 +340,6 @@ void cirrt::CIRRTstar::sample(Node &node, bool &goal)
         for (unsigned int i = 0; i < d; ++i)
             (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
     }
-}
-
-bool cirrt::CIRRTstar::jerkReachable(const KinematicState &from, const KinematicState &to, double T,
-                                     EndStateConstraint constraint) const
-{
-    if (!haveJerkBounds_)
-        return true;
-    const bool velocityFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                               constraint == EndStateConstraint::PositionVelocity;
-    const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                                   constraint == EndStateConstraint::PositionAcceleration;
-    // p(T) - (p0 + v0 T + a0 T^2 / 2) = int_0^T (T - s)^2 / 2 j(s) ds lies in [jmin, jmax] T^3 / 6, and so on; a
-    // slack of the rounding of each difference (relative to the sizes of its terms) keeps a connection that is
-    // feasible at its bound
-    constexpr double eps = 1e-9;
-    const double T2 = T * T;
-    for (unsigned int i = 0; i < space_->getSpatialDimension(); ++i)
-    {
-        const double lo = jerkMin_[i], hi = jerkMax_[i];
-        const double p0 = from.position[i], v0 = from.velocity[i], a0 = from.acceleration[i];
-        const double dp = to.position[i] - p0 - T * (v0 + T * a0 / 2);
-        const double slackP =
-            eps * (std::abs(to.position[i]) + std::abs(p0) + std::abs(v0) * T + std::abs(a0) * T2 + 1e-3);
-        if (dp + slackP < lo * T2 * T / 6 || dp - slackP > hi * T2 * T / 6)
-            return false;
-        if (velocityFixed)
-        {
-            const double dv = to.velocity[i] - v0 - T * a0;
-            const double slackV = eps * (std::abs(to.velocity[i]) + std::abs(v0) + std::abs(a0) * T + 1e-3);
-            if (dv + slackV < lo * T2 / 2 || dv - slackV > hi * T2 / 2)
-                return false;
-        }
-        if (accelerationFixed)
-        {
-            const double da = to.acceleration[i] - a0;
-            const double slackA = eps * (std::abs(to.acceleration[i]) + std::abs(a0) + 1e-3);
-            if (da + slackA < lo * T || da - slackA > hi * T)
-                return false;
-        }
-    }
-    return true;
 }
 
 bool cirrt::CIRRTstar::samplePropagated(Node &node)
@@ -396,13 +396,18 @@ bool cirrt::CIRRTstar::samplePropagated(Node &node)
     return true;
 }
 
-bool cirrt::CIRRTstar::collisionNode(Node &sampled)
+const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled, std::vector<double> *costs)
 {
-    // the closest node: the lowest primitive cost among the earlier nodes (the costs are kept for
-    // connectMinCostPath, which needs the same ones when the sample is used as it is)
+    if (index_)
+    {
+        Candidate c;
+        index_->beginParents(search_, sampled.state, sampled.time, sampled.constraint, false, false);
+        return index_->next(search_, c) ? &nodes_[c.id] : nullptr;
+    }
     const Node *closest = nullptr;
     double lowest = std::numeric_limits<double>::infinity();
-    steerCosts_.clear();
+    if (costs != nullptr)
+        costs->clear();
     for (const Node &n : nodes_)
     {
         double c = std::numeric_limits<double>::infinity();
@@ -416,8 +421,16 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
                 closest = &n;
             }
         }
-        steerCosts_.push_back(c);
+        if (costs != nullptr)
+            costs->push_back(c);
     }
+    return closest;
+}
+
+bool cirrt::CIRRTstar::collisionNode(Node &sampled, std::vector<double> *costs, bool &unchanged)
+{
+    unchanged = false;
+    const Node *closest = closestNode(sampled, costs);
     if (closest == nullptr)
         return false;
     const MinimumJerkPrimitive p =
@@ -426,7 +439,7 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     const CollisionResult hit = validator_->getDetector().firstContact(p);
     if (hit.status != CollisionStatus::Contact)
     {
-        haveSteerCosts_ = true;  // the sample itself
+        unchanged = true;  // the sample itself
         return true;
     }
     // Alg. 2: a collision node at the first contact (whatever else the primitive does: connections to the node
@@ -459,53 +472,54 @@ bool cirrt::CIRRTstar::isValidNode(const Node &node)
     return si_->isValid(scratch_);
 }
 
-bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
+bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> *steerCosts,
+                                          const ompl::base::PlannerTerminationCondition &ptc)
 {
-    candidates_.clear();
-    std::size_t index = 0;
-    for (Node &n : nodes_)
+    // Candidates in increasing key: without the pre-screen the key is the path cost, so the first feasible one is
+    // the minimum-cost parent of Alg. 3; with it, they come in increasing primitive cost and the search stops
+    // after k feasible ones (Sec. III-D).
+    if (index_)
+        index_->beginParents(search_, node.state, node.time, node.constraint, !prescreen_, true);
+    else
     {
-        const std::size_t i = index++;
-        if (!(node.time - n.time > minimumDuration) || n.leaf ||
-            !jerkReachable(n.departure(), node.state, node.time - n.time, node.constraint))
-            continue;
-        double c;
-        if (haveSteerCosts_)
-            c = steerCosts_[i];
-        else
+        candidates_.clear();
+        for (const Node &n : nodes_)
         {
-            ++primitives_;
-            c = connectCost(n.departure(), n.time, node.state, node.time, node.constraint);
+            if (!(node.time - n.time > minimumDuration) || n.leaf ||
+                !jerkReachable(n.departure(), node.state, node.time - n.time, node.constraint))
+                continue;
+            double c;
+            if (steerCosts != nullptr)
+                c = (*steerCosts)[n.id];
+            else
+            {
+                ++primitives_;
+                c = connectCost(n.departure(), n.time, node.state, node.time, node.constraint);
+            }
+            candidates_.push_back({n.id, c, prescreen_ ? c : n.cost + c});
         }
-        candidates_.push_back({&n, c, prescreen_ ? c : n.cost + c});
+        beginLinear();
     }
-    haveSteerCosts_ = false;
-    // Take candidates in increasing key: without the pre-screen the key is the path cost, so the first feasible
-    // one is the minimum-cost parent of Alg. 3; with it, candidates come in increasing primitive cost and the
-    // search stops after k feasible ones (Sec. III-D).
-    const auto later = [](const Candidate &a, const Candidate &b) { return a.key > b.key; };
-    std::make_heap(candidates_.begin(), candidates_.end(), later);
     const std::size_t k = prescreenCount();
-    std::size_t feasibleCount = 0, taken = 0;
+    std::size_t feasibleCount = 0, checked = 0;
     node.parent = nullptr;
     node.cost = std::numeric_limits<double>::infinity();
     KinematicState arrival = node.state;  // the end state of the chosen primitive (for the free components)
-    for (auto end = candidates_.end(); end != candidates_.begin(); --end)
+    Candidate c;
+    while (nextCandidate(c, node.cost))
     {
-        if (++taken % terminationStride == 0 && ptc())
-            break;
-        std::pop_heap(candidates_.begin(), end, later);
-        const Candidate &c = *(end - 1);
-        if (!(c.node->cost + c.primitiveCost < node.cost))
+        Node &parent = nodes_[c.id];
+        if (!(parent.cost + c.primitiveCost < node.cost))
             continue;  // cannot improve: skipped before any check
-        const MinimumJerkPrimitive p =
-            connect(c.node->departure(), c.node->time, node.state, node.time, node.constraint);
+        if (++checked % terminationStride == 0 && ptc())
+            break;
+        const MinimumJerkPrimitive p = connect(parent.departure(), parent.time, node.state, node.time, node.constraint);
         if (!feasible(p))
             continue;
         if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
             arrival = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
-        node.parent = c.node;
-        node.cost = c.node->cost + c.primitiveCost;
+        node.parent = &parent;
+        node.cost = parent.cost + c.primitiveCost;
         node.edgeCost = c.primitiveCost;
         if (!prescreen_ || ++feasibleCount >= k)
             break;
@@ -522,33 +536,37 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 {
     if (node.leaf)
         return;  // never a parent
-    candidates_.clear();
-    for (Node &n : nodes_)
+    if (index_)
+        index_->beginChildren(search_, node.departure(), node.time, node.cost);
+    else
     {
-        if (!(n.time - node.time > minimumDuration))
-            continue;
-        // to a leaf with its free components free; to any other node's full state
-        const EndStateConstraint constraint = n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
-        if (!jerkReachable(node.departure(), n.state, n.time - node.time, constraint))
-            continue;
-        ++primitives_;
-        const double c = connectCost(node.departure(), node.time, n.state, n.time, constraint);
-        if (node.cost + c < n.cost)
-            candidates_.push_back({&n, c, c});  // only those that would lower n's cost are candidates
+        candidates_.clear();
+        for (const Node &n : nodes_)
+        {
+            if (!(n.time - node.time > minimumDuration))
+                continue;
+            // to a leaf with its free components free; to any other node's full state
+            const EndStateConstraint constraint =
+                n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
+            if (!jerkReachable(node.departure(), n.state, n.time - node.time, constraint))
+                continue;
+            ++primitives_;
+            const double c = connectCost(node.departure(), node.time, n.state, n.time, constraint);
+            if (node.cost + c < n.cost)
+                candidates_.push_back({n.id, c, c});  // only those that would lower n's cost are candidates
+        }
+        beginLinear();
     }
-    const auto later = [](const Candidate &a, const Candidate &b) { return a.key > b.key; };
-    std::make_heap(candidates_.begin(), candidates_.end(), later);
     const std::size_t k = prescreen_ ? prescreenCount() : std::numeric_limits<std::size_t>::max();
-    std::size_t feasibleCount = 0, taken = 0;
-    for (auto end = candidates_.end(); end != candidates_.begin() && feasibleCount < k; --end)
+    std::size_t feasibleCount = 0, checked = 0;
+    Candidate c;
+    while (feasibleCount < k && nextCandidate(c))
     {
-        if (++taken % terminationStride == 0 && ptc())
-            break;
-        std::pop_heap(candidates_.begin(), end, later);
-        const Candidate &c = *(end - 1);
-        Node *n = c.node;
+        Node *n = &nodes_[c.id];
         if (!(node.cost + c.primitiveCost < n->cost))
-            continue;
+            continue;  // an earlier rewiring lowered its cost
+        if (++checked % terminationStride == 0 && ptc())
+            break;
         const EndStateConstraint constraint =
             n->leaf ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
         const MinimumJerkPrimitive p = connect(node.departure(), node.time, n->state, n->time, constraint);
@@ -563,6 +581,8 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             n->state.acceleration = p.acceleration(p.getDuration());
             n->omplState->as<MulticopterStateSpace::StateType>()->setFromVectors(n->state.position, n->state.velocity,
                                                                                  n->state.acceleration);
+            if (index_)
+                index_->setArrival(n->id, n->state);
         }
         // re-parent n under node and update the costs of its descendants
         auto &siblings = n->parent->children;
@@ -577,6 +597,8 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             Node *d = stack_.back();
             stack_.pop_back();
             d->cost += delta;
+            if (index_)
+                index_->setCost(d->id, d->cost);
             stack_.insert(stack_.end(), d->children.begin(), d->children.end());
         }
     }
@@ -643,6 +665,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     const double startTime = nodes_.front().time;
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
+    updateIndex();
     while (!ptc())
     {
         ++iterations_;
@@ -650,14 +673,19 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         bool goalSample = false;
         sample(n, goalSample);
         n.time += startTime;
-        if (!goalSample && collisionInclusive_ && !collisionNode(n))
-            continue;
-        if (!goalSample && !isValidNode(n))
+        // the linear scan's steering costs, when they hold for the node to connect
+        const std::vector<double> *steerCosts = nullptr;
+        if (!goalSample && collisionInclusive_)
         {
-            haveSteerCosts_ = false;
-            continue;
+            bool unchanged = false;
+            if (!collisionNode(n, index_ ? nullptr : &steerCosts_, unchanged))
+                continue;
+            if (unchanged && !index_)
+                steerCosts = &steerCosts_;
         }
-        if (!connectMinCostPath(n, ptc))
+        if (!goalSample && !isValidNode(n))
+            continue;
+        if (!connectMinCostPath(n, steerCosts, ptc))
             continue;
         // the best end node is the earliest node in the goal region, goal sample or not
         n.goal = goalSample || inGoal(n.state);

@@ -179,6 +179,19 @@ double cirrt::MinimumJerkPrimitive::getCost() const
                 alpha_.dot(beta_) * T2 * T / 4 + alpha_.squaredNorm() * T2 * T2 / 20);
 }
 
+double cirrt::MinimumJerkPrimitive::cost(const KinematicState &from, const KinematicState &to, double T,
+                                         EndStateConstraint constraint)
+{
+    if (constraint == EndStateConstraint::PositionVelocityAcceleration)
+        return fullySpecifiedCost(from.position, from.velocity, from.acceleration, to.position, to.velocity,
+                                  to.acceleration, T);
+    if (constraint == EndStateConstraint::Position)
+        return positionOnlyCost(from.position, from.velocity, from.acceleration, to.position, T);
+    return MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position, to.velocity,
+                                to.acceleration, T, constraint)
+        .getCost();
+}
+
 double cirrt::MinimumJerkPrimitive::bodyRate(double t, const Vector3 &gravity) const
 {
     // omega = ||j x z|| / f with z = u / f, u = a - g, f = ||u||: ||j x u|| / ||u||^2.

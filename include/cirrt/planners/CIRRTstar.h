@@ -8,6 +8,7 @@
 
 #include "cirrt/collision/MulticopterMotionValidator.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
+#include "cirrt/planners/NeighbourIndex.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
@@ -15,6 +16,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <deque>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -153,6 +155,16 @@ namespace cirrt
             return propagationPathBias_;
         }
 
+        /** \brief Search the tree with the exact NeighbourIndex (default true; the searches of Alg. 2 and 3 then
+            cost about the logarithm of the tree size) or, false, with linear scans over every node. Both build
+            the same tree for the same seed: the index only skips nodes that a lower bound proves cannot be
+            chosen, and both break ties by node order. The linear scans are the test oracle. */
+        void setNeighbourIndex(bool neighbourIndex);
+        bool getNeighbourIndex() const
+        {
+            return neighbourIndex_;
+        }
+
         /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
             [1e-6, 1]): the pre-collision state is at most this long before the true contact. */
         void setContactTimeTolerance(double tolerance);
@@ -205,6 +217,7 @@ namespace cirrt
         /** \brief A node n = (s, t) of the tree; a collision node also holds its post-collision state PC(n). */
         struct Node
         {
+            std::uint32_t id{0};  // the order of the nodes (nodes_[id])
             KinematicState state;
             double time{0.0};
             bool collision{false};
@@ -235,14 +248,8 @@ namespace cirrt
             }
         };
 
-        /** \brief A candidate connection of the current iteration (its primitive is rebuilt when checked: that
-            costs less than moving it around the heap). */
-        struct Candidate
-        {
-            Node *node;
-            double primitiveCost;  // C(primitive)
-            double key;            // the order in which candidates are taken
-        };
+        /** \brief A candidate connection (its primitive is rebuilt when checked). */
+        using Candidate = NeighbourIndex::Candidate;
 
         /** \brief Connect(n1, n2) of Alg. 1: the primitive from n1 (its post-collision state if a collision
             node) to n2 over their time difference, with the end components \e constraint leaves free. */
@@ -250,10 +257,12 @@ namespace cirrt
             const KinematicState &from, double t1, const KinematicState &to, double t2,
             EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration);
 
-        /** \brief C(Connect(n1, n2)); in closed form (MinimumJerkPrimitive::fullySpecifiedCost()) for a fully
-            specified end state. */
+        /** \brief C(Connect(n1, n2)) (MinimumJerkPrimitive::cost()). */
         static double connectCost(const KinematicState &from, double t1, const KinematicState &to, double t2,
-                                  EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration);
+                                  EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration)
+        {
+            return MinimumJerkPrimitive::cost(from, to, t2 - t1, constraint);
+        }
 
         /** \brief Whether \e state is in the goal region (the goal state itself for an ompl::base::GoalState). */
         bool inGoal(const KinematicState &state) const;
@@ -266,11 +275,19 @@ namespace cirrt
             sample. */
         void sample(Node &node, bool &goal);
 
-        /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. */
-        bool collisionNode(Node &sampled);
+        /** \brief The closest node of Alg. 2: the earlier node (not a leaf) with the lowest primitive cost to the
+            sample, the first in node order among equal costs; null if there is none. With \e costs (linear scans
+            only), every node's cost, infinity for those that cannot be parents. */
+        const Node *closestNode(const Node &sampled, std::vector<double> *costs);
 
-        /** \brief ConnectMinCostPath of Alg. 3; false when no feasible parent exists. */
-        bool connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. \e unchanged tells whether the
+            sample is kept as it is (the costs of closestNode() then hold for it). */
+        bool collisionNode(Node &sampled, std::vector<double> *costs, bool &unchanged);
+
+        /** \brief ConnectMinCostPath of Alg. 3; false when no feasible parent exists. \e steerCosts: the costs of
+            closestNode() to this node, or null. */
+        bool connectMinCostPath(Node &node, const std::vector<double> *steerCosts,
+                                const ompl::base::PlannerTerminationCondition &ptc);
 
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
@@ -282,13 +299,24 @@ namespace cirrt
             problem definition (and its intermediate solution callback). */
         void reportBest();
 
-        /** \brief A necessary condition of any connection under the jerk bounds of the input feasibility checker
-            (true without them): per axis, each fixed end component minus its coasting value at constant
-            acceleration lies within the jerk bounds integrated over the duration, \f$j T^3/6\f$ for the position,
-            \f$j T^2/2\f$ for the velocity, \f$j T\f$ for the acceleration. Candidates that fail it are dropped
+        /** \brief InputFeasibilityChecker::jerkReachable() of a connection: candidates that fail it are dropped
             before they are ranked or checked. */
         bool jerkReachable(const KinematicState &from, const KinematicState &to, double T,
-                           EndStateConstraint constraint) const;
+                           EndStateConstraint constraint) const
+        {
+            return validator_->getInputFeasibilityChecker().jerkReachable(from, to, T, constraint,
+                                                                         space_->getSpatialDimension());
+        }
+
+        /** \brief Start taking the linear scan's candidates_ in increasing (key, id). */
+        void beginLinear();
+
+        /** \brief The next candidate of the current search, from the index or the linear scan (which leaves the
+            skipping to its caller); false when there is none. */
+        bool nextCandidate(Candidate &candidate, double threshold = std::numeric_limits<double>::infinity());
+
+        /** \brief The index holds every node (built anew after the parameter was switched on). */
+        void updateIndex();
 
         /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
         bool samplePropagated(Node &node);
@@ -339,10 +367,15 @@ namespace cirrt
         std::uint64_t primitives_{0};
         std::uint64_t checks_{0};
 
-        std::vector<Candidate> candidates_;  // reused every iteration: no allocation per candidate
+        bool neighbourIndex_{true};
+        std::unique_ptr<NeighbourIndex> index_;
+        NeighbourIndex::Search search_;
+
+        // the linear scans (buffers reused every iteration: no allocation per candidate)
+        std::vector<Candidate> candidates_;  // of the current search; those before selected_ in order
+        std::size_t taken_{0}, selected_{0};
+        std::vector<double> steerCosts_;
         std::vector<Node *> stack_;
-        std::vector<double> steerCosts_;  // costs of the steering pass, reused when the sample is kept as it is
-        bool haveSteerCosts_{false};
         ompl::base::State *scratch_{nullptr};
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
     };

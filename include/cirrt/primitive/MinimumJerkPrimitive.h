@@ -6,6 +6,8 @@
 #ifndef CIRRT_PRIMITIVE_MINIMUM_JERK_PRIMITIVE_
 #define CIRRT_PRIMITIVE_MINIMUM_JERK_PRIMITIVE_
 
+#include "cirrt/primitive/KinematicState.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -195,6 +197,13 @@ namespace cirrt
             const double T2 = T * T;
             return 20 * dp.squaredNorm() / (T2 * T2 * T);
         }
+
+        /** \brief getCost() of the primitive from \e from to \e to in time \e T with the end components \e
+            constraint leaves free, in closed form for the fully specified and the position-only end state
+            (fullySpecifiedCost(), positionOnlyCost()), else by building the primitive. What a planner ranks its
+            candidate connections by. */
+        static double cost(const KinematicState &from, const KinematicState &to, double T,
+                           EndStateConstraint constraint = EndStateConstraint::PositionVelocityAcceleration);
 
         /** \brief The vector \f$a(t) - g\f$ that the thrust must produce, mass-normalised. */
         Vector3 thrustVector(double t, const Vector3 &gravity = defaultGravity()) const
