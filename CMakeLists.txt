@@ -39,6 +39,7 @@ add_library(cirrt
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp
     src/primitive/MinimumJerkCostBound.cpp
+    src/primitive/ReachabilityTest.cpp
     src/spaces/MulticopterStateSpace.cpp
     src/spaces/TrajectoryDurationObjective.cpp
     src/spaces/MulticopterGoalRegion.cpp

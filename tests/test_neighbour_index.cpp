@@ -179,30 +179,80 @@ TEST(MinimumJerkCostBound, DegenerateAndEdgeCases)
               std::numeric_limits<double>::infinity());
 }
 
-TEST(MinimumJerkCostBound, BoxJerkReachabilityHoldsForEveryReachablePair)
+TEST(ReachabilityTest, NeverRejectsAPrimitiveThatKeepsTheBounds)
 {
-    // whenever one pair of states in the boxes passes InputFeasibilityChecker::jerkReachable(), the box test is
-    // true; and it is false for some box pairs (it prunes)
+    // 2 x 10^4 random primitives (every constraint with a fixed position, 3D), their velocity, acceleration and jerk
+    // sampled at 2001 times: when every sample keeps the bounds with a margin of 1e-6, the test passes the end
+    // states; and it rejects a good share of the others (it is worth running)
+    std::mt19937_64 rng(5);
+    const Eigen::Vector3d plo(-3, -4, -5), phi(5, 4, 3), vlo(-3, -2, -4), vhi(3, 4, 2), alo(-5, -6, -4),
+        ahi(5, 4, 7), jlo(-30, -20, -50), jhi(40, 20, 10);
+    const cirrt::ReachabilityTest test(3, {plo, vlo, alo}, {phi, vhi, ahi}, jlo, jhi);
+    int keeping = 0, rejected = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const EndStateConstraint c = allConstraints[i % 4];
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        KinematicState a, b;
+        for (int k = 0; k < 3; ++k)
+        {
+            a.velocity[k] = vlo[k] + u(rng) * (vhi[k] - vlo[k]);
+            a.acceleration[k] = alo[k] + u(rng) * (ahi[k] - alo[k]);
+            b.velocity[k] = vlo[k] + u(rng) * (vhi[k] - vlo[k]);
+            b.acceleration[k] = alo[k] + u(rng) * (ahi[k] - alo[k]);
+        }
+        a.position = cirrt_test::uniformVector(rng, 1);
+        const double T = 0.05 + 3 * u(rng);
+        b.position = a.position + T * (a.velocity + b.velocity) / 2 + cirrt_test::uniformVector(rng, 0.5 * T);
+        const MinimumJerkPrimitive p(a.position, a.velocity, a.acceleration, b.position, b.velocity, b.acceleration,
+                                     T, c);
+        bool keeps = true;
+        for (int k = 0; k <= 2000 && keeps; ++k)
+        {
+            const double t = T * k / 2000;
+            const Vector3 x = p.position(t), v = p.velocity(t), acc = p.acceleration(t), j = p.jerk(t);
+            for (int d = 0; d < 3; ++d)
+                keeps = keeps && x[d] >= plo[d] + 1e-6 && x[d] <= phi[d] - 1e-6 && v[d] >= vlo[d] + 1e-6 &&
+                        v[d] <= vhi[d] - 1e-6 && acc[d] >= alo[d] + 1e-6 && acc[d] <= ahi[d] - 1e-6 &&
+                        j[d] >= jlo[d] + 1e-6 && j[d] <= jhi[d] - 1e-6;
+        }
+        const bool passes = test.reachable(a, b, T, c);
+        if (keeps)
+        {
+            ++keeping;
+            ASSERT_TRUE(passes) << "case " << i;
+        }
+        else
+            rejected += !passes;
+    }
+    EXPECT_GT(keeping, 100);
+    EXPECT_GT(rejected, 2000);
+    std::cout << "[ stats    ] " << keeping << " primitives keep the bounds; the test rejects " << rejected
+              << " of the " << 20000 - keeping << " others" << std::endl;
+}
+
+TEST(ReachabilityTest, BoxVersionHoldsForEveryReachablePair)
+{
+    // whenever one pair of states in the boxes passes the test, the box test is true; and it is false for some box
+    // pairs (it prunes)
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
-    cirrt::InputFeasibilityChecker checker(0.0, std::numeric_limits<double>::infinity(),
-                                           std::numeric_limits<double>::infinity(), 1e-3);
-    checker.setJerkBounds({-3, -2, -5}, {4, 2, 1});
+    const cirrt::ReachabilityTest test(3, {{-5, -5, -5}, {-3, -2, -4}, {-5, -6, -4}}, {{5, 5, 5}, {3, 4, 2}, {5, 4, 7}},
+                                       {-3, -2, -5}, {4, 2, 1});
     int rejected = 0, reachablePairs = 0;
     for (int i = 0; i < 3000; ++i)
     {
-        const EndStateConstraint c = allConstraints[i % 4];
+        const EndStateConstraint c = allConstraints[i % 7];
         const double size = std::pow(10.0, -2 + 2 * u(rng));
         const KinematicBox from = randomBox(rng, size, 0.0, size * u(rng));
         const KinematicBox to = randomBox(rng, size, 0.1 + 3 * u(rng), size * u(rng));
-        const bool box = MinimumJerkCostBound::jerkReachable(from, to, c, 3, 1e-6, checker.getMinJerk(),
-                                                             checker.getMaxJerk());
+        const bool box = test.reachable(from, to, c, 1e-6);
         rejected += !box;
         for (int k = 0; k < 50; ++k)
         {
             double ta, tb;
             const KinematicState a = pointIn(rng, from, ta), b = pointIn(rng, to, tb);
-            if (checker.jerkReachable(a, b, tb - ta, c, 3))
+            if (tb - ta > 1e-6 && test.reachable(a, b, tb - ta, c))
             {
                 ++reachablePairs;
                 ASSERT_TRUE(box) << "box pair " << i;

@@ -164,10 +164,20 @@ void cirrt::CIRRTstar::setup()
     jerkLow_ = box.first;
     jerkHigh_ = box.second;
     haveJerkBox_ = jerkLow_.head(n).allFinite() && jerkHigh_.head(n).allFinite();
-    jerkMin_ = validator_->getInputFeasibilityChecker().getMinJerk();
-    jerkMax_ = validator_->getInputFeasibilityChecker().getMaxJerk();
-    haveJerkBounds_ = validator_->getInputFeasibilityChecker().hasJerkBounds();
-    index_.reset();  // (built by solve() on this validator's limits)
+    const auto bounds = [&](bool high) {
+        const ompl::base::RealVectorBounds *b[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
+                                                    &space_->getAccelerationBounds()};
+        KinematicState s;
+        Eigen::Vector3d *out[3] = {&s.position, &s.velocity, &s.acceleration};
+        for (int k = 0; k < 3; ++k)
+            for (unsigned int i = 0; i < n; ++i)
+                (*out[k])[i] = high ? b[k]->high[i] : b[k]->low[i];
+        return s;
+    };
+    reachability_ = ReachabilityTest(n, bounds(false), bounds(true),
+                                     validator_->getInputFeasibilityChecker().getMinJerk(),
+                                     validator_->getInputFeasibilityChecker().getMaxJerk());
+    index_.reset();  // (built by solve() on these bounds)
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
 }
@@ -263,8 +273,7 @@ void cirrt::CIRRTstar::updateIndex()
 {
     if (!neighbourIndex_ || (index_ && index_->size() == nodes_.size()))
         return;
-    index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration,
-                                              validator_->getInputFeasibilityChecker());
+    index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration, reachability_);
     for (const Node &n : nodes_)
         index_->add(n.id, n.time, n.departure(), n.state, n.cost,
                     n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
@@ -486,7 +495,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
         for (const Node &n : nodes_)
         {
             if (!(node.time - n.time > minimumDuration) || n.leaf ||
-                !jerkReachable(n.departure(), node.state, node.time - n.time, node.constraint))
+                !reachable(n.departure(), node.state, node.time - n.time, node.constraint))
                 continue;
             double c;
             if (steerCosts != nullptr)
@@ -548,7 +557,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             // to a leaf with its free components free; to any other node's full state
             const EndStateConstraint constraint =
                 n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
-            if (!jerkReachable(node.departure(), n.state, n.time - node.time, constraint))
+            if (!reachable(node.departure(), n.state, n.time - node.time, constraint))
                 continue;
             ++primitives_;
             const double c = connectCost(node.departure(), node.time, n.state, n.time, constraint);

@@ -14,7 +14,7 @@
 namespace
 {
     /** Entries of a kd-tree leaf before it is split. */
-    constexpr std::size_t bucketSize = 16;
+    constexpr std::size_t bucketSize = 32;
 
     /** Coordinates of an entry: time, position (3), departure velocity and acceleration (6), arrival velocity
         and acceleration (6). */
@@ -43,8 +43,8 @@ namespace
 }  // namespace
 
 cirrt::NeighbourIndex::NeighbourIndex(unsigned int dimension, double minimumDuration,
-                                      std::optional<InputFeasibilityChecker> checker)
-  : dimension_(dimension), minimumDuration_(minimumDuration), checker_(std::move(checker))
+                                      ReachabilityTest reachability)
+  : dimension_(dimension), minimumDuration_(minimumDuration), reachability_(reachability)
 {
     if (dimension < 1 || dimension > 3)
         throw ompl::Exception("NeighbourIndex: the dimension must be 1, 2 or 3, got " + std::to_string(dimension));
@@ -59,7 +59,8 @@ void cirrt::NeighbourIndex::clear()
 {
     cells_.clear();
     roots_.clear();
-    locators_.clear();
+    locators_[0].clear();
+    locators_[1].clear();
 }
 
 double cirrt::NeighbourIndex::coordinate(const Entry &entry, int k)
@@ -82,15 +83,16 @@ double cirrt::NeighbourIndex::coordinate(const Entry &entry, int k)
     }
 }
 
-std::int32_t cirrt::NeighbourIndex::root(EndStateConstraint constraint)
+std::int32_t cirrt::NeighbourIndex::root(bool parents, EndStateConstraint constraint)
 {
-    for (const auto &r : roots_)
-        if (r.first == constraint)
-            return r.second;
+    for (const Root &r : roots_)
+        if (r.parents == parents && r.constraint == constraint)
+            return r.cell;
     const auto cell = static_cast<std::int32_t>(cells_.size());
     cells_.emplace_back();
     cells_.back().constraint = constraint;
-    roots_.emplace_back(constraint, cell);
+    cells_.back().parents = parents;
+    roots_.push_back({parents, constraint, cell});
     return cell;
 }
 
@@ -105,11 +107,19 @@ void cirrt::NeighbourIndex::include(Cell &cell, const Entry &entry)
 void cirrt::NeighbourIndex::add(std::uint32_t id, double time, const KinematicState &departure,
                                 const KinematicState &arrival, double cost, EndStateConstraint arrivalConstraint)
 {
-    if (id != locators_.size())
+    if (id != size())
         throw ompl::Exception("NeighbourIndex: node " + std::to_string(id) + " added where node " +
-                              std::to_string(locators_.size()) + " was expected");
+                              std::to_string(size()) + " was expected");
     const Entry entry{id, time, cost, departure, arrival};
-    std::int32_t c = root(arrivalConstraint);
+    locators_[0].push_back({-1, 0});
+    locators_[1].push_back({-1, 0});
+    if (arrivalConstraint == EndStateConstraint::PositionVelocityAcceleration)
+        insert(root(true, arrivalConstraint), entry);
+    insert(root(false, arrivalConstraint), entry);
+}
+
+void cirrt::NeighbourIndex::insert(std::int32_t c, const Entry &entry)
+{
     while (cells_[c].left >= 0)
     {
         include(cells_[c], entry);
@@ -117,18 +127,19 @@ void cirrt::NeighbourIndex::add(std::uint32_t id, double time, const KinematicSt
     }
     include(cells_[c], entry);
     cells_[c].entries.push_back(entry);
-    locators_.push_back({c, static_cast<std::uint32_t>(cells_[c].entries.size() - 1)});
+    locators_[cells_[c].parents ? 0 : 1][entry.id] = {c, static_cast<std::uint32_t>(cells_[c].entries.size() - 1)};
     if (cells_[c].entries.size() > bucketSize)
         split(c);
 }
 
 void cirrt::NeighbourIndex::split(std::int32_t c)
 {
-    // the widest coordinate relative to the whole tree's extent (the departure's only where entries can be parents)
+    // the widest coordinate relative to the whole tree's extent: the departure's velocity and acceleration in the
+    // tree of parents, the arrival's in those of children
     std::int32_t top = c;
     while (cells_[top].parent >= 0)
         top = cells_[top].parent;
-    const bool parents = cells_[c].constraint == EndStateConstraint::PositionVelocityAcceleration;
+    const bool parents = cells_[c].parents;
     int best = -1;
     double widest = 0.0;
     for (int k = 0; k < coordinateCount; ++k)
@@ -136,7 +147,7 @@ void cirrt::NeighbourIndex::split(std::int32_t c)
         const int kind = k == 0 ? -1 : (k - 1) / 3;
         if (k > 0 && (k - 1) % 3 >= static_cast<int>(dimension_))
             continue;
-        if (!parents && (kind == 1 || kind == 2))
+        if ((!parents && (kind == 1 || kind == 2)) || (parents && (kind == 3 || kind == 4)))
             continue;
         const auto here = extent(cells_[c].departure, cells_[c].arrival, k);
         const auto all = extent(cells_[top].departure, cells_[top].arrival, k);
@@ -172,27 +183,33 @@ void cirrt::NeighbourIndex::split(std::int32_t c)
     {
         cells_[child].parent = c;
         cells_[child].constraint = cells_[c].constraint;
+        cells_[child].parents = cells_[c].parents;
     }
     for (const Entry &e : entries)
     {
         const std::int32_t child = coordinate(e, best) < splitValue ? left : left + 1;
         include(cells_[child], e);
         cells_[child].entries.push_back(e);
-        locators_[e.id] = {child, static_cast<std::uint32_t>(cells_[child].entries.size() - 1)};
+        locators_[parents ? 0 : 1][e.id] = {child, static_cast<std::uint32_t>(cells_[child].entries.size() - 1)};
     }
 }
 
 void cirrt::NeighbourIndex::setCost(std::uint32_t id, double cost)
 {
-    const Locator l = locators_[id];
-    cells_[l.cell].entries[l.slot].cost = cost;
-    for (std::int32_t c = l.cell; c >= 0 && cells_[c].minCost > cost; c = cells_[c].parent)
-        cells_[c].minCost = cost;
+    for (const auto &locators : locators_)
+    {
+        const Locator l = locators[id];
+        if (l.cell < 0)
+            continue;
+        cells_[l.cell].entries[l.slot].cost = cost;
+        for (std::int32_t c = l.cell; c >= 0 && cells_[c].minCost > cost; c = cells_[c].parent)
+            cells_[c].minCost = cost;
+    }
 }
 
 void cirrt::NeighbourIndex::setArrival(std::uint32_t id, const KinematicState &arrival)
 {
-    const Locator l = locators_[id];
+    const Locator l = locators_[1][id];
     Entry &entry = cells_[l.cell].entries[l.slot];
     entry.arrival = arrival;
     for (std::int32_t c = l.cell; c >= 0; c = cells_[c].parent)
@@ -203,13 +220,10 @@ void cirrt::NeighbourIndex::queue(Search &s, std::int32_t index, double threshol
 {
     const Cell &cell = cells_[index];
     ++s.bounds_;
-    const bool jerk = checker_ && checker_->hasJerkBounds();
     if (!s.children_)
     {
         if (cell.departure.empty() ||
-            (s.jerkFilter_ && jerk &&
-             !MinimumJerkCostBound::jerkReachable(cell.departure, s.query_, s.constraint_, dimension_,
-                                                  minimumDuration_, checker_->getMinJerk(), checker_->getMaxJerk())))
+            (s.reachableOnly_ && !reachability_.reachable(cell.departure, s.query_, s.constraint_, minimumDuration_)))
             return;
         double bound = MinimumJerkCostBound::lowerBound(cell.departure, s.query_, s.constraint_, dimension_,
                                                         minimumDuration_);
@@ -223,10 +237,7 @@ void cirrt::NeighbourIndex::queue(Search &s, std::int32_t index, double threshol
     }
     else
     {
-        if (cell.arrival.empty() ||
-            (jerk && !MinimumJerkCostBound::jerkReachable(s.query_, cell.arrival, cell.constraint, dimension_,
-                                                          minimumDuration_, checker_->getMinJerk(),
-                                                          checker_->getMaxJerk())))
+        if (cell.arrival.empty() || !reachability_.reachable(s.query_, cell.arrival, cell.constraint, minimumDuration_))
             return;
         double bound =
             MinimumJerkCostBound::lowerBound(s.query_, cell.arrival, cell.constraint, dimension_, minimumDuration_);
@@ -248,11 +259,10 @@ bool cirrt::NeighbourIndex::entryCandidate(Search &s, const Entry &e, EndStateCo
         const double T = s.time_ - e.time;
         if (!(T > minimumDuration_))
             return false;
-        if (s.jerkFilter_ && checker_ && !checker_->jerkReachable(e.departure, s.state_, T, s.constraint_, dimension_))
-            return false;
         ++s.costs_;
         const double c = MinimumJerkPrimitive::cost(e.departure, s.state_, T, s.constraint_);
-        if (!(e.cost + c < threshold))
+        if (!(e.cost + c < threshold) ||
+            (s.reachableOnly_ && !reachability_.reachable(e.departure, s.state_, T, s.constraint_)))
             return false;
         out = {e.id, c, s.pathCost_ ? e.cost + c : c};
         return true;
@@ -260,18 +270,16 @@ bool cirrt::NeighbourIndex::entryCandidate(Search &s, const Entry &e, EndStateCo
     const double T = e.time - s.time_;
     if (!(T > minimumDuration_))
         return false;
-    if (checker_ && !checker_->jerkReachable(s.state_, e.arrival, T, cellConstraint, dimension_))
-        return false;
     ++s.costs_;
     const double c = MinimumJerkPrimitive::cost(s.state_, e.arrival, T, cellConstraint);
-    if (!(s.cost_ + c < e.cost))
+    if (!(s.cost_ + c < e.cost) || !reachability_.reachable(s.state_, e.arrival, T, cellConstraint))
         return false;
     out = {e.id, c, c};
     return true;
 }
 
 void cirrt::NeighbourIndex::beginParents(Search &s, const KinematicState &to, double time,
-                                         EndStateConstraint constraint, bool pathCost, bool jerkFilter) const
+                                         EndStateConstraint constraint, bool pathCost, bool reachableOnly) const
 {
     s.cells_.clear();
     s.found_.clear();
@@ -281,11 +289,11 @@ void cirrt::NeighbourIndex::beginParents(Search &s, const KinematicState &to, do
     s.constraint_ = constraint;
     s.children_ = false;
     s.pathCost_ = pathCost;
-    s.jerkFilter_ = jerkFilter;
+    s.reachableOnly_ = reachableOnly;
     s.bounds_ = s.costs_ = 0;
-    for (const auto &r : roots_)
-        if (r.first == EndStateConstraint::PositionVelocityAcceleration)
-            queue(s, r.second, std::numeric_limits<double>::infinity());
+    for (const Root &r : roots_)
+        if (r.parents)
+            queue(s, r.cell, std::numeric_limits<double>::infinity());
 }
 
 void cirrt::NeighbourIndex::beginChildren(Search &s, const KinematicState &from, double time, double cost) const
@@ -298,10 +306,11 @@ void cirrt::NeighbourIndex::beginChildren(Search &s, const KinematicState &from,
     s.cost_ = cost;
     s.children_ = true;
     s.pathCost_ = false;
-    s.jerkFilter_ = true;
+    s.reachableOnly_ = true;
     s.bounds_ = s.costs_ = 0;
-    for (const auto &r : roots_)
-        queue(s, r.second, std::numeric_limits<double>::infinity());
+    for (const Root &r : roots_)
+        if (!r.parents)
+            queue(s, r.cell, std::numeric_limits<double>::infinity());
 }
 
 bool cirrt::NeighbourIndex::next(Search &s, Candidate &candidate, double threshold) const
@@ -317,7 +326,7 @@ bool cirrt::NeighbourIndex::next(Search &s, Candidate &candidate, double thresho
             const Candidate c = s.found_.back();
             s.found_.pop_back();
             // the entry's path cost now (rewiring lowers path costs while a search for children runs)
-            const Locator l = locators_[c.id];
+            const Locator l = locators_[s.children_ ? 1 : 0][c.id];
             const double cost = cells_[l.cell].entries[l.slot].cost;
             if (s.children_ ? !(s.cost_ + c.primitiveCost < cost) : !(cost + c.primitiveCost < threshold))
                 continue;

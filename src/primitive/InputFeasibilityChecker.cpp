@@ -92,55 +92,6 @@ void cirrt::InputFeasibilityChecker::setJerkBounds(const Vector3 &minJerk, const
     hasJerkBounds_ = jmin_.array().isFinite().any() || jmax_.array().isFinite().any();
 }
 
-bool cirrt::InputFeasibilityChecker::jerkReachable(const KinematicState &from, const KinematicState &to, double T,
-                                                   EndStateConstraint constraint, unsigned int dimension) const
-{
-    if (!hasJerkBounds_)
-        return true;
-    const bool velocityFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                               constraint == EndStateConstraint::PositionVelocity ||
-                               constraint == EndStateConstraint::VelocityAcceleration ||
-                               constraint == EndStateConstraint::Velocity;
-    const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                                   constraint == EndStateConstraint::PositionAcceleration ||
-                                   constraint == EndStateConstraint::VelocityAcceleration ||
-                                   constraint == EndStateConstraint::Acceleration;
-    const bool positionFixed = constraint != EndStateConstraint::VelocityAcceleration &&
-                               constraint != EndStateConstraint::Velocity &&
-                               constraint != EndStateConstraint::Acceleration;
-    // p(T) - (p0 + v0 T + a0 T^2 / 2) = int_0^T (T - s)^2 / 2 j(s) ds lies in [jmin, jmax] T^3 / 6, and so on
-    constexpr double eps = 1e-9;
-    const double T2 = T * T;
-    for (unsigned int i = 0; i < dimension; ++i)
-    {
-        const double lo = jmin_[i], hi = jmax_[i];
-        const double p0 = from.position[i], v0 = from.velocity[i], a0 = from.acceleration[i];
-        if (positionFixed)
-        {
-            const double dp = to.position[i] - p0 - T * (v0 + T * a0 / 2);
-            const double slackP =
-                eps * (std::abs(to.position[i]) + std::abs(p0) + std::abs(v0) * T + std::abs(a0) * T2 + 1e-3);
-            if (dp + slackP < lo * T2 * T / 6 || dp - slackP > hi * T2 * T / 6)
-                return false;
-        }
-        if (velocityFixed)
-        {
-            const double dv = to.velocity[i] - v0 - T * a0;
-            const double slackV = eps * (std::abs(to.velocity[i]) + std::abs(v0) + std::abs(a0) * T + 1e-3);
-            if (dv + slackV < lo * T2 / 2 || dv - slackV > hi * T2 / 2)
-                return false;
-        }
-        if (accelerationFixed)
-        {
-            const double da = to.acceleration[i] - a0;
-            const double slackA = eps * (std::abs(to.acceleration[i]) + std::abs(a0) + 1e-3);
-            if (da + slackA < lo * T || da - slackA > hi * T)
-                return false;
-        }
-    }
-    return true;
-}
-
 std::pair<cirrt::InputFeasibilityChecker::Vector3, cirrt::InputFeasibilityChecker::Vector3>
 cirrt::InputFeasibilityChecker::getJerkBox(unsigned int dimension) const
 {

@@ -197,8 +197,8 @@ namespace
     }
 
     /** The durations [t0, t1] between the boxes that exceed the minimum duration; false when there are none. */
-    bool durations(const cirrt::KinematicBox &from, const cirrt::KinematicBox &to, double minimumDuration,
-                   double &t0, double &t1)
+    bool durationRange(const cirrt::KinematicBox &from, const cirrt::KinematicBox &to, double minimumDuration,
+                       double &t0, double &t1)
     {
         if (from.empty() || to.empty())
             return false;
@@ -235,7 +235,7 @@ double cirrt::MinimumJerkCostBound::lowerBound(const KinematicBox &from, const K
                                                double minimumDuration)
 {
     double t0, t1;
-    if (!durations(from, to, minimumDuration, t0, t1))
+    if (!durationRange(from, to, minimumDuration, t0, t1))
         return std::numeric_limits<double>::infinity();
     // the direction w of the centres: the optimal one of the centre states at the centre duration
     const double tc = std::clamp(0.5 * (to.timeLow + to.timeHigh) - 0.5 * (from.timeLow + from.timeHigh), t0, t1);
@@ -245,13 +245,24 @@ double cirrt::MinimumJerkCostBound::lowerBound(const KinematicBox &from, const K
     for (unsigned int i = 0; i < dimension; ++i)
     {
         const AxisBoxes b = axis(from, to, i);
+        // the pair of the boxes that connect at the least cost, approximately: from the centres, the start state
+        // whose free flight reaches the end state, clamped to its box, and back (twice)
         double c0[3], cf[3];
         for (int k = 0; k < 3; ++k)
         {
             c0[k] = 0.5 * (b.lo0[k] + b.hi0[k]);
             cf[k] = 0.5 * (b.lof[k] + b.hif[k]);
         }
-        // d = x_f - e^{AT} x_0 at the centres; w = W^{-1} d = S^{-1} M^{-1} S^{-1} d / T (the scale of w does not
+        for (int pass = 0; pass < 2; ++pass)
+        {
+            const double back[3] = {cf[0] - tc * (cf[1] - tc * cf[2] / 2), cf[1] - tc * cf[2], cf[2]};
+            for (int k = 0; k < 3; ++k)
+                c0[k] = std::clamp(back[k], b.lo0[k], b.hi0[k]);
+            const double ahead[3] = {c0[0] + tc * (c0[1] + tc * c0[2] / 2), c0[1] + tc * c0[2], c0[2]};
+            for (int k = 0; k < 3; ++k)
+                cf[k] = std::clamp(ahead[k], b.lof[k], b.hif[k]);
+        }
+        // d = x_f - e^{AT} x_0 of that pair; w = W^{-1} d = S^{-1} M^{-1} S^{-1} d / T (the scale of w does not
         // matter)
         const Eigen::Vector3d d(cf[0] - c0[0] - tc * (c0[1] + tc * c0[2] / 2), cf[1] - c0[1] - tc * c0[2],
                                 cf[2] - c0[2]);
@@ -266,34 +277,17 @@ double cirrt::MinimumJerkCostBound::lowerBound(const KinematicBox &from, const K
     return bound * (1 - 1e-9);
 }
 
-bool cirrt::MinimumJerkCostBound::jerkReachable(const KinematicBox &from, const KinematicBox &to,
-                                                EndStateConstraint constraint, unsigned int dimension,
-                                                double minimumDuration, const Eigen::Vector3d &jerkMin,
-                                                const Eigen::Vector3d &jerkMax)
+Eigen::Vector3d cirrt::MinimumJerkCostBound::freeFlightError(const KinematicBox &from, const KinematicBox &to,
+                                                             unsigned int i, const Eigen::Vector3d &w, double t0,
+                                                             double t1)
 {
-    double t0, t1;
-    if (!durations(from, to, minimumDuration, t0, t1))
-        return false;
-    const auto fixed = fixedComponents(constraint);
-    // the jerk integrated over the duration: T^3/6, T^2/2, T for position, velocity and acceleration
-    const auto integrated = [&](int k, double j) {
-        const auto f = [k](double T) { return k == 0 ? T * T * T / 6 : (k == 1 ? T * T / 2 : T); };
-        return std::pair<double, double>(std::min(j * f(t0), j * f(t1)), std::max(j * f(t0), j * f(t1)));
-    };
-    for (unsigned int i = 0; i < dimension; ++i)
-    {
-        const AxisBoxes b = axis(from, to, i);
-        for (int k = 0; k < 3; ++k)
-        {
-            if (!fixed[k])
-                continue;
-            const double w[3] = {k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
-            const Enclosure e = enclose(b, w, t0, t1);
-            const double slack = 1e-8 * (e.size + 1e-3);
-            const double lowest = integrated(k, jerkMin[i]).first, highest = integrated(k, jerkMax[i]).second;
-            if (e.hi + slack < lowest || e.lo - slack > highest)
-                return false;
-        }
-    }
-    return true;
+    const double weights[3] = {w[0], w[1], w[2]};
+    const Enclosure e = enclose(axis(from, to, i), weights, t0, t1);
+    return {e.lo, e.hi, e.size};
+}
+
+bool cirrt::MinimumJerkCostBound::durations(const KinematicBox &from, const KinematicBox &to, double minimumDuration,
+                                            double &t0, double &t1)
+{
+    return durationRange(from, to, minimumDuration, t0, t1);
 }

@@ -299,13 +299,12 @@ namespace cirrt
             problem definition (and its intermediate solution callback). */
         void reportBest();
 
-        /** \brief InputFeasibilityChecker::jerkReachable() of a connection: candidates that fail it are dropped
-            before they are ranked or checked. */
-        bool jerkReachable(const KinematicState &from, const KinematicState &to, double T,
-                           EndStateConstraint constraint) const
+        /** \brief The ReachabilityTest of a connection (the state space's velocity and acceleration bounds, the
+            jerk bounds): candidates that fail it are dropped before they are ranked or checked. */
+        bool reachable(const KinematicState &from, const KinematicState &to, double T,
+                       EndStateConstraint constraint) const
         {
-            return validator_->getInputFeasibilityChecker().jerkReachable(from, to, T, constraint,
-                                                                         space_->getSpatialDimension());
+            return reachability_.reachable(from, to, T, constraint);
         }
 
         /** \brief Start taking the linear scan's candidates_ in increasing (key, id). */
@@ -353,10 +352,9 @@ namespace cirrt
         double propagationPathBias_{0.5};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         bool haveJerkBox_{false};
-        Eigen::Vector3d jerkMin_{Eigen::Vector3d::Zero()}, jerkMax_{Eigen::Vector3d::Zero()};
-        bool haveJerkBounds_{false};
 
         std::shared_ptr<MulticopterMotionValidator> validator_;
+        ReachabilityTest reachability_;
         const MulticopterStateSpace *space_{nullptr};
 
         std::deque<Node> nodes_;

@@ -6,14 +6,13 @@
 #ifndef CIRRT_PLANNERS_NEIGHBOUR_INDEX_
 #define CIRRT_PLANNERS_NEIGHBOUR_INDEX_
 
-#include "cirrt/primitive/InputFeasibilityChecker.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkCostBound.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
+#include "cirrt/primitive/ReachabilityTest.h"
 
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <utility>
 #include <vector>
 
@@ -30,10 +29,10 @@ namespace cirrt
         RRT*, the reachable-set boxes for a fixed cost radius of Webb and van den Berg, "Kinodynamic RRT*",
         ICRA 2013) lose candidates. This index is exact instead: a branch and bound over a kd-tree.
 
-        Entries are kd-tree leaves of (time, departure state, arrival state) split at medians of the widest
-        dimension relative to the whole tree's extent (time, positions, the departure's and the arrival's
-        velocities and accelerations), each cell keeping the boxes of its entries' departures and arrivals and
-        bounds of their path costs. A search is best first: cells come out of a priority queue in increasing
+        Entries are kept in two kd-trees, one of the entries that can be parents over (time, position, the
+        departure's velocity and acceleration), one over (time, position, the arrival's velocity and acceleration)
+        for the searches of children, split at medians of the widest dimension relative to the whole tree's
+        extent; each cell keeps the box of its entries' states and bounds of their path costs. A search is best first: cells come out of a priority queue in increasing
         MinimumJerkCostBound::lowerBound() (an admissible lower bound on the cost of every primitive between the
         query and the cell's box: the Cauchy-Schwarz bound in the metric of the controllability Gramian, exact for
         points), entries in increasing exact cost, ties by id; an entry is returned only once its key is below
@@ -93,21 +92,20 @@ namespace cirrt
             EndStateConstraint constraint_{EndStateConstraint::PositionVelocityAcceleration};
             bool children_{false};
             bool pathCost_{false};
-            bool jerkFilter_{false};
+            bool reachableOnly_{false};
             std::uint64_t bounds_{0}, costs_{0};
         };
 
         /** \brief An index of nodes with \e dimension axes (1 to 3), parents earlier than children by more than \e
-            minimumDuration; \e checker (optional) supplies the jerk bounds of the jerk filter.
+            minimumDuration; candidates must pass \e reachability (for parents only when asked).
             \throws ompl::Exception for another dimension. */
-        NeighbourIndex(unsigned int dimension, double minimumDuration,
-                       std::optional<InputFeasibilityChecker> checker = std::nullopt);
+        NeighbourIndex(unsigned int dimension, double minimumDuration, ReachabilityTest reachability = {});
 
         void clear();
 
         std::size_t size() const
         {
-            return locators_.size();
+            return locators_[1].size();
         }
 
         /** \brief Add the node \e id (ids are 0, 1, 2, ... in the order they are added): its time, the state its
@@ -125,15 +123,15 @@ namespace cirrt
         void setArrival(std::uint32_t id, const KinematicState &arrival);
 
         /** \brief Start a search for parents of (\e to, \e time) with end constraint \e constraint: the entries that
-            can be parents, earlier than \e time by more than the minimum duration and, when \e jerkFilter, that
-            pass InputFeasibilityChecker::jerkReachable(), in increasing key: C of the primitive, or the path cost
-            of the parent plus C when \e pathCost. */
+            can be parents, earlier than \e time by more than the minimum duration and, when \e reachableOnly, whose
+            connection passes the ReachabilityTest, in increasing key: C of the primitive, or the path cost of the
+            parent plus C when \e pathCost. */
         void beginParents(Search &search, const KinematicState &to, double time, EndStateConstraint constraint,
-                          bool pathCost, bool jerkFilter) const;
+                          bool pathCost, bool reachableOnly) const;
 
         /** \brief Start a search for children of (\e from, \e time) whose path cost is \e cost: every entry later
-            than \e time by more than the minimum duration that passes InputFeasibilityChecker::jerkReachable() with
-            its own constraint and whose path cost the connection would lower (\e cost + C below it, at the time
+            than \e time by more than the minimum duration whose connection (with the entry's constraint) passes the
+            ReachabilityTest and whose path cost the connection would lower (\e cost + C below it, at the time
             next() returns it), in increasing C. */
         void beginChildren(Search &search, const KinematicState &from, double time, double cost) const;
 
@@ -162,6 +160,7 @@ namespace cirrt
             int splitDimension{0};
             double splitValue{0.0};
             EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
+            bool parents{false};         // a cell of the tree of parents (else of children with its constraint)
             std::vector<Entry> entries;  // a leaf's
         };
 
@@ -175,7 +174,9 @@ namespace cirrt
         static bool laterCell(const Search::Queued &a, const Search::Queued &b);
         void include(Cell &cell, const Entry &entry);
         void split(std::int32_t cell);
-        std::int32_t root(EndStateConstraint constraint);
+        std::int32_t root(bool parents, EndStateConstraint constraint);
+        /** Add to the tree of \e root. */
+        void insert(std::int32_t root, const Entry &entry);
         /** Queue a cell unless a bound proves that none of its entries is a candidate. */
         void queue(Search &search, std::int32_t cell, double threshold) const;
         /** The candidate of an entry of a cell of \e constraint; false when it is none. */
@@ -184,10 +185,16 @@ namespace cirrt
 
         unsigned int dimension_;
         double minimumDuration_;
-        std::optional<InputFeasibilityChecker> checker_;
+        ReachabilityTest reachability_;
         std::vector<Cell> cells_;
-        std::vector<std::pair<EndStateConstraint, std::int32_t>> roots_;
-        std::vector<Locator> locators_;
+        struct Root
+        {
+            bool parents;
+            EndStateConstraint constraint;
+            std::int32_t cell;
+        };
+        std::vector<Root> roots_;
+        std::vector<Locator> locators_[2];  // of each entry in the tree of parents (cell -1: none), of children
     };
 }  // namespace cirrt
 

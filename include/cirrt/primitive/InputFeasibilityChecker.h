@@ -114,16 +114,6 @@ namespace cirrt
             unbounded are infinite. */
         std::pair<Vector3, Vector3> getJerkBox(unsigned int dimension) const;
 
-        /** \brief A necessary condition of the jerk bounds for any primitive from \e from to \e to in time \e T
-            (true without jerk bounds): per axis (the first \e dimension), each end component \e constraint fixes,
-            minus its free flight at constant acceleration, lies within the jerk bounds integrated over the
-            duration, \f$j T^3/6\f$ for the position, \f$j T^2/2\f$ for the velocity, \f$j T\f$ for the acceleration
-            (the jerk's integrals with the kernels \f$(T - s)^2/2\f$, \f$T - s\f$ and 1). A rounding slack relative to
-            the terms' sizes keeps a primitive that is feasible at a bound. Cheaper than building the primitive:
-            what a planner tests first. */
-        bool jerkReachable(const KinematicState &from, const KinematicState &to, double T,
-                           EndStateConstraint constraint, unsigned int dimension) const;
-
         /** \brief Test the whole primitive. */
         InputFeasibility check(const MinimumJerkPrimitive &primitive) const;
 

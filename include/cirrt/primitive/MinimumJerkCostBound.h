@@ -81,14 +81,18 @@ namespace cirrt
         static double lowerBound(const KinematicBox &from, const KinematicBox &to, EndStateConstraint constraint,
                                  unsigned int dimension, double minimumDuration);
 
-        /** \brief Whether some primitive between the boxes (duration longer than \e minimumDuration) could keep
-            its jerk within the per-axis bounds [\e jerkMin, \e jerkMax] (jerkMin <= 0 <= jerkMax): false only when
-            for every pair, a fixed end component minus its free flight lies outside the jerk bounds integrated
-            over the longest duration (\f$j T^3/6\f$ for the position, \f$j T^2/2\f$ the velocity, \f$j T\f$ the
-            acceleration; the necessary condition of InputFeasibilityChecker::jerkReachable() over the boxes). */
-        static bool jerkReachable(const KinematicBox &from, const KinematicBox &to, EndStateConstraint constraint,
-                                  unsigned int dimension, double minimumDuration, const Eigen::Vector3d &jerkMin,
-                                  const Eigen::Vector3d &jerkMax);
+        /** \brief An interval [lo, hi] that contains \f$w \cdot d\f$ on axis \e axis for every start state in \e
+            from, end state in \e to and duration T in [\e t0, \e t1] (0 < t0 <= t1), \f$d = x_f - e^{AT} x_0\f$ (the
+            end state minus the free flight of the start state; w weighs position, velocity, acceleration), and the
+            size of its terms (the scale of its rounding error). What the bounds here and ReachabilityTest are built
+            on. */
+        static Eigen::Vector3d freeFlightError(const KinematicBox &from, const KinematicBox &to, unsigned int axis,
+                                               const Eigen::Vector3d &w, double t0, double t1);
+
+        /** \brief The durations [\e t0, \e t1] between the boxes that exceed \e minimumDuration; false when there are
+            none (or a box is empty). */
+        static bool durations(const KinematicBox &from, const KinematicBox &to, double minimumDuration, double &t0,
+                              double &t1);
     };
 }  // namespace cirrt
 

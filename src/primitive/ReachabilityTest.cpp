@@ -1,0 +1,255 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/primitive/ReachabilityTest.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace
+{
+    /** Relative rounding slack of every test. */
+    constexpr double eps = 1e-9;
+
+    struct Fixed
+    {
+        bool position, velocity, acceleration;
+    };
+
+    Fixed fixedComponents(cirrt::EndStateConstraint c)
+    {
+        using cirrt::EndStateConstraint;
+        const bool p = c == EndStateConstraint::PositionVelocityAcceleration ||
+                       c == EndStateConstraint::PositionVelocity || c == EndStateConstraint::PositionAcceleration ||
+                       c == EndStateConstraint::Position;
+        const bool v = c == EndStateConstraint::PositionVelocityAcceleration ||
+                       c == EndStateConstraint::PositionVelocity || c == EndStateConstraint::VelocityAcceleration ||
+                       c == EndStateConstraint::Velocity;
+        const bool a = c == EndStateConstraint::PositionVelocityAcceleration ||
+                       c == EndStateConstraint::PositionAcceleration ||
+                       c == EndStateConstraint::VelocityAcceleration || c == EndStateConstraint::Acceleration;
+        return {p, v, a};
+    }
+
+    /** Whether x (of rounding scale \e size) can lie in [lo, hi] f(T) for some T in [t0, t1] (f >= 0 increasing). */
+    bool within(double xlo, double xhi, double size, double lo, double hi, double f0, double f1)
+    {
+        const double slack = eps * (size + 1e-3);
+        const double lowest = std::min(lo * f0, lo * f1), highest = std::max(hi * f0, hi * f1);
+        return !(xhi + slack < lowest || xlo - slack > highest);
+    }
+}  // namespace
+
+cirrt::ReachabilityTest::ReachabilityTest(unsigned int dimension, const KinematicState &low, const KinematicState &high,
+                                          const Eigen::Vector3d &jerkMin, const Eigen::Vector3d &jerkMax)
+  : dimension_(dimension)
+  , low_{low.position, low.velocity, low.acceleration}
+  , high_{high.position, high.velocity, high.acceleration}
+  , velocityLow_(low.velocity)
+  , velocityHigh_(high.velocity)
+  , accelerationLow_(low.acceleration)
+  , accelerationHigh_(high.acceleration)
+  , jerkMin_(jerkMin)
+  , jerkMax_(jerkMax)
+{
+    const auto finite = [&](const Eigen::Vector3d &v) { return v.head(dimension_).array().isFinite().any(); };
+    jerkBounded_ = finite(jerkMin_) || finite(jerkMax_);
+    bounded_ = jerkBounded_;
+    for (int k = 0; k < 3; ++k)
+        bounded_ = bounded_ || finite(low_[k]) || finite(high_[k]);
+}
+
+namespace
+{
+    /** The interior times of the state test, as fractions of the duration. */
+    constexpr double interiorTimes[3] = {0.25, 0.5, 0.75};
+
+    /** Per constraint and interior time, the state (rows: position, velocity, acceleration) of the primitive of
+        duration 1 from the unit start or end component j (columns: p0, v0, a0, pf, vf, af): the primitive is
+        linear in them. */
+    using Interior = std::array<Eigen::Matrix<double, 3, 6>, 3>;
+
+    const Interior &interior(cirrt::EndStateConstraint c)
+    {
+        static const std::array<Interior, 7> table = [] {
+            std::array<Interior, 7> t;
+            for (int k = 0; k < 7; ++k)
+                for (int j = 0; j < 6; ++j)
+                {
+                    Eigen::Vector3d x[6];
+                    for (auto &v : x)
+                        v.setZero();
+                    x[j][0] = 1.0;
+                    const cirrt::MinimumJerkPrimitive p(x[0], x[1], x[2], x[3], x[4], x[5], 1.0,
+                                                        static_cast<cirrt::EndStateConstraint>(k));
+                    for (int m = 0; m < 3; ++m)
+                    {
+                        const double tau = interiorTimes[m];
+                        t[k][m](0, j) = p.position(tau)[0];
+                        t[k][m](1, j) = p.velocity(tau)[0];
+                        t[k][m](2, j) = p.acceleration(tau)[0];
+                    }
+                }
+            return t;
+        }();
+        return table[static_cast<int>(c)];
+    }
+
+}  // namespace
+
+bool cirrt::ReachabilityTest::interiorStates(const KinematicState &from, const KinematicState &to, double T,
+                                             EndStateConstraint constraint) const
+{
+    const Interior &m = interior(constraint);
+    const double scale[5] = {1 / (T * T), 1 / T, 1.0, T, T * T};  // T^(o_j - o_k), index o_j - o_k + 2
+    for (unsigned int i = 0; i < dimension_; ++i)
+    {
+        const double x[6] = {from.position[i], from.velocity[i], from.acceleration[i],
+                             to.position[i],   to.velocity[i],   to.acceleration[i]};
+        for (const int t : {1, 0, 2})  // the midpoint first: it fails most often
+            for (int k = 0; k < 3; ++k)
+            {
+                double value = 0.0, size = 0.0;
+                for (int j = 0; j < 6; ++j)
+                {
+                    const double term = m[t](k, j) * scale[j % 3 - k + 2] * x[j];
+                    value += term;
+                    size += std::abs(term);
+                }
+                if (!within(value, value, size, low_[k][i], high_[k][i], 1.0, 1.0))
+                    return false;
+            }
+    }
+    return true;
+}
+
+bool cirrt::ReachabilityTest::interiorStates(const KinematicBox &from, const KinematicBox &to, double t0, double t1,
+                                             EndStateConstraint constraint) const
+{
+    const Interior &m = interior(constraint);
+    // T^p over [t0, t1] for p = -2 ... 2 (0 < t0 <= t1)
+    const std::pair<double, double> scale[5] = {
+        {1 / (t1 * t1), 1 / (t0 * t0)}, {1 / t1, 1 / t0}, {1.0, 1.0}, {t0, t1}, {t0 * t0, t1 * t1}};
+    for (unsigned int i = 0; i < dimension_; ++i)
+    {
+        const double lo[6] = {from.low.position[i], from.low.velocity[i], from.low.acceleration[i],
+                              to.low.position[i],   to.low.velocity[i],   to.low.acceleration[i]};
+        const double hi[6] = {from.high.position[i], from.high.velocity[i], from.high.acceleration[i],
+                              to.high.position[i],   to.high.velocity[i],   to.high.acceleration[i]};
+        for (const int t : {1, 0, 2})
+            for (int k = 0; k < 3; ++k)
+            {
+                double vlo = 0.0, vhi = 0.0, size = 0.0;
+                for (int j = 0; j < 6; ++j)
+                {
+                    const double c = m[t](k, j);
+                    if (c == 0.0)
+                        continue;
+                    // c T^p x over the intervals of T^p (positive) and x
+                    const auto s = scale[j % 3 - k + 2];
+                    const double xl = c > 0 ? c * lo[j] : c * hi[j], xh = c > 0 ? c * hi[j] : c * lo[j];
+                    vlo += std::min(xl * s.first, xl * s.second);
+                    vhi += std::max(xh * s.first, xh * s.second);
+                    size += std::max(std::abs(xl), std::abs(xh)) * s.second;
+                }
+                if (!within(vlo, vhi, size, low_[k][i], high_[k][i], 1.0, 1.0))
+                    return false;
+            }
+    }
+    return true;
+}
+
+bool cirrt::ReachabilityTest::reachable(const KinematicState &from, const KinematicState &to, double T,
+                                        EndStateConstraint constraint) const
+{
+    if (!bounded_)
+        return true;
+    const Fixed fixed = fixedComponents(constraint);
+    const double T2 = T * T;
+    for (unsigned int i = 0; i < dimension_; ++i)
+    {
+        const double p0 = from.position[i], v0 = from.velocity[i], a0 = from.acceleration[i];
+        const double pf = to.position[i], vf = to.velocity[i], af = to.acceleration[i];
+        if (fixed.position)
+        {
+            // the mean velocity, and the position's free-flight error against the jerk
+            const double size = std::abs(pf) + std::abs(p0);
+            if (!within(pf - p0, pf - p0, size, velocityLow_[i], velocityHigh_[i], T, T))
+                return false;
+            const double dp = pf - p0 - T * (v0 + T * a0 / 2);
+            if (jerkBounded_ && !within(dp, dp, size + std::abs(v0) * T + std::abs(a0) * T2, jerkMin_[i],
+                                        jerkMax_[i], T2 * T / 6, T2 * T / 6))
+                return false;
+        }
+        if (fixed.velocity)
+        {
+            const double size = std::abs(vf) + std::abs(v0);
+            if (!within(vf - v0, vf - v0, size, accelerationLow_[i], accelerationHigh_[i], T, T))
+                return false;
+            const double dv = vf - v0 - T * a0;
+            if (jerkBounded_ &&
+                !within(dv, dv, size + std::abs(a0) * T, jerkMin_[i], jerkMax_[i], T2 / 2, T2 / 2))
+                return false;
+        }
+        if (fixed.acceleration && jerkBounded_)
+        {
+            const double da = af - a0;
+            if (!within(da, da, std::abs(af) + std::abs(a0), jerkMin_[i], jerkMax_[i], T, T))
+                return false;
+        }
+    }
+    return interiorStates(from, to, T, constraint);
+}
+
+bool cirrt::ReachabilityTest::reachable(const KinematicBox &from, const KinematicBox &to,
+                                        EndStateConstraint constraint, double minimumDuration) const
+{
+    double t0, t1;
+    if (!MinimumJerkCostBound::durations(from, to, minimumDuration, t0, t1))
+        return false;
+    if (!bounded_)
+        return true;
+    const Fixed fixed = fixedComponents(constraint);
+    const auto magnitude = [](double lo, double hi) { return std::max(std::abs(lo), std::abs(hi)); };
+    for (unsigned int i = 0; i < dimension_; ++i)
+    {
+        if (fixed.position)
+        {
+            const double size =
+                magnitude(to.low.position[i], to.high.position[i]) + magnitude(from.low.position[i], from.high.position[i]);
+            if (!within(to.low.position[i] - from.high.position[i], to.high.position[i] - from.low.position[i],
+                        2 * size, velocityLow_[i], velocityHigh_[i], t0, t1))
+                return false;
+            if (jerkBounded_)
+            {
+                const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {1, 0, 0}, t0, t1);
+                if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0 * t0 * t0 / 6, t1 * t1 * t1 / 6))
+                    return false;
+            }
+        }
+        if (fixed.velocity)
+        {
+            const double size =
+                magnitude(to.low.velocity[i], to.high.velocity[i]) + magnitude(from.low.velocity[i], from.high.velocity[i]);
+            if (!within(to.low.velocity[i] - from.high.velocity[i], to.high.velocity[i] - from.low.velocity[i],
+                        2 * size, accelerationLow_[i], accelerationHigh_[i], t0, t1))
+                return false;
+            if (jerkBounded_)
+            {
+                const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {0, 1, 0}, t0, t1);
+                if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0 * t0 / 2, t1 * t1 / 2))
+                    return false;
+            }
+        }
+        if (fixed.acceleration && jerkBounded_)
+        {
+            const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {0, 0, 1}, t0, t1);
+            if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0, t1))
+                return false;
+        }
+    }
+    return interiorStates(from, to, t0, t1, constraint);
+}
