@@ -5,6 +5,11 @@ target_compile_options(cirrt_plan PRIVATE ${CIRRT_WARNINGS})
 target_compile_definitions(cirrt_plan PRIVATE CIRRT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/demos/plot_plan.py")
 install(TARGETS cirrt_plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The scaling benchmark's runner (make bench-scaling).
+add_executable(cirrt_scaling cirrt_scaling.cpp)
+target_link_libraries(cirrt_scaling PRIVATE cirrt::cirrt)
+target_compile_options(cirrt_scaling PRIVATE ${CIRRT_WARNINGS})
+
 if(CIRRT_BUILD_TESTS)
     set(configs ${PROJECT_SOURCE_DIR}/benchmark_configs)
     set(data ${PROJECT_SOURCE_DIR}/tests/data)

@@ -411,7 +411,9 @@ const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled,
     {
         Candidate c;
         index_->beginParents(search_, sampled.state, sampled.time, sampled.constraint, false, false);
-        return index_->next(search_, c) ? &nodes_[c.id] : nullptr;
+        const bool found = index_->next(search_, c);
+        primitives_ += search_.getCostCount();
+        return found ? &nodes_[c.id] : nullptr;
     }
     const Node *closest = nullptr;
     double lowest = std::numeric_limits<double>::infinity();
@@ -533,6 +535,8 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
         if (!prescreen_ || ++feasibleCount >= k)
             break;
     }
+    if (index_)
+        primitives_ += search_.getCostCount();
     if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
     {
         node.state.velocity = arrival.velocity;
@@ -611,6 +615,8 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             stack_.insert(stack_.end(), d->children.begin(), d->children.end());
         }
     }
+    if (index_)
+        primitives_ += search_.getCostCount();
 }
 
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)

@@ -17,14 +17,18 @@ namespace
     constexpr std::size_t bucketSize = 32;
 
     /** Coordinates of an entry: time, position (3), departure velocity and acceleration (6), arrival velocity
-        and acceleration (6). */
-    constexpr int coordinateCount = 16;
+        and acceleration (6), path cost (1: cells of similar costs prune better by their cost bounds). */
+    constexpr int coordinateCount = 17;
+    constexpr int costCoordinate = 16;
 
-    /** The kd-tree coordinate range [low, high] of a box pair along \e k (as coordinate()). */
-    std::pair<double, double> extent(const cirrt::KinematicBox &departure, const cirrt::KinematicBox &arrival, int k)
+    /** The kd-tree coordinate range [low, high] of a cell along \e k (as coordinate()). */
+    std::pair<double, double> extent(const cirrt::KinematicBox &departure, const cirrt::KinematicBox &arrival,
+                                     double minCost, double maxCost, int k)
     {
         if (k == 0)
             return {arrival.timeLow, arrival.timeHigh};
+        if (k == costCoordinate)
+            return {minCost, maxCost};
         const int axis = (k - 1) % 3;
         switch ((k - 1) / 3)
         {
@@ -67,6 +71,8 @@ double cirrt::NeighbourIndex::coordinate(const Entry &entry, int k)
 {
     if (k == 0)
         return entry.time;
+    if (k == costCoordinate)
+        return entry.cost;
     const int axis = (k - 1) % 3;
     switch ((k - 1) / 3)
     {
@@ -144,17 +150,18 @@ void cirrt::NeighbourIndex::split(std::int32_t c)
     double widest = 0.0;
     for (int k = 0; k < coordinateCount; ++k)
     {
-        const int kind = k == 0 ? -1 : (k - 1) / 3;
-        if (k > 0 && (k - 1) % 3 >= static_cast<int>(dimension_))
+        const int kind = k == 0 || k == costCoordinate ? -1 : (k - 1) / 3;
+        if (kind >= 0 && (k - 1) % 3 >= static_cast<int>(dimension_))
             continue;
-        if ((!parents && (kind == 1 || kind == 2)) || (parents && (kind == 3 || kind == 4)))
+        if ((!parents && (kind == 1 || kind == 2)) || (parents && (kind == 3 || kind == 4 || k == costCoordinate)))
             continue;
-        const auto here = extent(cells_[c].departure, cells_[c].arrival, k);
-        const auto all = extent(cells_[top].departure, cells_[top].arrival, k);
-        const double range = all.second - all.first;
+        const Cell &here = cells_[c], &all = cells_[top];
+        const auto a = extent(here.departure, here.arrival, here.minCost, here.maxCost, k);
+        const auto b = extent(all.departure, all.arrival, all.minCost, all.maxCost, k);
+        const double range = b.second - b.first;
         if (!(range > 0.0))
             continue;
-        const double relative = (here.second - here.first) / range;
+        const double relative = (a.second - a.first) / range;
         if (relative > widest)
         {
             widest = relative;

@@ -1,0 +1,148 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+// cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index 0|1]
+//
+// Runs the problem's first CIRRTstar entry once for --time seconds (one thread) and appends to the CSV, at
+// log-spaced computation times from 0.01 s (10 per decade), the tree size, the iterations, the primitives whose
+// cost was computed and the best trajectory time: what `make bench-scaling` plots (docs/scaling.png). Exit
+// status: 0 done, 2 bad input.
+
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/tools/MulticopterBenchmark.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+    const char *usage = "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index 0|1]\n";
+
+    struct BadInput : std::runtime_error
+    {
+        using std::runtime_error::runtime_error;
+    };
+
+    double number(const std::string &option, const std::string &text, double lo, double hi)
+    {
+        std::size_t used = 0;
+        double value = 0.0;
+        try
+        {
+            value = std::stod(text, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used != text.size() || !(value >= lo && value <= hi))
+            throw BadInput(option + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                           "], got '" + text + "'");
+        return value;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string problemPath, csvPath;
+    double time = 30.0;
+    unsigned long seed = 1;
+    bool index = true;
+    cirrt::Problem problem;
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            const auto value = [&]() -> std::string {
+                if (i + 1 >= argc)
+                    throw BadInput(arg + ": missing value");
+                return argv[++i];
+            };
+            if (arg == "--csv")
+                csvPath = value();
+            else if (arg == "--time")
+                time = number(arg, value(), 0.01, 3600);
+            else if (arg == "--seed")
+                seed = static_cast<unsigned long>(number(arg, value(), 0, 4294967295.0));
+            else if (arg == "--index")
+            {
+                const std::string v = value();
+                if (v != "0" && v != "1")
+                    throw BadInput("--index: expected 0 or 1, got '" + v + "'");
+                index = v == "1";
+            }
+            else if (!arg.empty() && arg[0] == '-')
+                throw BadInput("unknown option " + arg);
+            else if (problemPath.empty())
+                problemPath = arg;
+            else
+                throw BadInput("more than one problem file: " + arg);
+        }
+        if (problemPath.empty() || csvPath.empty())
+            throw BadInput("a problem file and --csv are required");
+        problem = cirrt::loadProblem(problemPath);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "cirrt_scaling: " << e.what() << "\n" << usage;
+        return 2;
+    }
+    const cirrt::PlannerEntry *entry = nullptr;
+    for (const auto &p : problem.planners)
+        if (p.type == "cirrtstar" && entry == nullptr)
+            entry = &p;
+    if (entry == nullptr)
+    {
+        std::cerr << "cirrt_scaling: " << problemPath << ": no cirrtstar entry in [planner]\n";
+        return 2;
+    }
+    const bool exists = std::filesystem::exists(csvPath);
+    std::ofstream csv(csvPath, std::ios::app);
+    if (!csv)
+    {
+        std::cerr << "cirrt_scaling: cannot write " << csvPath << "\n";
+        return 2;
+    }
+    if (!exists)
+        csv << "problem,index,seed,time,nodes,iterations,primitives,best_time\n";
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, *entry);
+    auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    planner->setNeighbourIndex(index);
+    planner->setSeed(static_cast<std::uint_fast32_t>(seed));
+    const std::string name = std::filesystem::path(problemPath).stem().string();
+    // snapshots at 0.01 s * 10^(k/10), and at the end
+    const auto start = std::chrono::steady_clock::now();
+    int k = 0;
+    const auto snapshot = [&](double t) {
+        csv << name << ',' << index << ',' << seed << ',' << t << ',' << planner->getNodeCount() << ','
+            << planner->getIterationCount() << ',' << planner->getPrimitiveCount() << ',' << planner->getBestTime()
+            << '\n';
+    };
+    planner->solve(ompl::base::PlannerTerminationCondition([&] {
+        const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        while (t >= 0.01 * std::pow(10.0, k / 10.0))
+        {
+            snapshot(t);
+            ++k;
+        }
+        return t >= time;
+    }));
+    snapshot(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    std::printf("%s index=%d seed=%lu: %zu nodes, %llu iterations, best %g s\n", name.c_str(), index ? 1 : 0, seed,
+                planner->getNodeCount(), static_cast<unsigned long long>(planner->getIterationCount()),
+                planner->getBestTime());
+    return 0;
+}
