@@ -369,3 +369,34 @@ TEST(GoalRegion, ANewRegionAroundTheStartDoesNotMakeTheRootTheGoal)
     EXPECT_GT(planner->getBestTime(), 0.0);
     EXPECT_TRUE(trajectory->check());
 }
+
+TEST(GoalRegion, SamplingDefaultsAreDerivedFromTheProblem)
+{
+    // the HySST problem written without planner settings gets the sampling its file sets (explicit jerk bounds:
+    // 0.8 from the reachable set, 0.5 of the rest with free ends); the tunnel (no jerk bounds) the paper's; a value
+    // set by the user is kept
+    cirrt::Problem plain = cirrt::loadProblem(hysstConfig());
+    plain.planners.front().parameters.clear();
+    plain.planners.front().parameterLines.clear();
+    cirrt::PlannerSetup setup = cirrt::makePlannerSetup(plain, plain.planners.front());
+    auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    ASSERT_NE(planner, nullptr);
+    EXPECT_EQ(planner->getPropagationFraction(), 0.8);
+    EXPECT_EQ(planner->getFreeEndFraction(), 0.5);
+
+    const cirrt::Problem tunnel = cirrt::loadProblem(
+        (std::filesystem::path(__FILE__).parent_path() / ".." / "benchmark_configs" / "tunnel.cfg").string());
+    cirrt::PlannerSetup tunnelSetup = cirrt::makePlannerSetup(tunnel, tunnel.planners.front());
+    auto *paper = dynamic_cast<cirrt::CIRRTstar *>(tunnelSetup.planner.get());
+    ASSERT_NE(paper, nullptr);
+    EXPECT_EQ(paper->getPropagationFraction(), 0.0);
+    EXPECT_EQ(paper->getFreeEndFraction(), 0.0);
+
+    cirrt::CIRRTstar chosen(setup.si);
+    chosen.setProblemDefinition(setup.pdef);
+    chosen.setPropagationFraction(0.1);
+    chosen.setFreeEndFraction(0.0);
+    chosen.setup();
+    EXPECT_EQ(chosen.getPropagationFraction(), 0.1);
+    EXPECT_EQ(chosen.getFreeEndFraction(), 0.0);
+}

@@ -91,11 +91,13 @@ void cirrt::CIRRTstar::setGoalBias(double goalBias)
 void cirrt::CIRRTstar::setFreeEndFraction(double fraction)
 {
     freeEndFraction_ = probability("free_end_fraction", fraction);
+    samplingSet_[0] = true;
 }
 
 void cirrt::CIRRTstar::setPropagationFraction(double fraction)
 {
     propagationFraction_ = probability("propagation_fraction", fraction);
+    samplingSet_[1] = true;
 }
 
 void cirrt::CIRRTstar::setPropagationPathBias(double bias)
@@ -178,6 +180,14 @@ void cirrt::CIRRTstar::setup()
                                      validator_->getInputFeasibilityChecker().getMinJerk(),
                                      validator_->getInputFeasibilityChecker().getMaxJerk());
     index_.reset();  // (built by solve() on these bounds)
+    // Defaults derived from the problem: under jerk bounds almost no uniform full state is reachable (0.1 % joined
+    // the tree on hysst_tunnel.cfg), so most samples come from the reachable set and half of the rest fix only a
+    // position and a time (the settings the HySST problem was tuned with; without jerk bounds the paper's samples)
+    const bool jerkBounded = validator_->getInputFeasibilityChecker().hasJerkBounds();
+    if (!samplingSet_[0])
+        freeEndFraction_ = jerkBounded ? 0.5 : 0.0;
+    if (!samplingSet_[1])
+        propagationFraction_ = jerkBounded ? 0.8 : 0.0;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
 }

@@ -117,8 +117,9 @@ namespace cirrt
             return prescreen_;
         }
 
-        /** \brief The fraction of the non-goal samples that fix only a position and a time (default 0, the
-            paper's full-state samples): they are connected with the primitive that leaves the end velocity and
+        /** \brief The fraction of the non-goal samples that fix only a position and a time (default: derived from
+            the problem by setup(), 0.5 under explicit per-axis jerk bounds (InputFeasibilityChecker::hasJerkBounds()),
+            else 0, the paper's full-state samples; a value set here is kept): they are connected with the primitive that leaves the end velocity and
             acceleration free (EndStateConstraint::Position), which gives them those of their parent's
             cheapest continuation. Under tight input limits (the jerk bounds of hysst_tunnel.cfg) most random
             full states are out of reach, and these samples keep the tree growing. The validity pre-check of such
@@ -130,8 +131,9 @@ namespace cirrt
             return freeEndFraction_;
         }
 
-        /** \brief The fraction of the non-goal samples drawn from the reachable set (default 0, the paper's
-            uniform samples): a random tree node (earlier than t*_end) is propagated exactly with a random
+        /** \brief The fraction of the non-goal samples drawn from the reachable set (default: derived from the
+            problem by setup(), 0.8 under explicit per-axis jerk bounds, else 0, the paper's uniform samples; a value
+            set here is kept): a random tree node (earlier than t*_end) is propagated exactly with a random
             constant jerk from InputFeasibilityChecker::getJerkBox() (each component at a bound or uniform
             between them, even odds) for a time uniform in (0, t*_end / 2]; the end state is the sample (if it
             lies in the sampling box, the velocity and acceleration bounds and before t*_end). Once a trajectory
@@ -349,6 +351,7 @@ namespace cirrt
         double contactTimeTolerance_{1e-3};
         double freeEndFraction_{0.0};
         double propagationFraction_{0.0};
+        bool samplingSet_[2]{false, false};  // free_end_fraction, propagation_fraction set by the user
         double propagationPathBias_{0.5};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         bool haveJerkBox_{false};
