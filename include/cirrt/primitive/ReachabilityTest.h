@@ -25,8 +25,8 @@ namespace cirrt
         - the mean velocity \f$(p_f - p_0) / T\f$ is the mean of \f$v(t)\f$, so it lies in the velocity bounds when
           \f$v(t)\f$ does (position fixed by the end constraint);
         - likewise the mean acceleration \f$(v_f - v_0) / T\f$ in the acceleration bounds (velocity fixed);
-        - the state at a quarter, a half and three quarters of the duration lies in the state bounds: for a fixed T
-          and constraint the primitive is linear in its end states, so that state is \f$\sum_j m_{kj}
+        - the state at half the duration lies in the state bounds: for a fixed T and constraint the primitive is
+          linear in its end states, so that state is \f$\sum_j m_{kj}
           T^{o_j - o_k} x_j\f$ over the six end components \f$x_j\f$ (of order \f$o_j\f$: 0 position, 1 velocity,
           2 acceleration), with the constants m of the unit primitives of duration 1 (dimensional analysis);
         - the end components minus their free flight are integrals of the jerk with the kernels \f$(T - s)^2/2\f$,
@@ -67,7 +67,7 @@ namespace cirrt
         }
 
     private:
-        /** Whether the states at the interior times keep the bounds (point version). */
+        /** Whether the state at the midpoint keeps the bounds (point version). */
         bool interiorStates(const KinematicState &from, const KinematicState &to, double T,
                             EndStateConstraint constraint) const;
         /** The box version. */
