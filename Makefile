@@ -61,14 +61,14 @@ bench: build
 	$(BUILD_DIR)/tests/perf/cirrt_perf --benchmark_min_time=1
 
 # The scaling benchmark: CIRRTstar on three problems for SCALING_TIME s (one thread per run, two runs at a time),
-# SCALING_SEEDS seeds, the neighbour index on and off; tree size, iterations per second and best trajectory time
+# SCALING_SEEDS seeds, the neighbour index on (from the first node), off, and as by default; tree size, iterations per second and best trajectory time
 # against computation time (build/scaling.csv, docs/scaling.png, the README's table on standard output).
 SCALING_TIME ?= 30
 SCALING_SEEDS ?= 2
 SCALING_PROBLEMS ?= tunnel hysst_tunnel forest
 bench-scaling: build
 	rm -f build/scaling-*.csv
-	for p in $(SCALING_PROBLEMS); do for s in $$(seq 1 $(SCALING_SEEDS)); do for i in 1 0; do \
+	for p in $(SCALING_PROBLEMS); do for s in $$(seq 1 $(SCALING_SEEDS)); do for i in on off default; do \
 		echo "$(BUILD_DIR)/tools/cirrt_scaling benchmark_configs/$$p.cfg --time $(SCALING_TIME) --seed $$s --index $$i --csv build/scaling-$$p-$$s-$$i.csv"; \
 	done; done; done | xargs -P 2 -I CMD sh -c CMD
 	(head -n 1 -q build/scaling-*.csv | head -n 1; tail -q -n +2 build/scaling-*.csv) > build/scaling.csv

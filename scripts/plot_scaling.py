@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draws the scaling benchmark (make bench-scaling) from cirrt_scaling's CSV: per problem, the tree size and the
 best trajectory time against computation time, and the iterations per second against the tree size, with the
-neighbour index on and off (medians over the seeds); prints the table of the README.
+neighbour index on, off and as by default (medians over the seeds); prints the table of the README.
 
 Usage: plot_scaling.py SCALING.csv OUT.png
 Exit status 2 on bad input (the message names the file and what is wrong)."""
@@ -16,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 COLUMNS = ["problem", "index", "seed", "time", "nodes", "iterations", "primitives", "best_time"]
 CHECKPOINTS = [0.01, 0.1, 1.0, 10.0, 30.0]
+MODES = {"on": ("-", "neighbour index"), "off": ("--", "linear scans"), "default": (":", "default (index from 10000 nodes)")}
 
 
 def fail(message):
@@ -40,7 +41,9 @@ def read(path):
             runs = {}
             for line, row in enumerate(reader, start=2):
                 try:
-                    key = (row["problem"], int(row["index"]), int(row["seed"]))
+                    if row["index"] not in MODES:
+                        fail(f"{path}: line {line}: index '{row['index']}' is not one of {', '.join(MODES)}")
+                    key = (row["problem"], row["index"], int(row["seed"]))
                     runs.setdefault(key, []).append(
                         (float(row["time"]), int(row["nodes"]), int(row["iterations"]), int(row["primitives"]),
                          float(row["best_time"])))
@@ -87,11 +90,10 @@ def main(argv):
           " | ".join(f"best at {t:g} s" for t in CHECKPOINTS) + " |")
     print("|---|---|" + "---|" * (2 * len(CHECKPOINTS)))
     for column, problem in enumerate(problems):
-        for index, style in ((1, "-"), (0, "--")):
+        for index, (style, label) in MODES.items():
             seeds = [runs[k] for k in runs if k[0] == problem and k[1] == index]
             if not seeds:
                 continue
-            label = "neighbour index" if index else "linear scans"
             times = sorted({round(s[0], 3) for r in seeds for s in r})
             grid = [t for t in times if t > 0]
             nodes, best = [], []
@@ -108,7 +110,7 @@ def main(argv):
             for t in CHECKPOINTS:
                 ats = [a for a in (at(r, t) for r in seeds) if a is not None]
                 row.append((median([a[1] for a in ats]), median([a[4] for a in ats])) if ats else (math.nan, math.nan))
-            print(f"| {problem} | {'on' if index else 'off'} | " +
+            print(f"| {problem} | {index} | " +
                   " | ".join("" if math.isnan(n) else f"{n:.0f}" for n, _ in row) + " | " +
                   " | ".join("" if not math.isfinite(b) else f"{b:.3f}" for _, b in row) + " |")
         axes[0][column].set_title(problem)

@@ -441,7 +441,7 @@ namespace
 
     std::vector<InspectedPlanner::NodeRecord> plan(const cirrt::Problem &problem, bool index, bool prescreen,
                                                    std::uint_fast32_t seed, std::uint64_t iterations,
-                                                   double &bestTime)
+                                                   double &bestTime, unsigned int indexFrom = 0)
     {
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, problem.planners.front());
         auto planner = std::make_shared<InspectedPlanner>(setup.si);
@@ -450,6 +450,7 @@ namespace
         planner->params().setParams(params);
         planner->setProblemDefinition(setup.pdef);
         planner->setNeighbourIndex(index);
+        planner->setNeighbourIndexMinNodes(indexFrom);
         planner->setPrescreen(prescreen);
         planner->setSeed(seed);
         planner->setup();
@@ -496,6 +497,19 @@ TEST(NeighbourIndex, CIRRTstarBuildsTheSameTreeAsWithLinearScans)
                     ASSERT_EQ(a.goal, b.goal) << where << ", node " << i;
                 }
                 EXPECT_EQ(linearBest, indexBest) << where;
+                if (seed == 1 && prescreen)
+                {
+                    // the default: linear scans first, the index (built from every node) once the tree has 300
+                    double switchedBest;
+                    const auto switched = plan(problem, true, prescreen, seed, iterations, switchedBest, 300);
+                    ASSERT_EQ(switched.size(), linear.size()) << where;
+                    for (std::size_t i = 0; i < linear.size(); ++i)
+                    {
+                        ASSERT_EQ(switched[i].parent, linear[i].parent) << where << ", node " << i;
+                        ASSERT_EQ(switched[i].cost, linear[i].cost) << where << ", node " << i;
+                        ASSERT_EQ(switched[i].state.position, linear[i].state.position) << where << ", node " << i;
+                    }
+                }
                 std::cout << "[ stats    ] " << where << ": " << linear.size() << " nodes, best " << linearBest
                           << std::endl;
             }

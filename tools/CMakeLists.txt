@@ -34,6 +34,17 @@ if(CIRRT_BUILD_TESTS)
         COMMAND cirrt_plan ${configs}/tunnel.cfg --planner control_sst --time 0.2 --seed 1)
     set_tests_properties(CirrtPlan.ControlPlannerFigures PROPERTIES
         PASS_REGULAR_EXPRESSION "planner=control_SST \\(jerk\\) trajectory_time=[0-9]" FAIL_REGULAR_EXPRESSION "nan")
+    # the scaling runner: exit 0, one CSV row per snapshot (header once), the best trajectory checked
+    add_test(NAME CirrtScaling.WritesTheCsv
+        COMMAND sh -c "rm -f \"$1\" && \"$0\" \"$2\" --time 0.2 --index on --csv \"$1\" && \"$0\" \"$2\" --time 0.2 --index off --csv \"$1\" && test $(grep -c ^problem, \"$1\") -eq 1 && test $(grep -c '^tunnel,on,1,' \"$1\") -ge 10 && test $(grep -c '^tunnel,off,1,' \"$1\") -ge 10"
+                $<TARGET_FILE:cirrt_scaling> ${CMAKE_CURRENT_BINARY_DIR}/scaling.csv ${configs}/tunnel.cfg)
+    add_test(NAME CirrtScaling.ChecksTheTrajectory COMMAND cirrt_scaling ${configs}/tunnel.cfg --time 0.2
+        --csv ${CMAKE_CURRENT_BINARY_DIR}/scaling2.csv)
+    set_tests_properties(CirrtScaling.ChecksTheTrajectory PROPERTIES PASS_REGULAR_EXPRESSION "checked valid")
+    add_test(NAME CirrtScaling.BadIndexExits2
+        COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2 && echo EXIT2" $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg
+                --csv ${CMAKE_CURRENT_BINARY_DIR}/scaling3.csv --index maybe)
+    set_tests_properties(CirrtScaling.BadIndexExits2 PROPERTIES PASS_REGULAR_EXPRESSION "--index: expected on, off or default, got 'maybe'(.|\n)*EXIT2")
     # exit status 1: not solved in time
     add_test(NAME CirrtPlan.UnreachableGoalExits1
         COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq 1" $<TARGET_FILE:cirrt_plan>

@@ -3,12 +3,14 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-// cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index 0|1]
+// cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]
 //
 // Runs the problem's first CIRRTstar entry once for --time seconds (one thread) and appends to the CSV, at
 // log-spaced computation times from 0.01 s (10 per decade), the tree size, the iterations, the primitives whose
-// cost was computed and the best trajectory time: what `make bench-scaling` plots (docs/scaling.png). Exit
-// status: 0 done, 2 bad input.
+// cost was computed and the best trajectory time: what `make bench-scaling` plots (docs/scaling.png). --index on
+// searches with the neighbour index from the first node, off with linear scans, default as the planner's defaults
+// (linear scans up to neighbour_index_min_nodes). The best trajectory is checked (MulticopterTrajectory::check())
+// at the end. Exit status: 0 done (and valid), 1 the best trajectory failed its check, 2 bad input.
 
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
@@ -27,7 +29,8 @@
 
 namespace
 {
-    const char *usage = "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index 0|1]\n";
+    const char *usage =
+        "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]\n";
 
     struct BadInput : std::runtime_error
     {
@@ -58,7 +61,7 @@ int main(int argc, char **argv)
     std::string problemPath, csvPath;
     double time = 30.0;
     unsigned long seed = 1;
-    bool index = true;
+    std::string index = "on";
     cirrt::Problem problem;
     try
     {
@@ -78,10 +81,9 @@ int main(int argc, char **argv)
                 seed = static_cast<unsigned long>(number(arg, value(), 0, 4294967295.0));
             else if (arg == "--index")
             {
-                const std::string v = value();
-                if (v != "0" && v != "1")
-                    throw BadInput("--index: expected 0 or 1, got '" + v + "'");
-                index = v == "1";
+                index = value();
+                if (index != "on" && index != "off" && index != "default")
+                    throw BadInput("--index: expected on, off or default, got '" + index + "'");
             }
             else if (!arg.empty() && arg[0] == '-')
                 throw BadInput("unknown option " + arg);
@@ -120,7 +122,9 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, *entry);
     auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
-    planner->setNeighbourIndex(index);
+    planner->setNeighbourIndex(index != "off");
+    if (index == "on")
+        planner->setNeighbourIndexMinNodes(0);
     planner->setSeed(static_cast<std::uint_fast32_t>(seed));
     const std::string name = std::filesystem::path(problemPath).stem().string();
     // snapshots at 0.01 s * 10^(k/10), and at the end
@@ -141,8 +145,10 @@ int main(int argc, char **argv)
         return t >= time;
     }));
     snapshot(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    std::printf("%s index=%d seed=%lu: %zu nodes, %llu iterations, best %g s\n", name.c_str(), index ? 1 : 0, seed,
-                planner->getNodeCount(), static_cast<unsigned long long>(planner->getIterationCount()),
-                planner->getBestTime());
-    return 0;
+    const auto best = planner->getBestTrajectory();
+    const bool valid = best && best->check();
+    std::printf("%s index=%s seed=%lu: %zu nodes, %llu iterations, best %.6f s, %s\n", name.c_str(), index.c_str(),
+                seed, planner->getNodeCount(), static_cast<unsigned long long>(planner->getIterationCount()),
+                planner->getBestTime(), best ? (valid ? "checked valid" : "INVALID") : "no trajectory");
+    return best && !valid ? 1 : 0;
 }

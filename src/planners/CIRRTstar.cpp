@@ -69,6 +69,8 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<double>("propagation_fraction", this, &CIRRTstar::setPropagationFraction,
                          &CIRRTstar::getPropagationFraction, "0.:.05:1.");
     declareParam<bool>("neighbour_index", this, &CIRRTstar::setNeighbourIndex, &CIRRTstar::getNeighbourIndex, "0,1");
+    declareParam<unsigned int>("neighbour_index_min_nodes", this, &CIRRTstar::setNeighbourIndexMinNodes,
+                               &CIRRTstar::getNeighbourIndexMinNodes, "0:1000:1000000");
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
                          &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
 
@@ -134,6 +136,13 @@ void cirrt::CIRRTstar::setNeighbourIndex(bool neighbourIndex)
 {
     neighbourIndex_ = neighbourIndex;
     if (!neighbourIndex_)
+        index_.reset();
+}
+
+void cirrt::CIRRTstar::setNeighbourIndexMinNodes(unsigned int nodes)
+{
+    neighbourIndexMinNodes_ = nodes;
+    if (index_ && nodes_.size() < neighbourIndexMinNodes_)
         index_.reset();
 }
 
@@ -281,7 +290,7 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
 
 void cirrt::CIRRTstar::updateIndex()
 {
-    if (!neighbourIndex_ || (index_ && index_->size() == nodes_.size()))
+    if (!neighbourIndex_ || nodes_.size() < neighbourIndexMinNodes_ || (index_ && index_->size() == nodes_.size()))
         return;
     index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration, reachability_);
     for (const Node &n : nodes_)
@@ -715,6 +724,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         // the best end node is the earliest node in the goal region, goal sample or not
         n.goal = goalSample || inGoal(n.state);
         Node *added = addNode(n);
+        if (!index_)
+            updateIndex();  // (once the tree is large enough for it)
         rewire(*added, ptc);
         if (added->goal && (best_ == nullptr || added->time < best_->time))
         {

@@ -157,14 +157,24 @@ namespace cirrt
             return propagationPathBias_;
         }
 
-        /** \brief Search the tree with the exact NeighbourIndex (default true; the searches of Alg. 2 and 3 then
-            cost about the logarithm of the tree size) or, false, with linear scans over every node. Both build
-            the same tree for the same seed: the index only skips nodes that a lower bound proves cannot be
-            chosen, and both break ties by node order. The linear scans are the test oracle. */
+        /** \brief Search the tree with the exact NeighbourIndex once it has setNeighbourIndexMinNodes() nodes
+            (default true) or, false, always with linear scans over every node. Both build the same tree for the
+            same seed: the index only skips nodes that a bound proves cannot be chosen, and both break ties by node
+            order. The linear scans are the test oracle. */
         void setNeighbourIndex(bool neighbourIndex);
         bool getNeighbourIndex() const
         {
             return neighbourIndex_;
+        }
+
+        /** \brief The tree size from which the neighbour index is used (default 10000; 0: from the start). Below it
+            linear scans are faster (their constant is smaller: measured crossovers between 7000 and 13000 nodes on
+            the tunnel and the HySST problem, README: Scaling); the index is built from every node when the tree
+            reaches it. */
+        void setNeighbourIndexMinNodes(unsigned int nodes);
+        unsigned int getNeighbourIndexMinNodes() const
+        {
+            return neighbourIndexMinNodes_;
         }
 
         /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
@@ -316,7 +326,8 @@ namespace cirrt
             skipping to its caller); false when there is none. */
         bool nextCandidate(Candidate &candidate, double threshold = std::numeric_limits<double>::infinity());
 
-        /** \brief The index holds every node (built anew after the parameter was switched on). */
+        /** \brief The index holds every node once it is on and the tree has neighbour_index_min_nodes nodes (built
+            from every node when that happens). */
         void updateIndex();
 
         /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
@@ -369,6 +380,7 @@ namespace cirrt
         std::uint64_t checks_{0};
 
         bool neighbourIndex_{true};
+        unsigned int neighbourIndexMinNodes_{10000};
         std::unique_ptr<NeighbourIndex> index_;
         NeighbourIndex::Search search_;
 
