@@ -211,8 +211,7 @@ void cirrt::CIRRTstar::freeMemory()
             si_->freeState(n.omplPost);
     }
     nodes_.clear();
-    if (index_)
-        index_->clear();
+    index_.reset();
     if (scratch_ != nullptr)
     {
         si_->freeState(scratch_);
@@ -283,9 +282,15 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     if (n->parent != nullptr)
         n->parent->children.push_back(n);
     if (index_)
-        index_->add(n->id, n->time, n->departure(), n->state, n->cost,
-                    n->leaf ? n->constraint : EndStateConstraint::PositionVelocityAcceleration);
+        addToIndex(*n);
     return n;
+}
+
+void cirrt::CIRRTstar::addToIndex(const Node &n)
+{
+    // a leaf is never a parent: connections into it leave its free components free
+    index_->add(n.id, n.time, n.departure(), n.state, n.cost,
+                n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
 }
 
 void cirrt::CIRRTstar::updateIndex()
@@ -294,8 +299,7 @@ void cirrt::CIRRTstar::updateIndex()
         return;
     index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration, reachability_);
     for (const Node &n : nodes_)
-        index_->add(n.id, n.time, n.departure(), n.state, n.cost,
-                    n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
+        addToIndex(n);
 }
 
 void cirrt::CIRRTstar::beginLinear()

@@ -330,6 +330,9 @@ namespace cirrt
             from every node when that happens). */
         void updateIndex();
 
+        /** \brief Add a node to the index. */
+        void addToIndex(const Node &node);
+
         /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
         bool samplePropagated(Node &node);
 
