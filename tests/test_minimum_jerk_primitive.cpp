@@ -33,7 +33,7 @@ namespace
         bool p, v, a;
     };
 
-    Fixed fixedComponents(EndStateConstraint c)
+    Fixed testFixedComponents(EndStateConstraint c)
     {
         using C = EndStateConstraint;
         switch (c)
@@ -84,7 +84,7 @@ TEST(MinimumJerkPrimitive, FixedEndComponentsHoldForEveryVariant)
     std::mt19937_64 rng(2);
     for (EndStateConstraint constraint : allConstraints)
     {
-        const Fixed fixed = fixedComponents(constraint);
+        const Fixed fixed = testFixedComponents(constraint);
         for (int i = 0; i < 2000; ++i)
         {
             auto c = cirrt_test::randomCase(rng);
@@ -195,7 +195,7 @@ TEST(MinimumJerkPrimitive, NoAdmissiblePerturbationLowersTheCost)
     std::normal_distribution<double> normal(0.0, 1.0);
     for (EndStateConstraint constraint : allConstraints)
     {
-        const Fixed fixed = fixedComponents(constraint);
+        const Fixed fixed = testFixedComponents(constraint);
         Eigen::MatrixXd A(3, 6);
         int rows = 0;
         for (int k = 0; k < 6; ++k)
@@ -445,7 +445,7 @@ TEST(MinimumJerkPrimitive, FreeEndComponentsAreOptimalAmongNearbyEndStates)
     for (EndStateConstraint constraint :
          {EndStateConstraint::Position, EndStateConstraint::PositionVelocity, EndStateConstraint::PositionAcceleration})
     {
-        const Fixed fixed = fixedComponents(constraint);
+        const Fixed fixed = testFixedComponents(constraint);
         for (int i = 0; i < 2000; ++i)
         {
             const auto c = cirrt_test::randomCase(rng);

@@ -288,35 +288,31 @@ bool cirrt::NeighbourIndex::entryCandidate(Search &s, const Entry &e, EndStateCo
 void cirrt::NeighbourIndex::beginParents(Search &s, const KinematicState &to, double time,
                                          EndStateConstraint constraint, bool pathCost, bool reachableOnly) const
 {
-    s.cells_.clear();
-    s.found_.clear();
-    s.query_ = KinematicBox::point(to, time);
-    s.state_ = to;
-    s.time_ = time;
     s.constraint_ = constraint;
-    s.children_ = false;
     s.pathCost_ = pathCost;
     s.reachableOnly_ = reachableOnly;
-    s.bounds_ = s.costs_ = 0;
-    for (const Root &r : roots_)
-        if (r.parents)
-            queue(s, r.cell, std::numeric_limits<double>::infinity());
+    begin(s, to, time, false);
 }
 
 void cirrt::NeighbourIndex::beginChildren(Search &s, const KinematicState &from, double time, double cost) const
 {
-    s.cells_.clear();
-    s.found_.clear();
-    s.query_ = KinematicBox::point(from, time);
-    s.state_ = from;
-    s.time_ = time;
     s.cost_ = cost;
-    s.children_ = true;
     s.pathCost_ = false;
     s.reachableOnly_ = true;
+    begin(s, from, time, true);
+}
+
+void cirrt::NeighbourIndex::begin(Search &s, const KinematicState &state, double time, bool children) const
+{
+    s.cells_.clear();
+    s.found_.clear();
+    s.query_ = KinematicBox::point(state, time);
+    s.state_ = state;
+    s.time_ = time;
+    s.children_ = children;
     s.bounds_ = s.costs_ = 0;
     for (const Root &r : roots_)
-        if (!r.parents)
+        if (r.parents != children)
             queue(s, r.cell, std::numeric_limits<double>::infinity());
 }
 

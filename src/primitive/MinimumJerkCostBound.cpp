@@ -53,36 +53,13 @@ namespace
         return {lo, hi};
     }
 
-    /** Which of position, velocity and acceleration a constraint fixes. */
-    std::array<bool, 3> fixedComponents(EndStateConstraint c)
-    {
-        switch (c)
-        {
-            case EndStateConstraint::PositionVelocityAcceleration:
-                return {true, true, true};
-            case EndStateConstraint::PositionVelocity:
-                return {true, true, false};
-            case EndStateConstraint::PositionAcceleration:
-                return {true, false, true};
-            case EndStateConstraint::Position:
-                return {true, false, false};
-            case EndStateConstraint::VelocityAcceleration:
-                return {false, true, true};
-            case EndStateConstraint::Velocity:
-                return {false, true, false};
-            case EndStateConstraint::Acceleration:
-                return {false, false, true};
-        }
-        return {true, true, true};
-    }
-
     /** The Gramian is W(T) = T S M S with S = diag(T^2, T, 1) and the constant M = int_0^1 b b^T, b = (s^2/2, s,
         1); the inverse of M's block of the fixed components, zero elsewhere (per constraint). */
     Eigen::Matrix3d inverseGramianBlock(EndStateConstraint c)
     {
         Eigen::Matrix3d M;
         M << 1.0 / 20, 1.0 / 8, 1.0 / 6, 1.0 / 8, 1.0 / 3, 1.0 / 2, 1.0 / 6, 1.0 / 2, 1.0;
-        const auto fixed = fixedComponents(c);
+        const auto fixed = cirrt::fixedComponents(c);
         for (int k = 0; k < 3; ++k)
             if (!fixed[k])
             {

@@ -14,26 +14,6 @@ namespace
     /** Relative rounding slack of every test. */
     constexpr double eps = 1e-9;
 
-    struct Fixed
-    {
-        bool position, velocity, acceleration;
-    };
-
-    Fixed fixedComponents(cirrt::EndStateConstraint c)
-    {
-        using cirrt::EndStateConstraint;
-        const bool p = c == EndStateConstraint::PositionVelocityAcceleration ||
-                       c == EndStateConstraint::PositionVelocity || c == EndStateConstraint::PositionAcceleration ||
-                       c == EndStateConstraint::Position;
-        const bool v = c == EndStateConstraint::PositionVelocityAcceleration ||
-                       c == EndStateConstraint::PositionVelocity || c == EndStateConstraint::VelocityAcceleration ||
-                       c == EndStateConstraint::Velocity;
-        const bool a = c == EndStateConstraint::PositionVelocityAcceleration ||
-                       c == EndStateConstraint::PositionAcceleration ||
-                       c == EndStateConstraint::VelocityAcceleration || c == EndStateConstraint::Acceleration;
-        return {p, v, a};
-    }
-
     /** Whether x (of rounding scale \e size) can lie in [lo, hi] f(T) for some T in [t0, t1] (f >= 0 increasing). */
     bool within(double xlo, double xhi, double size, double lo, double hi, double f0, double f1)
     {
@@ -48,10 +28,6 @@ cirrt::ReachabilityTest::ReachabilityTest(unsigned int dimension, const Kinemati
   : dimension_(dimension)
   , low_{low.position, low.velocity, low.acceleration}
   , high_{high.position, high.velocity, high.acceleration}
-  , velocityLow_(low.velocity)
-  , velocityHigh_(high.velocity)
-  , accelerationLow_(low.acceleration)
-  , accelerationHigh_(high.acceleration)
   , jerkMin_(jerkMin)
   , jerkMax_(jerkMax)
 {
@@ -164,34 +140,34 @@ bool cirrt::ReachabilityTest::reachable(const KinematicState &from, const Kinema
 {
     if (!bounded_)
         return true;
-    const Fixed fixed = fixedComponents(constraint);
+    const auto fixed = fixedComponents(constraint);
     const double T2 = T * T;
     for (unsigned int i = 0; i < dimension_; ++i)
     {
         const double p0 = from.position[i], v0 = from.velocity[i], a0 = from.acceleration[i];
         const double pf = to.position[i], vf = to.velocity[i], af = to.acceleration[i];
-        if (fixed.position)
+        if (fixed[0])
         {
             // the mean velocity, and the position's free-flight error against the jerk
             const double size = std::abs(pf) + std::abs(p0);
-            if (!within(pf - p0, pf - p0, size, velocityLow_[i], velocityHigh_[i], T, T))
+            if (!within(pf - p0, pf - p0, size, low_[1][i], high_[1][i], T, T))
                 return false;
             const double dp = pf - p0 - T * (v0 + T * a0 / 2);
             if (jerkBounded_ && !within(dp, dp, size + std::abs(v0) * T + std::abs(a0) * T2, jerkMin_[i],
                                         jerkMax_[i], T2 * T / 6, T2 * T / 6))
                 return false;
         }
-        if (fixed.velocity)
+        if (fixed[1])
         {
             const double size = std::abs(vf) + std::abs(v0);
-            if (!within(vf - v0, vf - v0, size, accelerationLow_[i], accelerationHigh_[i], T, T))
+            if (!within(vf - v0, vf - v0, size, low_[2][i], high_[2][i], T, T))
                 return false;
             const double dv = vf - v0 - T * a0;
             if (jerkBounded_ &&
                 !within(dv, dv, size + std::abs(a0) * T, jerkMin_[i], jerkMax_[i], T2 / 2, T2 / 2))
                 return false;
         }
-        if (fixed.acceleration && jerkBounded_)
+        if (fixed[2] && jerkBounded_)
         {
             const double da = af - a0;
             if (!within(da, da, std::abs(af) + std::abs(a0), jerkMin_[i], jerkMax_[i], T, T))
@@ -209,39 +185,32 @@ bool cirrt::ReachabilityTest::reachable(const KinematicBox &from, const Kinemati
         return false;
     if (!bounded_)
         return true;
-    const Fixed fixed = fixedComponents(constraint);
+    const auto fixed = fixedComponents(constraint);
     const auto magnitude = [](double lo, double hi) { return std::max(std::abs(lo), std::abs(hi)); };
     for (unsigned int i = 0; i < dimension_; ++i)
     {
-        if (fixed.position)
+        // the position's mean velocity and the velocity's mean acceleration, and their free-flight errors
+        for (int k = 0; k < 2; ++k)
         {
-            const double size =
-                magnitude(to.low.position[i], to.high.position[i]) + magnitude(from.low.position[i], from.high.position[i]);
-            if (!within(to.low.position[i] - from.high.position[i], to.high.position[i] - from.low.position[i],
-                        2 * size, velocityLow_[i], velocityHigh_[i], t0, t1))
+            if (!fixed[k])
+                continue;
+            const double toLow = k == 0 ? to.low.position[i] : to.low.velocity[i];
+            const double toHigh = k == 0 ? to.high.position[i] : to.high.velocity[i];
+            const double fromLow = k == 0 ? from.low.position[i] : from.low.velocity[i];
+            const double fromHigh = k == 0 ? from.high.position[i] : from.high.velocity[i];
+            const double size = magnitude(toLow, toHigh) + magnitude(fromLow, fromHigh);
+            if (!within(toLow - fromHigh, toHigh - fromLow, 2 * size, low_[k + 1][i], high_[k + 1][i], t0, t1))
                 return false;
             if (jerkBounded_)
             {
-                const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {1, 0, 0}, t0, t1);
-                if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0 * t0 * t0 / 6, t1 * t1 * t1 / 6))
+                const Eigen::Vector3d e =
+                    MinimumJerkCostBound::freeFlightError(from, to, i, Eigen::Vector3d::Unit(k), t0, t1);
+                const double f0 = k == 0 ? t0 * t0 * t0 / 6 : t0 * t0 / 2, f1 = k == 0 ? t1 * t1 * t1 / 6 : t1 * t1 / 2;
+                if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], f0, f1))
                     return false;
             }
         }
-        if (fixed.velocity)
-        {
-            const double size =
-                magnitude(to.low.velocity[i], to.high.velocity[i]) + magnitude(from.low.velocity[i], from.high.velocity[i]);
-            if (!within(to.low.velocity[i] - from.high.velocity[i], to.high.velocity[i] - from.low.velocity[i],
-                        2 * size, accelerationLow_[i], accelerationHigh_[i], t0, t1))
-                return false;
-            if (jerkBounded_)
-            {
-                const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {0, 1, 0}, t0, t1);
-                if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0 * t0 / 2, t1 * t1 / 2))
-                    return false;
-            }
-        }
-        if (fixed.acceleration && jerkBounded_)
+        if (fixed[2] && jerkBounded_)
         {
             const Eigen::Vector3d e = MinimumJerkCostBound::freeFlightError(from, to, i, {0, 0, 1}, t0, t1);
             if (!within(e[0], e[1], 10 * e[2], jerkMin_[i], jerkMax_[i], t0, t1))

@@ -177,6 +177,8 @@ namespace cirrt
         std::int32_t root(bool parents, EndStateConstraint constraint);
         /** Add to the tree of \e root. */
         void insert(std::int32_t root, const Entry &entry);
+        /** The part of beginParents() and beginChildren() they share: the query, the roots queued. */
+        void begin(Search &search, const KinematicState &state, double time, bool children) const;
         /** Queue a cell unless a bound proves that none of its entries is a candidate. */
         void queue(Search &search, std::int32_t cell, double threshold) const;
         /** The candidate of an entry of a cell of \e constraint; false when it is none. */

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <array>
+
 namespace cirrt
 {
     /** \brief Which components of the end state a MinimumJerkPrimitive must reach.
@@ -39,6 +41,29 @@ namespace cirrt
 
     /** \brief Return the name of an end-state constraint ("position-velocity-acceleration", ...). */
     const char *toString(EndStateConstraint constraint);
+
+    /** \brief Which end components (position, velocity, acceleration) \e constraint fixes. */
+    inline std::array<bool, 3> fixedComponents(EndStateConstraint constraint)
+    {
+        switch (constraint)
+        {
+            case EndStateConstraint::PositionVelocityAcceleration:
+                return {true, true, true};
+            case EndStateConstraint::PositionVelocity:
+                return {true, true, false};
+            case EndStateConstraint::PositionAcceleration:
+                return {true, false, true};
+            case EndStateConstraint::Position:
+                return {true, false, false};
+            case EndStateConstraint::VelocityAcceleration:
+                return {false, true, true};
+            case EndStateConstraint::Velocity:
+                return {false, true, false};
+            case EndStateConstraint::Acceleration:
+                break;
+        }
+        return {false, false, true};
+    }
 
     /** \brief The minimum-jerk motion primitive between two multicopter states, per axis in closed form.
 

@@ -67,6 +67,11 @@ namespace cirrt
         }
 
     private:
+        static Eigen::Vector3d infinite(double sign)
+        {
+            return Eigen::Vector3d::Constant(sign * std::numeric_limits<double>::infinity());
+        }
+
         /** Whether the state at the midpoint keeps the bounds (point version). */
         bool interiorStates(const KinematicState &from, const KinematicState &to, double T,
                             EndStateConstraint constraint) const;
@@ -75,13 +80,11 @@ namespace cirrt
                             EndStateConstraint constraint) const;
 
         unsigned int dimension_{3};
-        Eigen::Vector3d low_[3], high_[3];  // position, velocity, acceleration
-        Eigen::Vector3d velocityLow_{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
-        Eigen::Vector3d velocityHigh_{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
-        Eigen::Vector3d accelerationLow_{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
-        Eigen::Vector3d accelerationHigh_{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
-        Eigen::Vector3d jerkMin_{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
-        Eigen::Vector3d jerkMax_{Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
+        // state bounds: position, velocity, acceleration
+        Eigen::Vector3d low_[3]{infinite(-1), infinite(-1), infinite(-1)};
+        Eigen::Vector3d high_[3]{infinite(1), infinite(1), infinite(1)};
+        Eigen::Vector3d jerkMin_{infinite(-1)};
+        Eigen::Vector3d jerkMax_{infinite(1)};
         bool jerkBounded_{false};
         bool bounded_{false};
     };
