@@ -211,6 +211,7 @@ void cirrt::CIRRTstar::freeMemory()
             si_->freeState(n.omplPost);
     }
     nodes_.clear();
+    hot_.clear();
     index_.reset();
     if (scratch_ != nullptr)
     {
@@ -267,6 +268,7 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     nodes_.push_back(node);
     Node *n = &nodes_.back();
     n->id = static_cast<std::uint32_t>(nodes_.size() - 1);
+    hot_.push_back({n->time, n->cost, n->leaf, n->constraint, n->departure(), n->state});
     n->omplState = si_->allocState();
     auto *s = n->omplState->as<MulticopterStateSpace::StateType>();
     s->setFromVectors(n->state.position, n->state.velocity, n->state.acceleration);
@@ -442,17 +444,18 @@ const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled,
     double lowest = std::numeric_limits<double>::infinity();
     if (costs != nullptr)
         costs->clear();
-    for (const Node &n : nodes_)
+    for (std::size_t i = 0; i < hot_.size(); ++i)
     {
+        const HotNode &n = hot_[i];
         double c = std::numeric_limits<double>::infinity();
         if (sampled.time - n.time > minimumDuration && !n.leaf)
         {
             ++primitives_;
-            c = connectCost(n.departure(), n.time, sampled.state, sampled.time, sampled.constraint);
+            c = connectCost(n.departure, n.time, sampled.state, sampled.time, sampled.constraint);
             if (c < lowest)
             {
                 lowest = c;
-                closest = &n;
+                closest = &nodes_[i];
             }
         }
         if (costs != nullptr)
@@ -517,20 +520,21 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
     else
     {
         candidates_.clear();
-        for (const Node &n : nodes_)
+        for (std::uint32_t id = 0; id < hot_.size(); ++id)
         {
+            const HotNode &n = hot_[id];
             if (!(node.time - n.time > minimumDuration) || n.leaf ||
-                !reachable(n.departure(), node.state, node.time - n.time, node.constraint))
+                !reachable(n.departure, node.state, node.time - n.time, node.constraint))
                 continue;
             double c;
             if (steerCosts != nullptr)
-                c = (*steerCosts)[n.id];
+                c = (*steerCosts)[id];
             else
             {
                 ++primitives_;
-                c = connectCost(n.departure(), n.time, node.state, node.time, node.constraint);
+                c = connectCost(n.departure, n.time, node.state, node.time, node.constraint);
             }
-            candidates_.push_back({n.id, c, prescreen_ ? c : n.cost + c});
+            candidates_.push_back({id, c, prescreen_ ? c : n.cost + c});
         }
         beginLinear();
     }
@@ -577,19 +581,20 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
     else
     {
         candidates_.clear();
-        for (const Node &n : nodes_)
+        const KinematicState &from = node.departure();
+        for (std::uint32_t id = 0; id < hot_.size(); ++id)
         {
+            const HotNode &n = hot_[id];
             if (!(n.time - node.time > minimumDuration))
                 continue;
             // to a leaf with its free components free; to any other node's full state
             const EndStateConstraint constraint =
                 n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
-            if (!reachable(node.departure(), n.state, n.time - node.time, constraint))
-                continue;
             ++primitives_;
-            const double c = connectCost(node.departure(), node.time, n.state, n.time, constraint);
-            if (node.cost + c < n.cost)
-                candidates_.push_back({n.id, c, c});  // only those that would lower n's cost are candidates
+            const double c = connectCost(from, node.time, n.state, n.time, constraint);
+            // only those that would lower n's cost are candidates
+            if (node.cost + c < n.cost && reachable(from, n.state, n.time - node.time, constraint))
+                candidates_.push_back({id, c, c});
         }
         beginLinear();
     }
@@ -617,6 +622,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             n->state.acceleration = p.acceleration(p.getDuration());
             n->omplState->as<MulticopterStateSpace::StateType>()->setFromVectors(n->state.position, n->state.velocity,
                                                                                  n->state.acceleration);
+            hot_[n->id].state = hot_[n->id].departure = n->state;
             if (index_)
                 index_->setArrival(n->id, n->state);
         }
@@ -633,6 +639,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             Node *d = stack_.back();
             stack_.pop_back();
             d->cost += delta;
+            hot_[d->id].cost = d->cost;
             if (index_)
                 index_->setCost(d->id, d->cost);
             stack_.insert(stack_.end(), d->children.begin(), d->children.end());

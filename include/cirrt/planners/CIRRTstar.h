@@ -51,9 +51,14 @@ namespace cirrt
         trajectory then ends at the pre-contact state, in the region, just before the contact); the best is the
         earliest.
 
-        Two sampling extensions, off by default (the paper's uniform full-state samples), help under tight input
-        limits: setPropagationFraction() (samples from the reachable set) and setFreeEndFraction() (samples of a
-        position and a time only).
+        Two sampling extensions help under tight input limits, on by default only under explicit jerk bounds (else
+        the paper's uniform full-state samples): setPropagationFraction() (samples from the reachable set) and
+        setFreeEndFraction() (samples of a position and a time only).
+
+        The searches of Alg. 2 and 3 (closest node, parents, rewiring) run on the exact NeighbourIndex once the tree
+        is large (setNeighbourIndexMinNodes()), else as linear scans; both give the same tree. Every candidate first
+        passes the ReachabilityTest (necessary conditions of the state and jerk bounds), which only drops
+        connections the full check would reject.
 
         Parameters: see the constructor's declareParam calls and the README. Progress properties: "best cost"
         (best trajectory time), "iterations", "nodes", "collision nodes". */
@@ -260,6 +265,18 @@ namespace cirrt
             }
         };
 
+        /** \brief What the linear scans read of a node, contiguous (hot_[id] is nodes_[id]; a Node is about 370
+            bytes, most of them cold: children, contact, OMPL states). */
+        struct HotNode
+        {
+            double time;
+            double cost;
+            bool leaf;
+            EndStateConstraint constraint;
+            KinematicState departure;
+            KinematicState state;
+        };
+
         /** \brief A candidate connection (its primitive is rebuilt when checked). */
         using Candidate = NeighbourIndex::Candidate;
 
@@ -375,6 +392,7 @@ namespace cirrt
         const MulticopterStateSpace *space_{nullptr};
 
         std::deque<Node> nodes_;
+        std::vector<HotNode> hot_;
         Node *best_{nullptr};
         double tEnd_{0.0};
         std::size_t collisionNodes_{0};
