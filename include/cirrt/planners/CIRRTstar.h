@@ -173,9 +173,9 @@ namespace cirrt
         }
 
         /** \brief The tree size from which the neighbour index is used (default 10000; 0: from the start). Below it
-            linear scans are faster (their constant is smaller: measured crossovers between 7000 and 13000 nodes on
-            the tunnel and the HySST problem, README: Scaling); the index is built from every node when the tree
-            reaches it. */
+            linear scans are faster (their constant is smaller: on the tunnel the index overtakes them at about 10000
+            nodes, on the HySST problem and the forest not within 30 s; README: Scaling); the index is built from
+            every node when the tree reaches it. */
         void setNeighbourIndexMinNodes(unsigned int nodes);
         unsigned int getNeighbourIndexMinNodes() const
         {
