@@ -29,18 +29,26 @@ namespace cirrt
         RRT*, the reachable-set boxes for a fixed cost radius of Webb and van den Berg, "Kinodynamic RRT*",
         ICRA 2013) lose candidates. This index is exact instead: a branch and bound over a kd-tree.
 
+        Approaches compared before choosing: reachable-set bounding boxes in a kd-tree (Webb and van den Berg) find
+        the nodes within a fixed cost radius, which needs a radius and loses the rest; time buckets with per-bucket
+        state boxes are exact with a bound but stay linear in the number of buckets; the FAST Lab's position
+        kd-tree around a back-propagated query centre is a heuristic radius. Chosen: a kd-tree over time and state
+        with best-first branch and bound on an admissible cost bound, exact for any tree and sublinear where the
+        bound separates the nodes.
+
         Entries are kept in two kd-trees, one of the entries that can be parents over (time, position, the
-        departure's velocity and acceleration), one over (time, position, the arrival's velocity and acceleration)
-        for the searches of children, split at medians of the widest dimension relative to the whole tree's
-        extent; each cell keeps the box of its entries' states and bounds of their path costs. A search is best first: cells come out of a priority queue in increasing
+        departure's velocity and acceleration), one over (time, position, the arrival's velocity and acceleration,
+        path cost) for the searches of children, buckets of 32 split at the median of the widest coordinate
+        relative to the whole tree's extent; each cell keeps the box of its entries' states and bounds of their
+        path costs. A search is best first: cells come out of a priority queue in increasing
         MinimumJerkCostBound::lowerBound() (an admissible lower bound on the cost of every primitive between the
         query and the cell's box: the Cauchy-Schwarz bound in the metric of the controllability Gramian, exact for
         points), entries in increasing exact cost, ties by id; an entry is returned only once its key is below
         every cell's bound still queued, so the order is exactly that of sorting all entries by (key, id). Whole
         cells are skipped only when a bound proves that no entry in them can be returned: no duration longer than
-        the minimum, the jerk bounds (MinimumJerkCostBound::jerkReachable()), a path cost that cannot beat the
-        caller's threshold, or (children) a cost that cannot lower any entry's path cost. Parents must be earlier
-        and children later than the query by more than the minimum duration, which the time dimension bounds.
+        the minimum, the ReachabilityTest over the cell's box, a path cost that cannot beat the caller's threshold,
+        or (children) a cost that cannot lower any entry's path cost. Parents must be earlier and children later
+        than the query by more than the minimum duration, which the time coordinate bounds.
 
         Entries that cannot be parents (the leaves of CIRRTstar: goal samples whose free end components follow
         their parent) are kept in a tree of their own per end-state constraint, searched only for children with
