@@ -155,13 +155,19 @@ void cirrt::NeighbourIndex::split(std::int32_t c)
             continue;
         if ((!parents && (kind == 1 || kind == 2)) || (parents && (kind == 3 || kind == 4 || k == costCoordinate)))
             continue;
-        const Cell &here = cells_[c], &all = cells_[top];
-        const auto a = extent(here.departure, here.arrival, here.minCost, here.maxCost, k);
+        // (the bucket's own values: its box and cost bounds may be wider than its entries are now)
+        const Cell &all = cells_[top];
         const auto b = extent(all.departure, all.arrival, all.minCost, all.maxCost, k);
         const double range = b.second - b.first;
         if (!(range > 0.0))
             continue;
-        const double relative = (a.second - a.first) / range;
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Entry &e : cells_[c].entries)
+        {
+            lo = std::min(lo, coordinate(e, k));
+            hi = std::max(hi, coordinate(e, k));
+        }
+        const double relative = (hi - lo) / range;
         if (relative > widest)
         {
             widest = relative;
