@@ -214,7 +214,7 @@ double cirrt::MinimumJerkCostBound::lowerBound(const KinematicBox &from, const K
     double t0, t1;
     if (!durationRange(from, to, minimumDuration, t0, t1))
         return std::numeric_limits<double>::infinity();
-    // the direction w of the centres: the optimal one of the centre states at the centre duration
+    // the direction w at the centre duration
     const double tc = std::clamp(0.5 * (to.timeLow + to.timeHigh) - 0.5 * (from.timeLow + from.timeHigh), t0, t1);
     const Eigen::Matrix3d &inverse = inverseGramian(constraint);
     const Eigen::Vector3d s(tc * tc, tc, 1.0);

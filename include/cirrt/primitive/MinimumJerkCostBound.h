@@ -65,8 +65,9 @@ namespace cirrt
         boxes and the interval of T the bound takes the smallest \f$|w \cdot d_F|\f$ (interval arithmetic, \f$w
         \cdot d_F\f$ being affine in the states for a fixed T and a quadratic in T for fixed states; the two
         enclosures are intersected) over the largest \f$w^T W_{FF} w\f$ (the Gramian grows with T, so at the
-        longest duration). w is the optimal direction of the boxes' centres, so the bound is exact for two points
-        and degrades gracefully with the boxes' size. Summed over the axes.
+        longest duration). w is the optimal direction, at the centre duration, of a pair of the boxes that connects
+        cheaply (the end state's back-propagation clamped into the start box and back, twice, from the centres), so
+        the bound is exact for two points and degrades gracefully with the boxes' size. Summed over the axes.
 
         Admissible in floating point: the smallest \f$|w \cdot d|\f$ loses a relative slack of the sizes of its
         terms, and the sum a relative 1e-9, so that the bound stays below the cost that
