@@ -44,7 +44,7 @@ add_library(cirrt
     src/spaces/TrajectoryDurationObjective.cpp
     src/spaces/MulticopterGoalRegion.cpp
     src/spaces/TripleIntegratorPropagator.cpp
-    src/spaces/ControlSetup.cpp
+    src/setup/ControlSetup.cpp
     src/collision/RestitutionCollisionModel.cpp
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp

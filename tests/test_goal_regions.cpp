@@ -6,7 +6,7 @@
 
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
-#include "cirrt/spaces/ControlSetup.h"
+#include "cirrt/setup/ControlSetup.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/tools/MulticopterBenchmark.h"
 

@@ -4,7 +4,7 @@
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
-#include "cirrt/spaces/ControlSetup.h"
+#include "cirrt/setup/ControlSetup.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 #include "cirrt/spaces/TrajectoryDurationObjective.h"

@@ -7,7 +7,7 @@
 
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/planners/CIRRTstar.h"
-#include "cirrt/spaces/ControlSetup.h"
+#include "cirrt/setup/ControlSetup.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 #include "cirrt/tools/PlannerRegistry.h"
 

@@ -3,7 +3,7 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#include "cirrt/spaces/ControlSetup.h"
+#include "cirrt/setup/ControlSetup.h"
 
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"

@@ -3,8 +3,8 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#ifndef CIRRT_SPACES_CONTROL_SETUP_
-#define CIRRT_SPACES_CONTROL_SETUP_
+#ifndef CIRRT_SETUP_CONTROL_SETUP_
+#define CIRRT_SETUP_CONTROL_SETUP_
 
 #include "cirrt/io/ProblemFile.h"
 
