@@ -8,6 +8,7 @@
 // Solves a problem file once and prints one summary line. Exit status: 0 solved, 1 not solved in time, 2 bad
 // input (the message names the option, key or file).
 
+#include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
@@ -36,10 +37,12 @@
 
 namespace
 {
-    struct BadInput : std::runtime_error
+    using cirrt_tools::BadInput;
+
+    double positiveNumber(const std::string &option, const std::string &text, double lo, double hi)
     {
-        using std::runtime_error::runtime_error;
-    };
+        return cirrt_tools::parseNumber(option, text, lo, hi, "number of seconds");
+    }
 
     const char *usage =
         "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE]\n"
@@ -53,24 +56,6 @@ namespace
         "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib)\n"
         "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
         "approximately, 2 bad input\n";
-
-    double positiveNumber(const std::string &option, const std::string &text, double lo, double hi)
-    {
-        std::size_t used = 0;
-        double value = 0.0;
-        try
-        {
-            value = std::stod(text, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != text.size() || !(value >= lo && value <= hi))
-            throw BadInput(option + ": expected a number of seconds in [" + std::to_string(lo) + ", " +
-                           std::to_string(hi) + "], got '" + text + "'");
-        return value;
-    }
 
     std::string lower(std::string s)
     {

@@ -12,6 +12,7 @@
 // (linear scans up to neighbour_index_min_nodes). The best trajectory is checked (MulticopterTrajectory::check())
 // at the end. Exit status: 0 done (and valid), 1 the best trajectory failed its check, 2 bad input.
 
+#include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/tools/MulticopterBenchmark.h"
@@ -32,28 +33,8 @@ namespace
     const char *usage =
         "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]\n";
 
-    struct BadInput : std::runtime_error
-    {
-        using std::runtime_error::runtime_error;
-    };
-
-    double number(const std::string &option, const std::string &text, double lo, double hi)
-    {
-        std::size_t used = 0;
-        double value = 0.0;
-        try
-        {
-            value = std::stod(text, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != text.size() || !(value >= lo && value <= hi))
-            throw BadInput(option + ": expected a number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                           "], got '" + text + "'");
-        return value;
-    }
+    using cirrt_tools::BadInput;
+    using cirrt_tools::parseNumber;
 }  // namespace
 
 int main(int argc, char **argv)
@@ -76,9 +57,9 @@ int main(int argc, char **argv)
             if (arg == "--csv")
                 csvPath = value();
             else if (arg == "--time")
-                time = number(arg, value(), 0.01, 3600);
+                time = parseNumber(arg, value(), 0.01, 3600);
             else if (arg == "--seed")
-                seed = static_cast<unsigned long>(number(arg, value(), 0, 4294967295.0));
+                seed = static_cast<unsigned long>(parseNumber(arg, value(), 0, 4294967295.0));
             else if (arg == "--index")
             {
                 index = value();
