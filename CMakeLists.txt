@@ -35,6 +35,7 @@ if(CIRRT_SANITIZE)
 endif()
 
 add_library(cirrt
+    src/util/Format.cpp
     src/primitive/MinimumJerkPrimitive.cpp
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp
@@ -44,7 +45,6 @@ add_library(cirrt
     src/spaces/TrajectoryDurationObjective.cpp
     src/spaces/MulticopterGoalRegion.cpp
     src/spaces/TripleIntegratorPropagator.cpp
-    src/setup/ControlSetup.cpp
     src/collision/RestitutionCollisionModel.cpp
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp
@@ -54,10 +54,18 @@ add_library(cirrt
     src/planners/MulticopterTrajectory.cpp
     src/planners/NeighbourIndex.cpp
     src/planners/CIRRTstar.cpp
+    src/io/ProblemFileEntries.cpp
+    src/io/PlannerSection.cpp
     src/io/ProblemFile.cpp
     src/io/TrajectoryIO.cpp
-    src/tools/PlannerRegistry.cpp
-    src/tools/MulticopterBenchmark.cpp
+    src/setup/ProblemSetup.cpp
+    src/setup/ControlSetup.cpp
+    src/setup/PlannerRegistry.cpp
+    src/setup/PlannerSetup.cpp
+    src/benchmark/PathFigures.cpp
+    src/benchmark/BenchmarkRun.cpp
+    src/benchmark/BenchmarkRunJson.cpp
+    src/benchmark/MulticopterBenchmark.cpp
 )
 add_library(cirrt::cirrt ALIAS cirrt)
 target_include_directories(cirrt

@@ -11,9 +11,9 @@
 //
 // writes OUTPUT_PREFIX-ci.json and OUTPUT_PREFIX-ce.json. Exit status 2 on bad input.
 
-#include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>

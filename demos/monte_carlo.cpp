@@ -14,8 +14,8 @@
 // experiment and can be merged by concatenating their CSV files. --csv writes one row per run and checkpoint,
 // --summary the medians per planner and checkpoint (what demos/plot_monte_carlo.py draws).
 
-#include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>

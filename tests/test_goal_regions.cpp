@@ -7,8 +7,8 @@
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/ControlSetup.h"
+#include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
-#include "cirrt/tools/MulticopterBenchmark.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>

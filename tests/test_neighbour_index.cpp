@@ -8,7 +8,7 @@
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/planners/NeighbourIndex.h"
 #include "cirrt/primitive/MinimumJerkCostBound.h"
-#include "cirrt/tools/MulticopterBenchmark.h"
+#include "cirrt/setup/PlannerSetup.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerTerminationCondition.h>

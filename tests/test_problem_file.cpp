@@ -1,6 +1,7 @@
 // Tests of the problem files (INI, read with boost::program_options): the shipped benchmark problems, the
 // defaults, the [planner] rules of OMPL.app, and every kind of bad input.
 #include "cirrt/io/ProblemFile.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <gtest/gtest.h>
 

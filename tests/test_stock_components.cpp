@@ -2,9 +2,9 @@
 // receding-horizon steer, the minimum-time objective, the goal region, the control space information and the goal
 // region problem definition, and two stock planners end to end on the tunnel.
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
-#include "cirrt/io/ProblemFile.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 #include "cirrt/setup/ControlSetup.h"
+#include "cirrt/setup/ProblemSetup.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 #include "cirrt/spaces/TrajectoryDurationObjective.h"

@@ -4,6 +4,7 @@
 #include "TestUtilities.h"
 
 #include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/setup/ProblemSetup.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <gtest/gtest.h>

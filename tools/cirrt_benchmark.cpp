@@ -14,8 +14,12 @@
 // planner, is I modulo N) partition the benchmark reproducibly, and --jobs N runs N of them at a time.
 // Exit status: 0 done, 1 a run or the database failed, 2 bad input.
 
+#include "cirrt/benchmark/BenchmarkRun.h"
+#include "cirrt/benchmark/BenchmarkRunJson.h"
+#include "cirrt/benchmark/MulticopterBenchmark.h"
 #include "cirrt/io/ProblemFile.h"
-#include "cirrt/tools/MulticopterBenchmark.h"
+#include "cirrt/setup/PlannerSetup.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>

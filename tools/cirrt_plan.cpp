@@ -12,11 +12,10 @@
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
-#include "cirrt/tools/MulticopterBenchmark.h"
-#include "cirrt/tools/PlannerRegistry.h"
+#include "cirrt/setup/PlannerRegistry.h"
+#include "cirrt/setup/PlannerSetup.h"
 
 #include <ompl/base/PlannerData.h>
-#include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
@@ -189,19 +188,11 @@ int main(int argc, char **argv)
     const bool solved = setup->pdef->hasExactSolution();
     const bool approximate = !solved && setup->pdef->hasApproximateSolution();
     auto *cirrt = dynamic_cast<cirrt::CIRRTstar *>(planner.get());
-    cirrt::MulticopterTrajectoryPtr trajectory;
+    std::shared_ptr<const cirrt::MulticopterTrajectory> trajectory;
     if (cirrt != nullptr)
         trajectory = cirrt->getBestTrajectory();
     else if (setup->pdef->hasSolution())
-    {
-        const ompl::base::Path *solution = setup->pdef->getSolutionPath().get();
-        if (const auto *path = dynamic_cast<const ompl::geometric::PathGeometric *>(solution))
-            trajectory = cirrt::MulticopterTrajectory::fromPathGeometric(*path);
-        // a control path is piecewise-constant jerk between its states, and the minimum-jerk primitive between two
-        // states of a constant-jerk arc is that arc: the same trajectory
-        else if (const auto *controls = dynamic_cast<const ompl::control::PathControl *>(solution))
-            trajectory = cirrt::MulticopterTrajectory::fromPathGeometric(controls->asGeometric());
-    }
+        trajectory = cirrt::MulticopterTrajectory::fromPath(setup->pdef->getSolutionPath());
     ompl::base::PlannerData data(setup->si);
     planner->getPlannerData(data);
     (void)status;

@@ -15,7 +15,7 @@
 #include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
-#include "cirrt/tools/MulticopterBenchmark.h"
+#include "cirrt/setup/PlannerSetup.h"
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>

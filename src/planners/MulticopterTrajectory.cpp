@@ -9,6 +9,7 @@
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/control/PathControl.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -244,4 +245,16 @@ cirrt::MulticopterTrajectory::fromPathGeometric(const ompl::geometric::PathGeome
                                                               b->position3(), b->velocity3(), b->acceleration3(), T));
     }
     return trajectory;
+}
+
+std::shared_ptr<const cirrt::MulticopterTrajectory>
+cirrt::MulticopterTrajectory::fromPath(const ompl::base::PathPtr &path)
+{
+    if (auto trajectory = std::dynamic_pointer_cast<const MulticopterTrajectory>(path))
+        return trajectory;
+    if (const auto *geometric = dynamic_cast<const ompl::geometric::PathGeometric *>(path.get()))
+        return fromPathGeometric(*geometric);
+    if (const auto *controls = dynamic_cast<const ompl::control::PathControl *>(path.get()))
+        return fromPathGeometric(controls->asGeometric());
+    return nullptr;
 }

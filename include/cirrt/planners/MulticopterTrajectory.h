@@ -126,6 +126,12 @@ namespace cirrt
             advance in time are skipped. */
         static std::shared_ptr<MulticopterTrajectory> fromPathGeometric(const ompl::geometric::PathGeometric &path);
 
+        /** \brief The trajectory of any planner's solution path on a MulticopterStateSpace: \e path itself when
+            it is a MulticopterTrajectory (CIRRTstar's), fromPathGeometric() of a geometric planner's path, and
+            fromPathGeometric() of the states of a control planner's path (piecewise-constant jerk: the minimum-jerk
+            primitive between the two ends of a constant-jerk arc is that arc). Null for any other path. */
+        static std::shared_ptr<const MulticopterTrajectory> fromPath(const ompl::base::PathPtr &path);
+
         /** \brief States sampled every \e step seconds (and at every segment end and start). */
         ompl::geometric::PathGeometric toPathGeometric(double step) const;
 

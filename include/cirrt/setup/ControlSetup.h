@@ -7,6 +7,7 @@
 #define CIRRT_SETUP_CONTROL_SETUP_
 
 #include "cirrt/io/ProblemFile.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>

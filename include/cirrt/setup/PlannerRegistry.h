@@ -3,8 +3,8 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#ifndef CIRRT_TOOLS_PLANNER_REGISTRY_
-#define CIRRT_TOOLS_PLANNER_REGISTRY_
+#ifndef CIRRT_SETUP_PLANNER_REGISTRY_
+#define CIRRT_SETUP_PLANNER_REGISTRY_
 
 #include <ompl/base/Planner.h>
 

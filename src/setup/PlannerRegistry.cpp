@@ -3,7 +3,7 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#include "cirrt/tools/PlannerRegistry.h"
+#include "cirrt/setup/PlannerRegistry.h"
 
 #include "cirrt/planners/CIRRTstar.h"
 

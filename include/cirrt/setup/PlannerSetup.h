@@ -1,0 +1,49 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#ifndef CIRRT_SETUP_PLANNER_SETUP_
+#define CIRRT_SETUP_PLANNER_SETUP_
+
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/setup/ProblemSetup.h"
+
+#include <ompl/base/Planner.h>
+
+#include <string>
+#include <vector>
+
+namespace cirrt
+{
+    /** \brief A planner of a problem file with everything it runs on. */
+    struct PlannerSetup
+    {
+        /** \brief The planner's registry name ("cirrtstar", "geometric_rrtstar", "control_sst", ...). */
+        std::string type;
+        ProblemSetup setup;
+        /** \brief setup.si for CIRRTstar and the geometric planners, makeControlSpaceInformation() for the
+            control planners. */
+        ompl::base::SpaceInformationPtr si;
+        /** \brief makeGoalRegionProblemDefinition() with the problem's goal.threshold: the same start, goal and
+            minimum-time objective for every planner (CIRRTstar reaches the goal state exactly). */
+        ompl::base::ProblemDefinitionPtr pdef;
+        /** \brief The planner with the entry's parameters and name applied, its problem definition set, set up. */
+        ompl::base::PlannerPtr planner;
+        /** \brief Its name in benchmark logs: OMPL's ("geometric_RRTstar", "control_SST"), or CIRRTstar's
+            name, or the entry's `type.name`. */
+        std::string logName;
+    };
+
+    /** \brief Build the planner of \e entry (of \e problem's [planner] section, or made up with just a type) and
+        everything it runs on. \throws ompl::Exception naming the problem file and line for an unknown or
+        ambiguous planner name, an unknown parameter or a bad value. */
+    PlannerSetup makePlannerSetup(const Problem &problem, const PlannerEntry &entry);
+
+    /** \brief Check the planner entries of \e problem (names and parameters) without running them; returns the
+        name each gets in the log. \throws ompl::Exception naming the file and line of the first bad entry. */
+    std::vector<std::string> checkPlannerEntries(const Problem &problem);
+
+}  // namespace cirrt
+
+#endif

@@ -1,0 +1,88 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/setup/PlannerSetup.h"
+
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/setup/ControlSetup.h"
+#include "cirrt/setup/PlannerRegistry.h"
+
+#include <ompl/util/Exception.h>
+
+cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const PlannerEntry &entry)
+{
+    const auto where = [&](int line)
+    { return problem.source + ": line " + std::to_string(line) + ": planner '" + entry.type + "'"; };
+    std::string full;
+    try
+    {
+        full = cirrt::resolvePlannerName(entry.type);
+    }
+    catch (const ompl::Exception &e)
+    {
+        throw ompl::Exception(where(entry.line) + ": " + e.what());
+    }
+    PlannerSetup r{full, cirrt::makeProblemSetup(problem), nullptr, nullptr, nullptr, ""};
+    r.si = cirrt::isControlPlanner(full) ? cirrt::makeControlSpaceInformation(r.setup, problem) : r.setup.si;
+    r.pdef = cirrt::makeGoalRegionProblemDefinition(r.si, problem, problem.goalThreshold);
+    r.planner = cirrt::allocatePlanner(full, r.si);
+    // the problem's contact time tolerance is CIRRTstar's (an entry's parameter may still override it)
+    if (auto *ours = dynamic_cast<cirrt::CIRRTstar *>(r.planner.get()))
+        ours->setContactTimeTolerance(problem.contactTimeTolerance);
+    for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+    {
+        const auto &[key, value] = entry.parameters[k];
+        const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
+        std::string why;
+        try
+        {
+            if (!r.planner->params().hasParam(key))
+            {
+                std::vector<std::string> names;
+                r.planner->params().getParamNames(names);
+                std::string known;
+                for (const auto &n : names)
+                    known += (known.empty() ? "" : ", ") + n;
+                why = "unknown parameter (" + r.planner->getName() + " has: " + known + ")";
+            }
+            else if (r.planner->params()[key].getRangeSuggestion() == "0,1" && value != "0" && value != "1" &&
+                     value != "true" && value != "false")
+                why = "expected 0 or 1 (or true or false)";  // OMPL would read anything else as true
+            else if (!r.planner->params().setParam(key, value))
+                why = "bad value";
+        }
+        catch (const std::exception &e)  // ompl::Exception from our setters, std::runtime_error from OMPL's
+        {
+            why = e.what();
+        }
+        if (!why.empty())
+            throw ompl::Exception(where(line) + ": parameter '" + key + "' = '" + value + "': " + why);
+    }
+    if (!entry.name.empty())
+        r.planner->setName(entry.name);
+    else if (cirrt::isControlPlanner(full))
+        r.planner->setName(r.planner->getName() + " (jerk)");  // Planner Arena drops "control_" and "geometric_"
+    r.planner->setProblemDefinition(r.pdef);
+    try
+    {
+        r.planner->setup();  // OMPL checks some parameters only here
+    }
+    catch (const std::exception &e)
+    {
+        throw ompl::Exception(where(entry.line) + ": " + e.what());
+    }
+    r.logName = dynamic_cast<const cirrt::CIRRTstar *>(r.planner.get()) != nullptr
+                    ? r.planner->getName()
+                    : (cirrt::isControlPlanner(full) ? "control_" : "geometric_") + r.planner->getName();
+    return r;
+}
+
+std::vector<std::string> cirrt::checkPlannerEntries(const Problem &problem)
+{
+    std::vector<std::string> names;
+    for (const auto &entry : problem.planners)
+        names.push_back(makePlannerSetup(problem, entry).logName);
+    return names;
+}
