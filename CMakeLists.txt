@@ -90,7 +90,15 @@ if(CIRRT_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# Installed executables find the installed library relative to themselves ($ORIGIN/../lib), so that a prefix can
+# be moved and needs no LD_LIBRARY_PATH.
+file(RELATIVE_PATH CIRRT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
 add_subdirectory(tools)
+# cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
+install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
+target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
 
 if(CIRRT_BUILD_DEMOS)
     add_subdirectory(demos)

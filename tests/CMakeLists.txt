@@ -38,4 +38,8 @@ endif()
 if(NOT CIRRT_SANITIZE)
     add_test(NAME ConsumerProject.FindPackageAndLink
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumer)
+    # The installed tools run from a scratch prefix, with no LD_LIBRARY_PATH (their run path finds the library).
+    add_test(NAME InstalledTools.RunFromAPrefix
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_installed_tools.sh ${CMAKE_BINARY_DIR}
+                ${CMAKE_BINARY_DIR}/installed ${PROJECT_SOURCE_DIR}/benchmark_configs)
 endif()

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -32,6 +33,9 @@
 
 #ifndef CIRRT_PLOT_SCRIPT
 #define CIRRT_PLOT_SCRIPT "plot_plan.py"
+#endif
+#ifndef CIRRT_INSTALLED_PLOT_SCRIPT
+#define CIRRT_INSTALLED_PLOT_SCRIPT "../share/cirrt/plot_plan.py"
 #endif
 
 namespace
@@ -60,6 +64,20 @@ namespace
     {
         std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
         return s;
+    }
+
+    /** The plot script: installed beside the tools (bin/../share/cirrt/plot_plan.py), else the source tree's. */
+    std::string plotScript()
+    {
+        std::error_code error;
+        const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+        if (!error)
+        {
+            const std::filesystem::path installed = exe.parent_path() / CIRRT_INSTALLED_PLOT_SCRIPT;
+            if (std::filesystem::is_regular_file(installed, error))
+                return installed.lexically_normal().string();
+        }
+        return CIRRT_PLOT_SCRIPT;
     }
 }  // namespace
 
@@ -229,7 +247,7 @@ int main(int argc, char **argv)
         if (!plotPath.empty())
         {
             const std::string command =
-                std::string("/usr/bin/python3 '") + CIRRT_PLOT_SCRIPT + "' '" + plotPath + "' '" + planPath + "'";
+                "/usr/bin/python3 '" + plotScript() + "' '" + plotPath + "' '" + planPath + "'";
             if (std::system(command.c_str()) != 0)
                 throw ompl::Exception("the plot script failed: " + command);
         }

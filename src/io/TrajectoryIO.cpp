@@ -6,6 +6,7 @@
 #include "cirrt/io/TrajectoryIO.h"
 
 #include "cirrt/spaces/MulticopterStateSpace.h"
+#include "cirrt/util/Format.h"
 
 #include <ompl/util/Exception.h>
 
@@ -35,11 +36,10 @@ namespace
         return text;
     }
 
+    /** Numbers in messages: 17 digits, the double exactly. */
     std::string format(double value)
     {
-        std::ostringstream s;
-        s << std::setprecision(17) << value;
-        return s.str();
+        return cirrt::formatNumber(value, 17);
     }
 
     /** Throws the reader's exception for the key \e path. */
