@@ -34,6 +34,13 @@ if(CIRRT_BUILD_BENCHMARKS)
     add_subdirectory(perf)
 endif()
 
+# The layers of the library (CONTRIBUTING.md): no header or source includes a higher layer; the checker finds one.
+add_test(NAME Layers.NoUpwardInclude COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
+                                             ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.CheckerFindsAnUpwardInclude
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+set_tests_properties(Layers.NoUpwardInclude Layers.CheckerFindsAnUpwardInclude PROPERTIES LABELS layering)
+
 # An outside project links the installed cirrt::cirrt (not with sanitizers: their runtime is not exported).
 if(NOT CIRRT_SANITIZE)
     add_test(NAME ConsumerProject.FindPackageAndLink
