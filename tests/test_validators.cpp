@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
+#include <string>
 
 using cirrt::ConvexObstacle;
 using cirrt::MinimumJerkPrimitive;
@@ -151,6 +153,89 @@ TEST(MulticopterStateValidityChecker, BoundsObstaclesAndThrust)
     s->acceleration()[0] = 5.0;
     EXPECT_TRUE(f.si->isValid(s.get()));
     EXPECT_GE(f.validity->getCheckCount(), 8u);
+}
+
+TEST(MulticopterStateValidityChecker, ExplainsTheFirstRuleAStateBreaks)
+{
+    // Random states around the tunnel, each classified here from the documented rules in their order (state space
+    // bounds: position [0, 6]^2, velocity [-10, 10], acceleration [-20, 20], time [0, 10]; thrust |a - g| in
+    // [11, 25] (narrower than the fixture's, so that both limits are reached); the workspace [0, 6]^2 x [-1, 1]
+    // shrunk by r = 0.1; the walls' boxes grown by r, distance to a box <= r).
+    const Fixture f(0.1);
+    const double r = 0.1;
+    const cirrt::MulticopterStateValidityChecker checker(f.si, f.world, r,
+                                                         cirrt::InputFeasibilityChecker(11.0, 25.0, 20.0, 0.002));
+    using Rule = cirrt::StateViolation::Rule;
+    const auto boxDistance = [](const Vector3 &x, const Vector3 &center, const Vector3 &size)
+    { return ((x - center).cwiseAbs() - size / 2).cwiseMax(0.0).norm(); };
+    const Vector3 centers[] = {{0.25, 2.0, 0.0}, {2.5, 2.75, 0.0}, {2.5, 1.25, 0.0}};
+    const Vector3 sizes[] = {{0.5, 2.0, 2.0}, {4.0, 0.5, 2.0}, {4.0, 0.5, 2.0}};
+    std::mt19937_64 rng(41);
+    std::uniform_real_distribution<double> position(-0.5, 6.5), velocity(-12.0, 12.0), acceleration(-24.0, 24.0),
+        time(-1.0, 11.0), unit(0.0, 1.0);
+    int counts[8] = {};
+    for (int n = 0; n < 20000; ++n)
+    {
+        auto s = f.state(Vector3(position(rng), position(rng), 0.0), Vector3::Zero(), unit(rng) < 0.9 ? 1.0 : time(rng));
+        for (int i = 0; i < 2; ++i)
+        {
+            s->velocity()[i] = unit(rng) < 0.9 ? velocity(rng) / 2 : velocity(rng);
+            s->acceleration()[i] = unit(rng) < 0.8 ? acceleration(rng) / 3 : acceleration(rng);
+        }
+        const Vector3 p = s->position3(), v = s->velocity3(), a = s->acceleration3();
+        Rule expected = Rule::None;
+        unsigned int axis = 0;
+        std::size_t obstacle = 0;
+        const auto firstAxis = [&](const Vector3 &x, double lo, double hi, Rule rule)
+        {
+            for (unsigned int i = 0; i < 2 && expected == Rule::None; ++i)
+                if (x[i] < lo || x[i] > hi)
+                {
+                    expected = rule;
+                    axis = i;
+                }
+        };
+        firstAxis(p, 0.0, 6.0, Rule::PositionBounds);
+        firstAxis(v, -10.0, 10.0, Rule::VelocityBounds);
+        firstAxis(a, -20.0, 20.0, Rule::AccelerationBounds);
+        if (expected == Rule::None && (s->getTime() < 0.0 || s->getTime() > 10.0))
+            expected = Rule::TimeBounds;
+        const double thrust = std::hypot(a.x(), a.y(), 9.81);
+        if (expected == Rule::None && (thrust < 11.0 || thrust > 25.0))
+            expected = Rule::Thrust;
+        const Vector3 low(r, r, -1.0 + r), high(6.0 - r, 6.0 - r, 1.0 - r);
+        for (unsigned int i = 0; i < 3 && expected == Rule::None; ++i)
+            if (p[i] < low[i] || p[i] > high[i])
+            {
+                expected = Rule::Workspace;
+                axis = i;
+            }
+        for (std::size_t k = 0; k < 3 && expected == Rule::None; ++k)
+            if (boxDistance(p, centers[k], sizes[k]) <= r)
+            {
+                expected = Rule::Obstacle;
+                obstacle = k;
+            }
+        const cirrt::StateViolation violation = checker.explain(s.get());
+        ASSERT_EQ(violation.rule, expected) << "state " << n << ": " << violation.message;
+        ASSERT_EQ(checker.isValid(s.get()), expected == Rule::None) << "state " << n;
+        ASSERT_EQ(violation.message.empty(), expected == Rule::None) << "state " << n;
+        if (expected == Rule::Obstacle)
+        {
+            ASSERT_EQ(violation.obstacle, obstacle) << "state " << n;
+            ASSERT_NE(violation.message.find(f.world->getObstacle(obstacle).getName()), std::string::npos);
+        }
+        if (expected != Rule::None && expected != Rule::Obstacle && expected != Rule::Thrust &&
+            expected != Rule::TimeBounds)
+        {
+            ASSERT_EQ(violation.axis, axis) << "state " << n << ": " << violation.message;
+            ASSERT_NE(violation.message.find(std::string("axis ") + "xyz"[axis]), std::string::npos)
+                << violation.message;
+        }
+        ++counts[static_cast<int>(expected)];
+    }
+    for (int k = 0; k < 8; ++k)
+        EXPECT_GT(counts[k], 20) << "rule " << k << " is not exercised";
 }
 
 TEST(MulticopterValidators, RejectBadConstruction)

@@ -12,6 +12,7 @@
 #include <ompl/util/Exception.h>
 #include <boost/container/small_vector.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -83,6 +84,8 @@ cirrt::StateViolation::Rule cirrt::MulticopterStateValidityChecker::firstViolati
             }
     boost::container::small_vector<std::size_t, 16> candidates;
     world_->queryBox(Eigen::AlignedBox3d(x.array() - radius_, x.array() + radius_), candidates);
+    if (detail != nullptr)  // the obstacle of lowest index that contains the state, whatever the broad phase's order
+        std::sort(candidates.begin(), candidates.end());
     for (const std::size_t i : candidates)
         if (world_->getObstacle(i).contains(x, radius_))
         {

@@ -57,13 +57,10 @@ bool cirrt::MulticopterGoalRegion::contains(const KinematicState &state) const
 bool cirrt::MulticopterGoalRegion::contains(const KinematicState &goal, double tolerance, EndStateConstraint constraint,
                                             const KinematicState &state, unsigned int d)
 {
-    const bool velocityFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                               constraint == EndStateConstraint::PositionVelocity;
-    const bool accelerationFixed = constraint == EndStateConstraint::PositionVelocityAcceleration ||
-                                   constraint == EndStateConstraint::PositionAcceleration;
+    const auto fixed = fixedComponents(constraint);
     return (state.position - goal.position).head(d).norm() <= tolerance &&
-           (!velocityFixed || state.velocity.head(d) == goal.velocity.head(d)) &&
-           (!accelerationFixed || state.acceleration.head(d) == goal.acceleration.head(d));
+           (!fixed[1] || state.velocity.head(d) == goal.velocity.head(d)) &&
+           (!fixed[2] || state.acceleration.head(d) == goal.acceleration.head(d));
 }
 
 Eigen::Vector3d cirrt::MulticopterGoalRegion::sampleBall(ompl::RNG &rng, unsigned int d, double radius)

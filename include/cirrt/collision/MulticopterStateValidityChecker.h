@@ -36,7 +36,7 @@ namespace cirrt
         Rule rule{Rule::None};
         /** \brief The axis (0, 1, 2) of a bounds or workspace rule. */
         unsigned int axis{0};
-        /** \brief The obstacle's index in the world (Rule::Obstacle). */
+        /** \brief The lowest index of an obstacle that contains the state (Rule::Obstacle). */
         std::size_t obstacle{0};
         /** \brief What is wrong, with the values, e.g. "velocity (0, -12) outside the velocity bounds [-10, 10]
             on axis y"; empty for a valid state. */

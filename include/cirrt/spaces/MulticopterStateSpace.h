@@ -6,6 +6,7 @@
 #ifndef CIRRT_SPACES_MULTICOPTER_STATE_SPACE_
 #define CIRRT_SPACES_MULTICOPTER_STATE_SPACE_
 
+#include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
 #include <ompl/base/StateSpace.h>
@@ -122,6 +123,12 @@ namespace cirrt
             Eigen::Vector3d acceleration3() const
             {
                 return widen(acceleration());
+            }
+
+            /** \brief Position, velocity and acceleration as 3-vectors (z = 0 in planar problems). */
+            KinematicState kinematicState() const
+            {
+                return {position3(), velocity3(), acceleration3()};
             }
 
             /** \brief Set position, velocity and acceleration from 3-vectors (z ignored in planar problems). */
