@@ -3,11 +3,15 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-// What the command-line tools share: the error of a bad argument (exit status 2) and the number parser.
+// What the command-line tools share: the error of a bad argument (exit status 2), the number parsers and the
+// reader that walks argv.
 
 #ifndef CIRRT_TOOLS_COMMAND_LINE_
 #define CIRRT_TOOLS_COMMAND_LINE_
 
+#include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +43,133 @@ namespace cirrt_tools
                            std::to_string(hi) + "], got '" + text + "'");
         return value;
     }
+
+    /** \brief \e text as a finite number (strtod's syntax, the whole text), or nothing: for the options whose
+        bounds and messages are their own. */
+    inline std::optional<double> parseFinite(const std::string &text)
+    {
+        char *end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(value))
+            return std::nullopt;
+        return value;
+    }
+
+    /** \brief \e text as an integer >= \e minimum: decimal digits only, at most \e maxDigits of them.
+        \throws BadInput "OPTION: expected EXPECTED, got 'TEXT'" otherwise, where an empty \e expected says
+        "an integer >= MINIMUM". */
+    inline unsigned long parseInteger(const std::string &option, const std::string &text, unsigned long minimum,
+                                      const std::string &expected = "", std::size_t maxDigits = 12)
+    {
+        if (text.empty() || text.size() > maxDigits || text.find_first_not_of("0123456789") != std::string::npos ||
+            std::stoul(text) < minimum)
+            throw BadInput(option + ": expected " +
+                           (expected.empty() ? "an integer >= " + std::to_string(minimum) : expected) + ", got '" +
+                           text + "'");
+        return std::stoul(text);
+    }
+
+    /** \brief Slice \e index of \e count of a sharded experiment (0 <= index < count). */
+    struct Shard
+    {
+        unsigned long index = 0, count = 1;
+    };
+
+    /** \brief \e text ("I/N") as a shard: I and N as parseInteger() reads them (I >= 0, N >= \e minCount, with
+        \e expected), then 0 <= I < N. \throws BadInput naming \e option and \e text otherwise. */
+    inline Shard parseShard(const std::string &option, const std::string &text, unsigned long minCount,
+                            const std::string &expected = "")
+    {
+        const auto slash = text.find('/');
+        if (slash == std::string::npos)
+            throw BadInput(option + ": expected I/N, got '" + text + "'");
+        Shard shard;
+        shard.index = parseInteger(option, text.substr(0, slash), 0, expected);
+        shard.count = parseInteger(option, text.substr(slash + 1), minCount, expected);
+        if (shard.count == 0 || shard.index >= shard.count)
+            throw BadInput(option + ": expected 0 <= I < N, got '" + text + "'");
+        return shard;
+    }
+
+    /** \brief Walks a tool's arguments: next() moves to the next one (an option's name or a positional
+        argument), value() and the parsers take the current option's argument.
+
+        \code
+        for (cirrt_tools::ArgumentReader args(argc, argv); args.next();)
+            if (args.current() == "--time")
+                time = args.number(0.01, 3600);
+            else if (args.isOption())
+                throw args.unknownOption();
+            else
+                paths.push_back(args.current());
+        \endcode */
+    class ArgumentReader
+    {
+    public:
+        ArgumentReader(int argc, char **argv) : argc_(argc), argv_(argv)
+        {
+        }
+
+        /** \brief Move to the next argument; false after the last. */
+        bool next()
+        {
+            if (index_ + 1 >= argc_)
+                return false;
+            current_ = argv_[++index_];
+            return true;
+        }
+
+        /** \brief The current argument: an option's name or a positional argument. */
+        const std::string &current() const
+        {
+            return current_;
+        }
+
+        /** \brief Whether the current argument is an option (it starts with '-'). */
+        bool isOption() const
+        {
+            return !current_.empty() && current_[0] == '-';
+        }
+
+        /** \brief The current option's argument (the next one, whatever it is).
+            \throws BadInput "OPTION: missing value" after the last argument. */
+        std::string value()
+        {
+            if (index_ + 1 >= argc_)
+                throw BadInput(current_ + ": missing value");
+            return argv_[++index_];
+        }
+
+        /** \brief The current option's argument as parseNumber() reads it. */
+        double number(double lo, double hi, const std::string &what = "number")
+        {
+            return parseNumber(current_, value(), lo, hi, what);
+        }
+
+        /** \brief The current option's argument as parseInteger() reads it, with "a non-negative integer". */
+        unsigned long integer(std::size_t maxDigits = 12)
+        {
+            return parseInteger(current_, value(), 0, "a non-negative integer", maxDigits);
+        }
+
+        /** \brief The current option's argument as a positive integer ("an integer >= 1"). */
+        unsigned long count()
+        {
+            return parseInteger(current_, value(), 1);
+        }
+
+        /** \brief The error of an unknown option: "OPTION: unknown option". */
+        BadInput unknownOption() const
+        {
+            return BadInput(current_ + ": unknown option");
+        }
+
+    private:
+        int argc_;
+        char **argv_;
+        int index_ = 0;
+        std::string current_;
+    };
 }  // namespace cirrt_tools
 
 #endif
