@@ -38,11 +38,6 @@ namespace
 {
     using cirrt_tools::BadInput;
 
-    double positiveNumber(const std::string &option, const std::string &text, double lo, double hi)
-    {
-        return cirrt_tools::parseNumber(option, text, lo, hi, "number of seconds");
-    }
-
     const char *usage =
         "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE]\n"
         "                  [--csv-step SEC] [--plot FILE] [--quiet]\n"
@@ -74,44 +69,35 @@ int main(int argc, char **argv)
     ompl::base::PlannerPtr planner;
     try
     {
-        for (int i = 1; i < argc; ++i)
+        for (cirrt_tools::ArgumentReader args(argc, argv); args.next();)
         {
-            const std::string arg = argv[i];
-            const auto value = [&]() -> std::string
-            {
-                if (i + 1 >= argc)
-                    throw BadInput(arg + ": missing value");
-                return argv[++i];
-            };
+            const std::string &arg = args.current();
             if (arg == "--help" || arg == "-h")
             {
                 std::cout << usage;
                 return 0;
             }
             if (arg == "--planner")
-                plannerName = lower(value());
+                plannerName = lower(args.value());
             else if (arg == "--time")
-                time = positiveNumber(arg, value(), 1e-3, 1e6);
+                time = args.number(1e-3, 1e6, "number of seconds");
             else if (arg == "--seed")
             {
-                const std::string text = value();
-                if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 18)
-                    throw BadInput("--seed: expected a non-negative integer, got '" + text + "'");
-                seed = std::stoul(text);
+                seed = args.integer(18);
                 haveSeed = true;
             }
             else if (arg == "--json")
-                jsonPath = value();
+                jsonPath = args.value();
             else if (arg == "--csv")
-                csvPath = value();
+                csvPath = args.value();
             else if (arg == "--csv-step")
-                csvStep = positiveNumber(arg, value(), 1e-4, 1e3);
+                csvStep = args.number(1e-4, 1e3, "number of seconds");
             else if (arg == "--plot")
-                plotPath = value();
+                plotPath = args.value();
             else if (arg == "--quiet")
                 quiet = true;
-            else if (!arg.empty() && arg[0] == '-')
-                throw BadInput(arg + ": unknown option");
+            else if (args.isOption())
+                throw args.unknownOption();
             else if (problemPath.empty())
                 problemPath = arg;
             else

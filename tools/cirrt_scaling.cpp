@@ -34,7 +34,6 @@ namespace
         "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]\n";
 
     using cirrt_tools::BadInput;
-    using cirrt_tools::parseNumber;
 }  // namespace
 
 int main(int argc, char **argv)
@@ -46,27 +45,22 @@ int main(int argc, char **argv)
     cirrt::Problem problem;
     try
     {
-        for (int i = 1; i < argc; ++i)
+        for (cirrt_tools::ArgumentReader args(argc, argv); args.next();)
         {
-            const std::string arg = argv[i];
-            const auto value = [&]() -> std::string {
-                if (i + 1 >= argc)
-                    throw BadInput(arg + ": missing value");
-                return argv[++i];
-            };
+            const std::string &arg = args.current();
             if (arg == "--csv")
-                csvPath = value();
+                csvPath = args.value();
             else if (arg == "--time")
-                time = parseNumber(arg, value(), 0.01, 3600);
+                time = args.number(0.01, 3600);
             else if (arg == "--seed")
-                seed = static_cast<unsigned long>(parseNumber(arg, value(), 0, 4294967295.0));
+                seed = static_cast<unsigned long>(args.number(0, 4294967295.0));
             else if (arg == "--index")
             {
-                index = value();
+                index = args.value();
                 if (index != "on" && index != "off" && index != "default")
                     throw BadInput("--index: expected on, off or default, got '" + index + "'");
             }
-            else if (!arg.empty() && arg[0] == '-')
+            else if (args.isOption())
                 throw BadInput("unknown option " + arg);
             else if (problemPath.empty())
                 problemPath = arg;
