@@ -5,6 +5,7 @@ target_compile_options(primitive_demo PRIVATE ${CIRRT_WARNINGS})
 
 add_executable(monte_carlo monte_carlo.cpp)
 target_link_libraries(monte_carlo PRIVATE cirrt::cirrt Threads::Threads)
+target_include_directories(monte_carlo PRIVATE ${PROJECT_SOURCE_DIR}/tools)  # tools/CommandLine.h
 target_compile_options(monte_carlo PRIVATE ${CIRRT_WARNINGS})
 
 add_executable(ci_vs_ce ci_vs_ce.cpp)

@@ -14,6 +14,7 @@
 // experiment and can be merged by concatenating their CSV files. --csv writes one row per run and checkpoint,
 // --summary the medians per planner and checkpoint (what demos/plot_monte_carlo.py draws).
 
+#include "CommandLine.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/ProblemSetup.h"
 
@@ -29,6 +30,7 @@
 #include <iostream>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -66,76 +68,83 @@ namespace
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
-    [[noreturn]] void bad(const std::string &message)
-    {
-        std::cerr << "monte_carlo: " << message << "\n"
-                  << "usage: monte_carlo PROBLEM.cfg [--runs N] [--time SEC] [--jobs N] [--shard I/N] [--seed BASE]\n"
-                     "                   [--csv FILE] [--summary FILE]\n";
-        std::exit(2);
-    }
+    const char *usage =
+        "usage: monte_carlo PROBLEM.cfg [--runs N] [--time SEC] [--jobs N] [--shard I/N] [--seed BASE]\n"
+        "                   [--csv FILE] [--summary FILE]\n";
 
-    unsigned long integer(const std::string &option, const std::string &text)
+    /** What the command line asks for. */
+    struct Options
     {
-        if (text.empty() || text.size() > 12 || text.find_first_not_of("0123456789") != std::string::npos)
-            bad(option + ": expected a non-negative integer, got '" + text + "'");
-        return std::stoul(text);
+        std::string problemPath, csvPath, summaryPath;
+        unsigned long runs = 100, jobs = 2, shard = 0, shards = 1, seedBase = 1;
+        double budget = 1.0;
+    };
+
+    /** The options of \e argv; throws cirrt_tools::BadInput on a bad one. */
+    Options readOptions(int argc, char **argv)
+    {
+        using cirrt_tools::BadInput;
+        Options o;
+        for (cirrt_tools::ArgumentReader args(argc, argv); args.next();)
+        {
+            const std::string &arg = args.current();
+            if (arg == "--runs")
+                o.runs = args.integer();
+            else if (arg == "--jobs")
+                o.jobs = args.integer();
+            else if (arg == "--seed")
+                o.seedBase = args.integer();
+            else if (arg == "--time")
+            {
+                const std::string text = args.value();
+                const std::optional<double> budget = cirrt_tools::parseFinite(text);
+                if (!budget || !(*budget >= 0.01))
+                    throw BadInput("--time: expected a number of seconds >= 0.01, got '" + text + "'");
+                o.budget = *budget;
+            }
+            else if (arg == "--shard")
+            {
+                const cirrt_tools::Shard shard =
+                    cirrt_tools::parseShard(arg, args.value(), 0, "a non-negative integer");
+                o.shard = shard.index;
+                o.shards = shard.count;
+            }
+            else if (arg == "--csv")
+                o.csvPath = args.value();
+            else if (arg == "--summary")
+                o.summaryPath = args.value();
+            else if (args.isOption())
+                throw args.unknownOption();
+            else if (o.problemPath.empty())
+                o.problemPath = arg;
+            else
+                throw BadInput(arg + ": only one problem file is accepted");
+        }
+        if (o.problemPath.empty())
+            throw BadInput("missing the problem file");
+        if (o.runs == 0 || o.jobs == 0)
+            throw BadInput("--runs and --jobs must be positive");
+        return o;
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string problemPath, csvPath, summaryPath;
-    unsigned long runs = 100, jobs = 2, shard = 0, shards = 1, seedBase = 1;
-    double budget = 1.0;
-    for (int i = 1; i < argc; ++i)
+    Options options;
+    try
     {
-        const std::string arg = argv[i];
-        const auto value = [&]() -> std::string
-        {
-            if (i + 1 >= argc)
-                bad(arg + ": missing value");
-            return argv[++i];
-        };
-        if (arg == "--runs")
-            runs = integer(arg, value());
-        else if (arg == "--jobs")
-            jobs = integer(arg, value());
-        else if (arg == "--seed")
-            seedBase = integer(arg, value());
-        else if (arg == "--time")
-        {
-            const std::string text = value();
-            char *end = nullptr;
-            budget = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0' || !(budget >= 0.01) || !std::isfinite(budget))
-                bad("--time: expected a number of seconds >= 0.01, got '" + text + "'");
-        }
-        else if (arg == "--shard")
-        {
-            const std::string text = value();
-            const auto slash = text.find('/');
-            if (slash == std::string::npos)
-                bad("--shard: expected I/N, got '" + text + "'");
-            shard = integer(arg, text.substr(0, slash));
-            shards = integer(arg, text.substr(slash + 1));
-            if (shards == 0 || shard >= shards)
-                bad("--shard: expected 0 <= I < N, got '" + text + "'");
-        }
-        else if (arg == "--csv")
-            csvPath = value();
-        else if (arg == "--summary")
-            summaryPath = value();
-        else if (!arg.empty() && arg[0] == '-')
-            bad(arg + ": unknown option");
-        else if (problemPath.empty())
-            problemPath = arg;
-        else
-            bad(arg + ": only one problem file is accepted");
+        options = readOptions(argc, argv);
     }
-    if (problemPath.empty())
-        bad("missing the problem file");
-    if (runs == 0 || jobs == 0)
-        bad("--runs and --jobs must be positive");
+    catch (const cirrt_tools::BadInput &e)
+    {
+        std::cerr << "monte_carlo: " << e.what() << "\n" << usage;
+        return 2;
+    }
+    const std::string &problemPath = options.problemPath, &csvPath = options.csvPath,
+                      &summaryPath = options.summaryPath;
+    const unsigned long runs = options.runs, jobs = options.jobs, shard = options.shard, shards = options.shards,
+                        seedBase = options.seedBase;
+    const double budget = options.budget;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
     cirrt::Problem problem;
