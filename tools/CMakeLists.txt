@@ -88,7 +88,8 @@ if(CIRRT_BUILD_TESTS)
     set_tests_properties(PlotPlan.BadInputExits2 PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent.json(.|\n)*EXIT2")
 endif()
 
-add_executable(cirrt_benchmark cirrt_benchmark.cpp)
+add_executable(cirrt_benchmark cirrt_benchmark.cpp benchmark/Options.cpp benchmark/RunPlan.cpp benchmark/Workers.cpp
+    benchmark/Logs.cpp)
 target_link_libraries(cirrt_benchmark PRIVATE cirrt::cirrt)
 target_compile_options(cirrt_benchmark PRIVATE ${CIRRT_WARNINGS})
 install(TARGETS cirrt_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
