@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 
 using cirrt::CIRRTstar;
 using cirrt::MulticopterStateSpace;
@@ -312,10 +313,17 @@ TEST(CIRRTstar, ParametersAndProgressProperties)
     EXPECT_FALSE(p->getCollisionInclusive());
     EXPECT_TRUE(p->params().setParam("goal_bias", "0.1"));
     EXPECT_EQ(p->getGoalBias(), 0.1);
-    // out-of-range values are errors (ompl::Exception naming the parameter), not silently kept
-    EXPECT_THROW(p->params().setParam("goal_bias", "2"), ompl::Exception);
-    EXPECT_THROW(p->params().setParam("contact_time_tolerance", "0"), ompl::Exception);
+    // out-of-range values are refused as OMPL's ParamSet refuses them: false (and a warning), the value kept; the
+    // setters throw std::invalid_argument, the only exception OMPL's SpecificParam::setValue() catches
+    EXPECT_FALSE(p->params().setParam("goal_bias", "2"));
+    EXPECT_FALSE(p->params().setParam("contact_time_tolerance", "0"));
+    EXPECT_FALSE(p->params().setParam("time_horizon", "-1"));
+    EXPECT_FALSE(p->params().setParam("free_end_fraction", "1.5"));
     EXPECT_EQ(p->getGoalBias(), 0.1);
+    EXPECT_EQ(p->getContactTimeTolerance(), 1e-3);
+    EXPECT_EQ(p->getTimeHorizon(), 0.0);
+    EXPECT_TRUE(p->params().setParam("contact_time_tolerance", "0.002"));
+    EXPECT_EQ(p->getContactTimeTolerance(), 0.002);
     EXPECT_FALSE(p->params().setParam("no_such_parameter", "1"));
     const auto &props = p->getPlannerProgressProperties();
     for (const char *name : {"best cost REAL", "iterations INTEGER", "nodes INTEGER", "collision nodes INTEGER"})
@@ -375,11 +383,12 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
 {
     const Tunnel t;
     CIRRTstar p(t.si);
-    EXPECT_THROW(p.setTimeHorizon(1e308), ompl::Exception);
-    EXPECT_THROW(p.setTimeHorizon(-1), ompl::Exception);
-    EXPECT_THROW(p.setContactTimeTolerance(1e300), ompl::Exception);
-    EXPECT_THROW(p.setContactTimeTolerance(1e-300), ompl::Exception);  // was a stack overflow
-    EXPECT_THROW(p.setGoalBias(std::nan("")), ompl::Exception);
+    EXPECT_THROW(p.setTimeHorizon(1e308), std::invalid_argument);
+    EXPECT_THROW(p.setTimeHorizon(-1), std::invalid_argument);
+    EXPECT_THROW(p.setContactTimeTolerance(1e300), std::invalid_argument);
+    EXPECT_THROW(p.setContactTimeTolerance(1e-300), std::invalid_argument);  // was a stack overflow
+    EXPECT_THROW(p.setGoalBias(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(p.setPropagationPathBias(-0.1), std::invalid_argument);
     p.setTimeHorizon(5000);  // accepted, and capped to the state space's time bound (10 s) when sampling
     p.setProblemDefinition(t.pdef);
     p.setup();

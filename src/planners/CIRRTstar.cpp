@@ -18,6 +18,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace
 {
@@ -110,7 +111,7 @@ void cirrt::CIRRTstar::setPropagationPathBias(double bias)
 double cirrt::CIRRTstar::probability(const char *parameter, double value) const
 {
     if (!(value >= 0.0 && value <= 1.0))
-        throw ompl::Exception(getName() + ": " + parameter + " must be in [0, 1], got " + formatNumber(value));
+        throw std::invalid_argument(getName() + ": " + parameter + " must be in [0, 1], got " + formatNumber(value));
     return value;
 }
 
@@ -122,8 +123,8 @@ void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
 void cirrt::CIRRTstar::setTimeHorizon(double timeHorizon)
 {
     if (!(timeHorizon >= 0.0 && timeHorizon <= 1e6))
-        throw ompl::Exception(getName() + ": time_horizon must be in [0, 1e6] s (0: the state space's), got " +
-                              formatNumber(timeHorizon));
+        throw std::invalid_argument(getName() + ": time_horizon must be in [0, 1e6] s (0: the state space's), got " +
+                                    formatNumber(timeHorizon));
     timeHorizon_ = timeHorizon;
 }
 
@@ -149,8 +150,8 @@ void cirrt::CIRRTstar::setNeighbourIndexMinNodes(unsigned int nodes)
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 {
     if (!(tolerance >= 1e-6 && tolerance <= 1.0))
-        throw ompl::Exception(getName() + ": contact_time_tolerance must be in [1e-6, 1] s, got " +
-                              formatNumber(tolerance));
+        throw std::invalid_argument(getName() + ": contact_time_tolerance must be in [1e-6, 1] s, got " +
+                                    formatNumber(tolerance));
     contactTimeTolerance_ = tolerance;
     if (validator_)
         setup_ = false;  // the detector is rebuilt

@@ -17,6 +17,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -34,6 +35,41 @@
 
 namespace
 {
+    /** While it lives, OMPL's warnings are kept (the last one), not printed: params().setParam() reports a setter's
+        std::invalid_argument only as a warning and false. */
+    class WarningCapture : public ompl::msg::OutputHandler
+    {
+    public:
+        WarningCapture() : previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
+        {
+            ompl::msg::useOutputHandler(this);
+            ompl::msg::setLogLevel(std::min(level_, ompl::msg::LOG_WARN));
+        }
+        ~WarningCapture() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+            ompl::msg::setLogLevel(level_);
+        }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *filename, int line) override
+        {
+            if (level >= ompl::msg::LOG_WARN)
+                last_ = text;
+            else if (previous_ != nullptr && level >= level_)
+                previous_->log(text, level, filename, line);
+        }
+        /** \brief The setter's message (OMPL's prefix removed), or "bad value" without one. */
+        std::string reason() const
+        {
+            const std::size_t colon = last_.find("': ");
+            return last_.empty() ? "bad value" : colon == std::string::npos ? last_ : last_.substr(colon + 3);
+        }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        ompl::msg::LogLevel level_;
+        std::string last_;
+    };
+
     std::string format(double value)
     {
         if (std::isinf(value))
@@ -154,10 +190,10 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
             else if (r.planner->params()[key].getRangeSuggestion() == "0,1" && value != "0" && value != "1" &&
                      value != "true" && value != "false")
                 why = "expected 0 or 1 (or true or false)";  // OMPL would read anything else as true
-            else if (!r.planner->params().setParam(key, value))
-                why = "bad value";
+            else if (WarningCapture capture; !r.planner->params().setParam(key, value))
+                why = capture.reason();  // our setters' std::invalid_argument, which OMPL logs
         }
-        catch (const std::exception &e)  // ompl::Exception from our setters, std::runtime_error from OMPL's
+        catch (const std::exception &e)  // OMPL's conversion errors (std::runtime_error)
         {
             why = e.what();
         }

@@ -60,7 +60,9 @@ namespace cirrt
         passes the ReachabilityTest (necessary conditions of the state and jerk bounds), which only drops
         connections the full check would reject.
 
-        Parameters: see the constructor's declareParam calls and the README. Progress properties: "best cost"
+        Parameters: see the constructor's declareParam calls and the README; their setters throw
+        std::invalid_argument on a value out of range, which params().setParam() turns into false and a warning
+        naming the parameter and the range, as OMPL's own parameters do. Progress properties: "best cost"
         (best trajectory time), "iterations", "nodes", "collision nodes". */
     class CIRRTstar : public ompl::base::Planner
     {
@@ -89,7 +91,9 @@ namespace cirrt
 
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /** \brief Probability eta_f of sampling the goal state (default 0.05, the paper's goal sampling rate). */
+        /** \brief Probability eta_f of sampling the goal state (default 0.05, the paper's goal sampling rate).
+            \throws std::invalid_argument naming the parameter unless \e goalBias is in [0, 1] (the exception OMPL's
+            ParamSet::setParam() turns into false and a logged warning). */
         void setGoalBias(double goalBias);
         double getGoalBias() const
         {
@@ -104,7 +108,8 @@ namespace cirrt
         }
 
         /** \brief The overestimate of the trajectory time that bounds sampled times until a trajectory is found
-            (s). 0 (default) uses the state space's time horizon. */
+            (s). 0 (default) uses the state space's time horizon. \throws std::invalid_argument unless it is in
+            [0, 1e6]. */
         void setTimeHorizon(double timeHorizon);
         double getTimeHorizon() const
         {
@@ -129,7 +134,8 @@ namespace cirrt
             cheapest continuation. Under tight input limits (the jerk bounds of hysst_tunnel.cfg) most random
             full states are out of reach, and these samples keep the tree growing. The validity pre-check of such
             a sample sees it at rest (velocity and acceleration 0): a position where the vehicle cannot hover
-            (thrust limits that exclude g) is not sampled this way; the connection itself is checked in full. */
+            (thrust limits that exclude g) is not sampled this way; the connection itself is checked in full.
+            \throws std::invalid_argument unless \e fraction is in [0, 1]. */
         void setFreeEndFraction(double fraction);
         double getFreeEndFraction() const
         {
@@ -145,7 +151,7 @@ namespace cirrt
             exists, the node is one of the best trajectory's with probability setPropagationPathBias(). The minimum-jerk
            primitive between two states of a constant-jerk arc is that arc, so such a sample can be reached within the
            jerk limits by construction, where a uniform full state rarely is. Without a finite jerk box the samples are
-            uniform. */
+            uniform. \throws std::invalid_argument unless \e fraction is in [0, 1]. */
         void setPropagationFraction(double fraction);
         double getPropagationFraction() const
         {
@@ -155,7 +161,8 @@ namespace cirrt
         /** \brief Of the samples of setPropagationFraction(), the fraction propagated from a node of the best
             trajectory so far (uniform over its nodes but the last) rather than from any node (default 0.5; no
             effect while there is no trajectory or without propagation): it refines the best trajectory, whose
-            nodes are a vanishing fraction of a large tree. */
+            nodes are a vanishing fraction of a large tree. \throws std::invalid_argument unless \e bias is in
+            [0, 1]. */
         void setPropagationPathBias(double bias);
         double getPropagationPathBias() const
         {
@@ -183,7 +190,8 @@ namespace cirrt
         }
 
         /** \brief Time tolerance of the first-contact search (s, default 1e-3, the detector's default; in
-            [1e-6, 1]): the pre-collision state is at most this long before the true contact. */
+            [1e-6, 1]): the pre-collision state is at most this long before the true contact.
+            \throws std::invalid_argument outside [1e-6, 1]. */
         void setContactTimeTolerance(double tolerance);
         double getContactTimeTolerance() const
         {
@@ -321,7 +329,8 @@ namespace cirrt
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
 
-        /** \brief \e value if it is in [0, 1]. \throws ompl::Exception naming \e parameter otherwise. */
+        /** \brief \e value if it is in [0, 1]. \throws std::invalid_argument naming \e parameter otherwise (the
+            setters are reached through declareParam: OMPL's SpecificParam::setValue() catches only that type). */
         double probability(const char *parameter, double value) const;
 
         /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
