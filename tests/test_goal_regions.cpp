@@ -340,8 +340,8 @@ TEST(GoalRegion, SamplingParametersAreChecked)
     for (const char *name : {"free_end_fraction", "propagation_fraction", "propagation_path_bias"})
     {
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
-        EXPECT_THROW(planner.params().setParam(name, "1.5"), ompl::Exception) << name;
-        EXPECT_THROW(planner.params().setParam(name, "-0.1"), ompl::Exception) << name;
+        EXPECT_FALSE(planner.params().setParam(name, "1.5")) << name;  // refused, as OMPL's ParamSet refuses
+        EXPECT_FALSE(planner.params().setParam(name, "-0.1")) << name;
         EXPECT_TRUE(planner.params().setParam(name, "0.25")) << name;
         EXPECT_EQ(planner.params()[name].getValue(), "0.25") << name;
     }
