@@ -1,16 +1,20 @@
 // Tests of CIRRTstar (seed paper, Sec. III, Algorithms 1-4) on the tunnel of Sec. IV: solved in both modes, the
-// returned trajectory validated independently, determinism, termination, clear(), PlannerData tags.
+// returned trajectory validated independently, determinism, termination, clear(), PlannerData tags, and OMPL's
+// contracts: parameters through ParamSet, the optimization objective and its cost threshold, the solutions held by
+// the problem definition. Every planner run is bounded by iterations or the solution, never by wall time.
 #include "TestUtilities.h"
 
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/collision/RestitutionCollisionModel.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/spaces/TrajectoryDurationObjective.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -18,6 +22,8 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 using cirrt::CIRRTstar;
 using cirrt::MulticopterStateSpace;
@@ -178,6 +184,17 @@ namespace
     {
         return ompl::base::PlannerTerminationCondition([p, n] { return p->getIterationCount() >= n; });
     }
+
+    /** Every improvement the planner reports to the problem definition's intermediate solution callback:
+        (iteration, cost). */
+    using Improvements = std::vector<std::pair<std::uint64_t, double>>;
+    void recordImprovements(const Tunnel &t, const std::shared_ptr<CIRRTstar> &p, Improvements &out)
+    {
+        t.pdef->setIntermediateSolutionCallback(
+            [p, &out](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                      const ompl::base::Cost cost) { out.emplace_back(p->getIterationCount(), cost.value()); });
+    }
+
 }  // namespace
 
 TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
@@ -397,4 +414,90 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
     p.getPlannerData(data);
     for (unsigned int i = 0; i < data.numVertices(); ++i)
         EXPECT_LE(data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>()->getTime(), 10.0);
+}
+
+TEST(CIRRTstar, WithoutAnObjectiveItMinimisesTheTrajectoryDuration)
+{
+    const Tunnel t;
+    ASSERT_FALSE(t.pdef->hasOptimizationObjective());
+    const auto p = planner(t, true, 3);  // (setup())
+    const auto opt = t.pdef->getOptimizationObjective();
+    ASSERT_TRUE(opt);
+    EXPECT_NE(dynamic_cast<const cirrt::TrajectoryDurationObjective *>(opt.get()), nullptr);
+    p->solve(iterations(p, 1500));
+    ASSERT_TRUE(t.pdef->hasExactSolution());
+    // the cost of the solution under the objective (the motions between its segments' end states) is the best time
+    EXPECT_NEAR(t.pdef->getSolutionPath()->cost(opt).value(), p->getBestTime(), 1e-9);
+}
+
+TEST(CIRRTstar, RefusesAnObjectiveItDoesNotOptimise)
+{
+    const Tunnel t;
+    t.pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(t.si));
+    CIRRTstar p(t.si);
+    p.setProblemDefinition(t.pdef);
+    EXPECT_THROW(p.setup(), ompl::Exception);
+    // a subclass of the duration objective is the duration
+    struct Derived : cirrt::TrajectoryDurationObjective
+    {
+        using cirrt::TrajectoryDurationObjective::TrajectoryDurationObjective;
+    };
+    t.pdef->setOptimizationObjective(std::make_shared<Derived>(t.si));
+    CIRRTstar q(t.si);
+    q.setProblemDefinition(t.pdef);
+    EXPECT_NO_THROW(q.setup());
+    // an objective replaced after setup() is checked by solve()
+    t.pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(t.si));
+    EXPECT_THROW(q.solve(ompl::base::PlannerTerminationCondition([&q] { return q.getIterationCount() >= 10; })),
+                 ompl::Exception);
+}
+
+TEST(CIRRTstar, StopsAtTheFirstSolutionThatMeetsTheCostThreshold)
+{
+    // The reference: the same seed without a threshold, its improvements (iteration, time). With a threshold the
+    // planner must follow the same sequence (the runs are deterministic) and stop in the iteration of the first
+    // improvement at or below the threshold.
+    constexpr std::uint64_t budget = 4000;
+    Improvements reference;
+    {
+        const Tunnel t;
+        const auto p = planner(t, true, 4);
+        recordImprovements(t, p, reference);
+        p->solve(iterations(p, budget));
+        EXPECT_EQ(p->getIterationCount(), budget);  // the default threshold (0) is never met
+    }
+    ASSERT_GE(reference.size(), 3u);
+    const auto firstAtOrBelow = [&reference](double threshold) {
+        for (const auto &r : reference)
+            if (r.second <= threshold)
+                return r;
+        return std::pair<std::uint64_t, double>(0, 0.0);
+    };
+    // a threshold between two improvements, and one equal to an improvement (at the threshold: met)
+    const double between = 0.5 * (reference[1].second + reference[2].second);
+    for (const double threshold : {between, reference[2].second})
+    {
+        SCOPED_TRACE("threshold " + std::to_string(threshold));
+        const auto expected = firstAtOrBelow(threshold);
+        ASSERT_GT(expected.first, 0u);
+        const Tunnel t;
+        auto opt = std::make_shared<cirrt::TrajectoryDurationObjective>(t.si);
+        opt->setCostThreshold(ompl::base::Cost(threshold));
+        t.pdef->setOptimizationObjective(opt);
+        const auto p = planner(t, true, 4);
+        Improvements improvements;
+        recordImprovements(t, p, improvements);
+        EXPECT_EQ(p->solve(iterations(p, budget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->getIterationCount(), expected.first);
+        EXPECT_EQ(p->getBestTime(), expected.second);
+        ASSERT_FALSE(improvements.empty());
+        EXPECT_EQ(improvements.back(), expected);
+        // the solution says it meets the objective
+        const auto solutions = t.pdef->getSolutions();  // (best first)
+        ASSERT_FALSE(solutions.empty());
+        EXPECT_TRUE(solutions[0].optimized_);
+        // solved: another solve() returns at once
+        EXPECT_EQ(p->solve(iterations(p, budget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->getIterationCount(), expected.first);
+    }
 }

@@ -7,6 +7,7 @@
 
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
+#include "cirrt/spaces/TrajectoryDurationObjective.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
@@ -200,6 +201,30 @@ void cirrt::CIRRTstar::setup()
         propagationFraction_ = jerkBounded ? 0.8 : 0.0;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
+    if (pdef_)
+        useObjective();  // (else at solve())
+}
+
+void cirrt::CIRRTstar::useObjective()
+{
+    if (!pdef_->hasOptimizationObjective())
+    {
+        OMPL_INFORM("%s: no optimization objective specified: minimising the trajectory duration", getName().c_str());
+        pdef_->setOptimizationObjective(std::make_shared<TrajectoryDurationObjective>(si_));
+    }
+    const ompl::base::OptimizationObjectivePtr &opt = pdef_->getOptimizationObjective();
+    if (dynamic_cast<const TrajectoryDurationObjective *>(opt.get()) == nullptr)
+        throw ompl::Exception(getName() + ": the optimization objective must be a cirrt::TrajectoryDurationObjective " +
+                              "(the planner minimises the trajectory duration), not '" + opt->getDescription() + "'");
+    opt_ = opt;
+}
+
+bool cirrt::CIRRTstar::objectiveSatisfied() const
+{
+    if (best_ == nullptr || !opt_)
+        return false;
+    const ompl::base::Cost cost(getBestTime());
+    return opt_->isSatisfied(cost) || opt_->isCostEquivalentTo(cost, opt_->getCostThreshold());
 }
 
 void cirrt::CIRRTstar::freeMemory()
@@ -653,6 +678,8 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
+    if (!opt_ || pdef_->getOptimizationObjective() != opt_)
+        useObjective();  // (a problem definition or objective set after setup())
     GoalSpecification goal;
     if (const auto *state = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
         goal.state = fromOmpl(state->getState());
@@ -712,7 +739,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
     updateIndex();
-    while (!ptc())
+    // until the termination condition, or a trajectory good enough for the objective (as RRTstar's isSatisfied())
+    while (!ptc() && !objectiveSatisfied())
     {
         ++iterations_;
         Node n;
@@ -763,7 +791,10 @@ void cirrt::CIRRTstar::reportBest()
     // reported at once, so that a termination condition on the solution (or a user watching the problem
     // definition) sees it
     published_ = getBestTrajectory();
-    pdef_->addSolutionPath(published_, false, 0.0, getName());
+    ompl::base::PlannerSolution solution(published_);
+    solution.setPlannerName(getName());
+    solution.setOptimized(opt_, ompl::base::Cost(getBestTime()), objectiveSatisfied());
+    pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {
         std::vector<const ompl::base::State *> states;

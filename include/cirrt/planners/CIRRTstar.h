@@ -12,6 +12,7 @@
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -59,6 +60,13 @@ namespace cirrt
         is large (setNeighbourIndexMinNodes()), else as linear scans; both give the same tree. Every candidate first
         passes the ReachabilityTest (necessary conditions of the state and jerk bounds), which only drops
         connections the full check would reject.
+
+        The best cost is the trajectory duration, the cost of TrajectoryDurationObjective, the only objective the
+        planner optimises: setup() takes the problem definition's (one without gets a TrajectoryDurationObjective, as
+        OMPL's RRTstar falls back to its default, path length) and refuses any other type. solve() stops as soon as the best
+        trajectory time is at or below the objective's cost threshold (setCostThreshold(); OMPL's default 0 is never
+        met, so by default the planner optimises until its termination condition), like RRTstar with
+        OptimizationObjective::isSatisfied().
 
         Parameters: see the constructor's declareParam calls and the README; their setters throw
         std::invalid_argument on a value out of range, which params().setParam() turns into false and a warning
@@ -337,6 +345,18 @@ namespace cirrt
             problem definition (and its intermediate solution callback). */
         void reportBest();
 
+        /** \brief opt_ becomes the problem definition's objective, a TrajectoryDurationObjective (set on the problem
+            definition when it has none). \throws ompl::Exception for any other type of objective: the planner
+            minimises the trajectory duration and nothing else (Sec. III-C: t*_end bounds the sampled times), so it
+            would return trajectories that are not optimal for that objective, and their costs would be wrong. An
+            exception, as setup() reports the other problems it cannot plan for (and OMPL's checkValidity() its own):
+            OMPL_ERROR and a planner left not set up would not stop solve(), whose checkValidity() runs setup()
+            again and plans on. */
+        void useObjective();
+
+        /** \brief Whether the best trajectory time meets the objective's cost threshold (at or below it). */
+        bool objectiveSatisfied() const;
+
         /** \brief The ReachabilityTest of a connection (the state space's velocity and acceleration bounds, the
             jerk bounds): candidates that fail it are dropped before they are ranked or checked. */
         bool reachable(const KinematicState &from, const KinematicState &to, double T,
@@ -421,6 +441,7 @@ namespace cirrt
         std::vector<Node *> stack_;
         ompl::base::State *scratch_{nullptr};
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
+        ompl::base::OptimizationObjectivePtr opt_;  // the problem definition's (a TrajectoryDurationObjective)
     };
 }  // namespace cirrt
 
