@@ -195,6 +195,14 @@ namespace
                       const ompl::base::Cost cost) { out.emplace_back(p->getIterationCount(), cost.value()); });
     }
 
+    /** The trajectory's time from its segments: the sum of the primitives' durations. */
+    double durationFromSegments(const cirrt::MulticopterTrajectory &trajectory)
+    {
+        double total = 0.0;
+        for (const auto &s : trajectory.getSegments())
+            total += s.primitive.getDuration();
+        return total;
+    }
 }  // namespace
 
 TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
@@ -416,6 +424,30 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
         EXPECT_LE(data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>()->getTime(), 10.0);
 }
 
+TEST(CIRRTstar, TheProblemDefinitionHoldsOnlyTheBestSolution)
+{
+    // addSolutionPath() appends: after several improvements the problem definition must still hold one solution,
+    // the best trajectory, with its cost under the objective
+    const Tunnel t;
+    const auto p = planner(t, true, 2);
+    Improvements improvements;
+    recordImprovements(t, p, improvements);
+    p->solve(iterations(p, 3000));
+    ASSERT_GE(improvements.size(), 2u);
+    EXPECT_EQ(t.pdef->getSolutionCount(), 1u);
+    const auto *held = dynamic_cast<const cirrt::MulticopterTrajectory *>(t.pdef->getSolutionPath().get());
+    ASSERT_NE(held, nullptr);
+    EXPECT_NEAR(durationFromSegments(*held), improvements.back().second, 1e-9);
+    EXPECT_NEAR(durationFromSegments(*held), p->getBestTime(), 1e-9);
+    const auto solutions = t.pdef->getSolutions();
+    ASSERT_EQ(solutions.size(), 1u);
+    EXPECT_EQ(solutions[0].plannerName_, "CIRRTstar");
+    EXPECT_NEAR(solutions[0].cost_.value(), durationFromSegments(*held), 1e-9);
+    // the reported costs decrease strictly (each report is an improvement)
+    for (std::size_t k = 1; k < improvements.size(); ++k)
+        EXPECT_LT(improvements[k].second, improvements[k - 1].second);
+}
+
 TEST(CIRRTstar, WithoutAnObjectiveItMinimisesTheTrajectoryDuration)
 {
     const Tunnel t;
@@ -493,8 +525,8 @@ TEST(CIRRTstar, StopsAtTheFirstSolutionThatMeetsTheCostThreshold)
         ASSERT_FALSE(improvements.empty());
         EXPECT_EQ(improvements.back(), expected);
         // the solution says it meets the objective
-        const auto solutions = t.pdef->getSolutions();  // (best first)
-        ASSERT_FALSE(solutions.empty());
+        const auto solutions = t.pdef->getSolutions();
+        ASSERT_EQ(solutions.size(), 1u);
         EXPECT_TRUE(solutions[0].optimized_);
         // solved: another solve() returns at once
         EXPECT_EQ(p->solve(iterations(p, budget)), ompl::base::PlannerStatus::EXACT_SOLUTION);

@@ -774,9 +774,9 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
     }
 
-    // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time stays): the
-    // trajectory in the problem definition becomes the current one (updated in place: solve() is over, and the
-    // problem definition keeps one solution of this planner)
+    // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
+    // the trajectory in the problem definition, its only solution (reportBest()), becomes the current one (updated
+    // in place: solve() is over)
     if (best_ != nullptr && published_ != nullptr)
         published_->assign(*getBestTrajectory());
     OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
@@ -789,11 +789,13 @@ void cirrt::CIRRTstar::reportBest()
 {
     tEnd_ = best_->time - nodes_.front().time;
     // reported at once, so that a termination condition on the solution (or a user watching the problem
-    // definition) sees it
+    // definition) sees it; in place of the earlier ones (addSolutionPath() appends: the problem definition would
+    // otherwise hold every improvement)
     published_ = getBestTrajectory();
     ompl::base::PlannerSolution solution(published_);
     solution.setPlannerName(getName());
     solution.setOptimized(opt_, ompl::base::Cost(getBestTime()), objectiveSatisfied());
+    pdef_->clearSolutionPaths();
     pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {

@@ -62,11 +62,12 @@ namespace cirrt
         connections the full check would reject.
 
         The best cost is the trajectory duration, the cost of TrajectoryDurationObjective, the only objective the
-        planner optimises: setup() takes the problem definition's (one without gets a TrajectoryDurationObjective, as
-        OMPL's RRTstar falls back to its default, path length) and refuses any other type. solve() stops as soon as the best
-        trajectory time is at or below the objective's cost threshold (setCostThreshold(); OMPL's default 0 is never
-        met, so by default the planner optimises until its termination condition), like RRTstar with
-        OptimizationObjective::isSatisfied().
+        planner optimises: setup() takes the problem definition's (one without gets a TrajectoryDurationObjective,
+        as OMPL's RRTstar falls back to its default, path length) and refuses any other type. solve() stops as soon
+        as the best trajectory time is at or below the objective's cost threshold (setCostThreshold(); OMPL's
+        default 0 is never met, so by default the planner optimises until its termination condition), like RRTstar
+        with OptimizationObjective::isSatisfied(). The problem definition holds one solution, the current best
+        trajectory (reportBest()).
 
         Parameters: see the constructor's declareParam calls and the README; their setters throw
         std::invalid_argument on a value out of range, which params().setParam() turns into false and a warning
@@ -342,7 +343,8 @@ namespace cirrt
         double probability(const char *parameter, double value) const;
 
         /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
-            problem definition (and its intermediate solution callback). */
+            problem definition, in place of every solution there (ProblemDefinition::clearSolutionPaths(): also
+            those of another planner sharing the problem definition), and to its intermediate solution callback. */
         void reportBest();
 
         /** \brief opt_ becomes the problem definition's objective, a TrajectoryDurationObjective (set on the problem
