@@ -18,7 +18,6 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -213,11 +212,11 @@ TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
             SCOPED_TRACE(std::string(ci ? "CI" : "CE") + " seed " + std::to_string(seed));
             const Tunnel t;
             const auto p = planner(t, ci, seed);
-            // within 1 s: stop at the first solution
-            const auto status = p->solve(
-                ompl::base::plannerOrTerminationCondition(ompl::base::timedPlannerTerminationCondition(1.0),
-                                                          ompl::base::exactSolnPlannerTerminationCondition(t.pdef)));
+            // stop at the first solution (within a generous number of iterations)
+            const auto status = p->solve(ompl::base::plannerOrTerminationCondition(
+                iterations(p, 20000), ompl::base::exactSolnPlannerTerminationCondition(t.pdef)));
             ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_LT(p->getIterationCount(), 20000u);
             ASSERT_TRUE(t.pdef->hasExactSolution());
             const auto trajectory = p->getBestTrajectory();
             ASSERT_TRUE(trajectory);
@@ -228,11 +227,14 @@ TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
             {
                 EXPECT_TRUE(trajectory->getCollisions().empty());
             }
-            // keep optimising for a while: still valid, never later
+            // keep optimising for a while: still valid, earlier (on these seeds the first solution, found in 61 to
+            // 586 iterations, always improves within 500 more, by 15 % to 61 %), and the best time is the
+            // trajectory's (the sum of its segments' durations, from the start at time 0)
             const double first = p->getBestTime();
             p->solve(iterations(p, p->getIterationCount() + 500));
-            EXPECT_LE(p->getBestTime(), first);
+            EXPECT_LT(p->getBestTime(), first);
             validate(*p->getBestTrajectory());
+            EXPECT_NEAR(durationFromSegments(*p->getBestTrajectory()), p->getBestTime(), 1e-9);
         }
 }
 
