@@ -1,22 +1,28 @@
 // Tests of CIRRTstar (seed paper, Sec. III, Algorithms 1-4) on the tunnel of Sec. IV: solved in both modes, the
-// returned trajectory validated independently, determinism, termination, clear(), PlannerData tags.
+// returned trajectory validated independently, determinism, termination, clear(), PlannerData tags, and OMPL's
+// contracts: parameters through ParamSet, the optimization objective and its cost threshold, the solutions held by
+// the problem definition. Every planner run is bounded by iterations or the solution, never by wall time.
 #include "TestUtilities.h"
 
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/collision/RestitutionCollisionModel.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/spaces/TrajectoryDurationObjective.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 using cirrt::CIRRTstar;
 using cirrt::MulticopterStateSpace;
@@ -177,6 +183,25 @@ namespace
     {
         return ompl::base::PlannerTerminationCondition([p, n] { return p->getIterationCount() >= n; });
     }
+
+    /** Every improvement the planner reports to the problem definition's intermediate solution callback:
+        (iteration, cost). */
+    using Improvements = std::vector<std::pair<std::uint64_t, double>>;
+    void recordImprovements(const Tunnel &t, const std::shared_ptr<CIRRTstar> &p, Improvements &out)
+    {
+        t.pdef->setIntermediateSolutionCallback(
+            [p, &out](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                      const ompl::base::Cost cost) { out.emplace_back(p->getIterationCount(), cost.value()); });
+    }
+
+    /** The trajectory's time from its segments: the sum of the primitives' durations. */
+    double durationFromSegments(const cirrt::MulticopterTrajectory &trajectory)
+    {
+        double total = 0.0;
+        for (const auto &s : trajectory.getSegments())
+            total += s.primitive.getDuration();
+        return total;
+    }
 }  // namespace
 
 TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
@@ -187,11 +212,11 @@ TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
             SCOPED_TRACE(std::string(ci ? "CI" : "CE") + " seed " + std::to_string(seed));
             const Tunnel t;
             const auto p = planner(t, ci, seed);
-            // within 1 s: stop at the first solution
-            const auto status = p->solve(
-                ompl::base::plannerOrTerminationCondition(ompl::base::timedPlannerTerminationCondition(1.0),
-                                                          ompl::base::exactSolnPlannerTerminationCondition(t.pdef)));
+            // stop at the first solution (within a generous number of iterations)
+            const auto status = p->solve(ompl::base::plannerOrTerminationCondition(
+                iterations(p, 20000), ompl::base::exactSolnPlannerTerminationCondition(t.pdef)));
             ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_LT(p->getIterationCount(), 20000u);
             ASSERT_TRUE(t.pdef->hasExactSolution());
             const auto trajectory = p->getBestTrajectory();
             ASSERT_TRUE(trajectory);
@@ -202,11 +227,14 @@ TEST(CIRRTstar, SolvesTheTunnelInBothModesAndTheTrajectoriesAreValid)
             {
                 EXPECT_TRUE(trajectory->getCollisions().empty());
             }
-            // keep optimising for a while: still valid, never later
+            // keep optimising for a while: still valid, earlier (on these seeds the first solution, found in 61 to
+            // 586 iterations, always improves within 500 more, by 15 % to 61 %), and the best time is the
+            // trajectory's (the sum of its segments' durations, from the start at time 0)
             const double first = p->getBestTime();
             p->solve(iterations(p, p->getIterationCount() + 500));
-            EXPECT_LE(p->getBestTime(), first);
+            EXPECT_LT(p->getBestTime(), first);
             validate(*p->getBestTrajectory());
+            EXPECT_NEAR(durationFromSegments(*p->getBestTrajectory()), p->getBestTime(), 1e-9);
         }
 }
 
@@ -312,10 +340,17 @@ TEST(CIRRTstar, ParametersAndProgressProperties)
     EXPECT_FALSE(p->getCollisionInclusive());
     EXPECT_TRUE(p->params().setParam("goal_bias", "0.1"));
     EXPECT_EQ(p->getGoalBias(), 0.1);
-    // out-of-range values are errors (ompl::Exception naming the parameter), not silently kept
-    EXPECT_THROW(p->params().setParam("goal_bias", "2"), ompl::Exception);
-    EXPECT_THROW(p->params().setParam("contact_time_tolerance", "0"), ompl::Exception);
+    // out-of-range values are refused as OMPL's ParamSet refuses them: false (and a warning), the value kept; the
+    // setters throw std::invalid_argument, the only exception OMPL's SpecificParam::setValue() catches
+    EXPECT_FALSE(p->params().setParam("goal_bias", "2"));
+    EXPECT_FALSE(p->params().setParam("contact_time_tolerance", "0"));
+    EXPECT_FALSE(p->params().setParam("time_horizon", "-1"));
+    EXPECT_FALSE(p->params().setParam("free_end_fraction", "1.5"));
     EXPECT_EQ(p->getGoalBias(), 0.1);
+    EXPECT_EQ(p->getContactTimeTolerance(), 1e-3);
+    EXPECT_EQ(p->getTimeHorizon(), 0.0);
+    EXPECT_TRUE(p->params().setParam("contact_time_tolerance", "0.002"));
+    EXPECT_EQ(p->getContactTimeTolerance(), 0.002);
     EXPECT_FALSE(p->params().setParam("no_such_parameter", "1"));
     const auto &props = p->getPlannerProgressProperties();
     for (const char *name : {"best cost REAL", "iterations INTEGER", "nodes INTEGER", "collision nodes INTEGER"})
@@ -375,11 +410,12 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
 {
     const Tunnel t;
     CIRRTstar p(t.si);
-    EXPECT_THROW(p.setTimeHorizon(1e308), ompl::Exception);
-    EXPECT_THROW(p.setTimeHorizon(-1), ompl::Exception);
-    EXPECT_THROW(p.setContactTimeTolerance(1e300), ompl::Exception);
-    EXPECT_THROW(p.setContactTimeTolerance(1e-300), ompl::Exception);  // was a stack overflow
-    EXPECT_THROW(p.setGoalBias(std::nan("")), ompl::Exception);
+    EXPECT_THROW(p.setTimeHorizon(1e308), std::invalid_argument);
+    EXPECT_THROW(p.setTimeHorizon(-1), std::invalid_argument);
+    EXPECT_THROW(p.setContactTimeTolerance(1e300), std::invalid_argument);
+    EXPECT_THROW(p.setContactTimeTolerance(1e-300), std::invalid_argument);  // was a stack overflow
+    EXPECT_THROW(p.setGoalBias(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(p.setPropagationPathBias(-0.1), std::invalid_argument);
     p.setTimeHorizon(5000);  // accepted, and capped to the state space's time bound (10 s) when sampling
     p.setProblemDefinition(t.pdef);
     p.setup();
@@ -388,4 +424,114 @@ TEST(CIRRTstar, ParameterRangesAreEnforced)
     p.getPlannerData(data);
     for (unsigned int i = 0; i < data.numVertices(); ++i)
         EXPECT_LE(data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>()->getTime(), 10.0);
+}
+
+TEST(CIRRTstar, TheProblemDefinitionHoldsOnlyTheBestSolution)
+{
+    // addSolutionPath() appends: after several improvements the problem definition must still hold one solution,
+    // the best trajectory, with its cost under the objective
+    const Tunnel t;
+    const auto p = planner(t, true, 2);
+    Improvements improvements;
+    recordImprovements(t, p, improvements);
+    p->solve(iterations(p, 3000));
+    ASSERT_GE(improvements.size(), 2u);
+    EXPECT_EQ(t.pdef->getSolutionCount(), 1u);
+    const auto *held = dynamic_cast<const cirrt::MulticopterTrajectory *>(t.pdef->getSolutionPath().get());
+    ASSERT_NE(held, nullptr);
+    EXPECT_NEAR(durationFromSegments(*held), improvements.back().second, 1e-9);
+    EXPECT_NEAR(durationFromSegments(*held), p->getBestTime(), 1e-9);
+    const auto solutions = t.pdef->getSolutions();
+    ASSERT_EQ(solutions.size(), 1u);
+    EXPECT_EQ(solutions[0].plannerName_, "CIRRTstar");
+    EXPECT_NEAR(solutions[0].cost_.value(), durationFromSegments(*held), 1e-9);
+    // the reported costs decrease strictly (each report is an improvement)
+    for (std::size_t k = 1; k < improvements.size(); ++k)
+        EXPECT_LT(improvements[k].second, improvements[k - 1].second);
+}
+
+TEST(CIRRTstar, WithoutAnObjectiveItMinimisesTheTrajectoryDuration)
+{
+    const Tunnel t;
+    ASSERT_FALSE(t.pdef->hasOptimizationObjective());
+    const auto p = planner(t, true, 3);  // (setup())
+    const auto opt = t.pdef->getOptimizationObjective();
+    ASSERT_TRUE(opt);
+    EXPECT_NE(dynamic_cast<const cirrt::TrajectoryDurationObjective *>(opt.get()), nullptr);
+    p->solve(iterations(p, 1500));
+    ASSERT_TRUE(t.pdef->hasExactSolution());
+    // the cost of the solution under the objective (the motions between its segments' end states) is the best time
+    EXPECT_NEAR(t.pdef->getSolutionPath()->cost(opt).value(), p->getBestTime(), 1e-9);
+}
+
+TEST(CIRRTstar, RefusesAnObjectiveItDoesNotOptimise)
+{
+    const Tunnel t;
+    t.pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(t.si));
+    CIRRTstar p(t.si);
+    p.setProblemDefinition(t.pdef);
+    EXPECT_THROW(p.setup(), ompl::Exception);
+    // a subclass of the duration objective is the duration
+    struct Derived : cirrt::TrajectoryDurationObjective
+    {
+        using cirrt::TrajectoryDurationObjective::TrajectoryDurationObjective;
+    };
+    t.pdef->setOptimizationObjective(std::make_shared<Derived>(t.si));
+    CIRRTstar q(t.si);
+    q.setProblemDefinition(t.pdef);
+    EXPECT_NO_THROW(q.setup());
+    // an objective replaced after setup() is checked by solve()
+    t.pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(t.si));
+    EXPECT_THROW(q.solve(ompl::base::PlannerTerminationCondition([&q] { return q.getIterationCount() >= 10; })),
+                 ompl::Exception);
+}
+
+TEST(CIRRTstar, StopsAtTheFirstSolutionThatMeetsTheCostThreshold)
+{
+    // The reference: the same seed without a threshold, its improvements (iteration, time). With a threshold the
+    // planner must follow the same sequence (the runs are deterministic) and stop in the iteration of the first
+    // improvement at or below the threshold.
+    constexpr std::uint64_t budget = 4000;
+    Improvements reference;
+    {
+        const Tunnel t;
+        const auto p = planner(t, true, 4);
+        recordImprovements(t, p, reference);
+        p->solve(iterations(p, budget));
+        EXPECT_EQ(p->getIterationCount(), budget);  // the default threshold (0) is never met
+    }
+    ASSERT_GE(reference.size(), 3u);
+    const auto firstAtOrBelow = [&reference](double threshold) {
+        for (const auto &r : reference)
+            if (r.second <= threshold)
+                return r;
+        return std::pair<std::uint64_t, double>(0, 0.0);
+    };
+    // a threshold between two improvements, and one equal to an improvement (at the threshold: met)
+    const double between = 0.5 * (reference[1].second + reference[2].second);
+    for (const double threshold : {between, reference[2].second})
+    {
+        SCOPED_TRACE("threshold " + std::to_string(threshold));
+        const auto expected = firstAtOrBelow(threshold);
+        ASSERT_GT(expected.first, 0u);
+        const Tunnel t;
+        auto opt = std::make_shared<cirrt::TrajectoryDurationObjective>(t.si);
+        opt->setCostThreshold(ompl::base::Cost(threshold));
+        t.pdef->setOptimizationObjective(opt);
+        const auto p = planner(t, true, 4);
+        Improvements improvements;
+        recordImprovements(t, p, improvements);
+        EXPECT_EQ(p->solve(iterations(p, budget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->getIterationCount(), expected.first);
+        EXPECT_EQ(p->getBestTime(), expected.second);
+        ASSERT_FALSE(improvements.empty());
+        EXPECT_EQ(improvements.back(), expected);
+        // the solution says it meets the objective
+        const auto solutions = t.pdef->getSolutions();
+        ASSERT_EQ(solutions.size(), 1u);
+        EXPECT_TRUE(solutions[0].optimized_);
+        // solved: another solve() returns at once
+        EXPECT_EQ(p->solve(iterations(p, budget)), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(p->getIterationCount(), expected.first);
+    }
 }

@@ -7,6 +7,8 @@
 
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
+#include "cirrt/spaces/TrajectoryDurationObjective.h"
+#include "cirrt/util/Format.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
@@ -18,6 +20,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 namespace
 {
@@ -32,19 +35,6 @@ namespace
         return a.position == b.position && a.velocity == b.velocity && a.acceleration == b.acceleration;
     }
 
-    std::string formatNumber(double value)
-    {
-        std::ostringstream s;
-        s.precision(10);
-        s << value;
-        return s.str();
-    }
-
-    cirrt::KinematicState fromOmpl(const ompl::base::State *state)
-    {
-        const auto *s = state->as<cirrt::MulticopterStateSpace::StateType>();
-        return {s->position3(), s->velocity3(), s->acceleration3()};
-    }
 }  // namespace
 
 cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool collisionInclusive, const std::string &name)
@@ -74,7 +64,7 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
                          &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
 
-    addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime()); });
+    addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime(), 12); });
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
     addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.size()); });
     addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(collisionNodes_); });
@@ -110,7 +100,7 @@ void cirrt::CIRRTstar::setPropagationPathBias(double bias)
 double cirrt::CIRRTstar::probability(const char *parameter, double value) const
 {
     if (!(value >= 0.0 && value <= 1.0))
-        throw ompl::Exception(getName() + ": " + parameter + " must be in [0, 1], got " + formatNumber(value));
+        throw std::invalid_argument(getName() + ": " + parameter + " must be in [0, 1], got " + formatNumber(value));
     return value;
 }
 
@@ -122,8 +112,8 @@ void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
 void cirrt::CIRRTstar::setTimeHorizon(double timeHorizon)
 {
     if (!(timeHorizon >= 0.0 && timeHorizon <= 1e6))
-        throw ompl::Exception(getName() + ": time_horizon must be in [0, 1e6] s (0: the state space's), got " +
-                              formatNumber(timeHorizon));
+        throw std::invalid_argument(getName() + ": time_horizon must be in [0, 1e6] s (0: the state space's), got " +
+                                    formatNumber(timeHorizon));
     timeHorizon_ = timeHorizon;
 }
 
@@ -149,8 +139,8 @@ void cirrt::CIRRTstar::setNeighbourIndexMinNodes(unsigned int nodes)
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 {
     if (!(tolerance >= 1e-6 && tolerance <= 1.0))
-        throw ompl::Exception(getName() + ": contact_time_tolerance must be in [1e-6, 1] s, got " +
-                              formatNumber(tolerance));
+        throw std::invalid_argument(getName() + ": contact_time_tolerance must be in [1e-6, 1] s, got " +
+                                    formatNumber(tolerance));
     contactTimeTolerance_ = tolerance;
     if (validator_)
         setup_ = false;  // the detector is rebuilt
@@ -199,6 +189,30 @@ void cirrt::CIRRTstar::setup()
         propagationFraction_ = jerkBounded ? 0.8 : 0.0;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
+    if (pdef_)
+        useObjective();  // (else at solve())
+}
+
+void cirrt::CIRRTstar::useObjective()
+{
+    if (!pdef_->hasOptimizationObjective())
+    {
+        OMPL_INFORM("%s: no optimization objective specified: minimising the trajectory duration", getName().c_str());
+        pdef_->setOptimizationObjective(std::make_shared<TrajectoryDurationObjective>(si_));
+    }
+    const ompl::base::OptimizationObjectivePtr &opt = pdef_->getOptimizationObjective();
+    if (dynamic_cast<const TrajectoryDurationObjective *>(opt.get()) == nullptr)
+        throw ompl::Exception(getName() + ": the optimization objective must be a cirrt::TrajectoryDurationObjective " +
+                              "(the planner minimises the trajectory duration), not '" + opt->getDescription() + "'");
+    opt_ = opt;
+}
+
+bool cirrt::CIRRTstar::objectiveSatisfied() const
+{
+    if (best_ == nullptr || !opt_)
+        return false;
+    const ompl::base::Cost cost(getBestTime());
+    return opt_->isSatisfied(cost) || opt_->isCostEquivalentTo(cost, opt_->getCostThreshold());
 }
 
 void cirrt::CIRRTstar::freeMemory()
@@ -321,7 +335,8 @@ bool cirrt::CIRRTstar::nextCandidate(Candidate &candidate, double threshold)
         const auto before = [](const Candidate &a, const Candidate &b) {
             return a.key < b.key || (a.key == b.key && a.id < b.id);
         };
-        const std::size_t end = std::min(candidates_.size(), selected_ + std::max<std::size_t>(64, 2 * prescreenCount()));
+        const std::size_t end =
+            std::min(candidates_.size(), selected_ + std::max<std::size_t>(64, 2 * prescreenCount()));
         const auto first = candidates_.begin() + static_cast<std::ptrdiff_t>(selected_);
         const auto last = candidates_.begin() + static_cast<std::ptrdiff_t>(end);
         std::nth_element(first, last - 1, candidates_.end(), before);
@@ -652,9 +667,11 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
+    if (!opt_ || pdef_->getOptimizationObjective() != opt_)
+        useObjective();  // (a problem definition or objective set after setup())
     GoalSpecification goal;
     if (const auto *state = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
-        goal.state = fromOmpl(state->getState());
+        goal.state = state->getState()->as<MulticopterStateSpace::StateType>()->kinematicState();
     else if (const auto *region = dynamic_cast<const MulticopterGoalRegion *>(pdef_->getGoal().get()))
     {
         // the region itself, reached exactly (its threshold is for planners that cannot)
@@ -697,7 +714,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
             return ompl::base::PlannerStatus::INVALID_START;
         }
         Node root;
-        root.state = fromOmpl(start);
+        root.state = start->as<MulticopterStateSpace::StateType>()->kinematicState();
         root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
         addNode(root);
     }
@@ -711,7 +728,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
     updateIndex();
-    while (!ptc())
+    // until the termination condition, or a trajectory good enough for the objective (as RRTstar's isSatisfied())
+    while (!ptc() && !objectiveSatisfied())
     {
         ++iterations_;
         Node n;
@@ -745,9 +763,9 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
     }
 
-    // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time stays): the
-    // trajectory in the problem definition becomes the current one (updated in place: solve() is over, and the
-    // problem definition keeps one solution of this planner)
+    // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
+    // the trajectory in the problem definition, its only solution (reportBest()), becomes the current one (updated
+    // in place: solve() is over)
     if (best_ != nullptr && published_ != nullptr)
         published_->assign(*getBestTrajectory());
     OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
@@ -760,9 +778,14 @@ void cirrt::CIRRTstar::reportBest()
 {
     tEnd_ = best_->time - nodes_.front().time;
     // reported at once, so that a termination condition on the solution (or a user watching the problem
-    // definition) sees it
+    // definition) sees it; in place of the earlier ones (addSolutionPath() appends: the problem definition would
+    // otherwise hold every improvement)
     published_ = getBestTrajectory();
-    pdef_->addSolutionPath(published_, false, 0.0, getName());
+    ompl::base::PlannerSolution solution(published_);
+    solution.setPlannerName(getName());
+    solution.setOptimized(opt_, ompl::base::Cost(getBestTime()), objectiveSatisfied());
+    pdef_->clearSolutionPaths();
+    pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {
         std::vector<const ompl::base::State *> states;
