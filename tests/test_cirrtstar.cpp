@@ -390,14 +390,15 @@ TEST(CIRRTstar, ANewGoalIsNotSolvedByTheOldTrajectory)
     const Tunnel t;
     const auto p = planner(t, true, 9);
     ASSERT_EQ(p->solve(iterations(p, 1000)), ompl::base::PlannerStatus::EXACT_SOLUTION);
-    // move the goal to the far corner; no clear()
+    // move the goal to the far corner; no clear(), and the old solution stays in the problem definition
     ompl::base::ScopedState<MulticopterStateSpace> goal(t.space);
     goal->setFromVectors(Vector3(5.5, 0.5, 0), Vector3::Zero(), Vector3::Zero());
     goal->setTime(10.0);
-    t.pdef->clearSolutionPaths();
+    ASSERT_TRUE(t.pdef->hasExactSolution());
     t.pdef->setGoalState(goal);
     const auto status = p->solve(iterations(p, p->getIterationCount() + 1));
     EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);  // one iteration cannot reach the new goal
+    EXPECT_FALSE(t.pdef->hasSolution());  // the trajectory to the old goal is no solution of the new one
     EXPECT_TRUE(std::isinf(p->getBestTime()));
     p->solve(iterations(p, p->getIterationCount() + 3000));
     const auto trajectory = p->getBestTrajectory();

@@ -700,6 +700,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
         if (best_ != nullptr)
             reportBest();
+        else
+            pdef_->clearSolutionPaths();  // our trajectory to the old goal solves nothing now
     }
     previousGoal_ = goal_;
     haveGoal_ = true;
