@@ -22,6 +22,9 @@ packages=(
     ompl-demos python3-venv
     # plots (Debian's /usr/bin/python3 with matplotlib)
     python3 python3-matplotlib
+    # integration tests (tests/integration): a one-node Slurm cluster for the documented array job, and headless
+    # Chromium to load Planner Arena's page
+    munge slurmctld slurmd slurm-client chromium
 )
 
 missing=()
