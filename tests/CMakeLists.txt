@@ -39,3 +39,4 @@ if(NOT CIRRT_SANITIZE)
     add_test(NAME ConsumerProject.FindPackageAndLink
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumer)
 endif()
+add_subdirectory(integration)
