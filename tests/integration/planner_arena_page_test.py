@@ -23,6 +23,8 @@ import tempfile
 import time
 import urllib.request
 
+import daemons as servers
+
 ATTEMPTS = 6  # page loads before giving up
 
 
@@ -96,10 +98,8 @@ def page_test(binary, config, venv, scratch, server_box):
 
     port = free_port()
     url = "http://127.0.0.1:%d/" % port
-    log = open(scratch + "/plannerarena.log", "w")
-    server_box.append(subprocess.Popen([venv + "/bin/shiny", "run", "--port", str(port), "plannerarena.app:app"],
-                                       env=dict(os.environ, DATABASE=db_path), cwd=scratch, stdout=log,
-                                       stderr=subprocess.STDOUT))
+    server_box.append(servers.start([venv + "/bin/shiny", "run", "--port", str(port), "plannerarena.app:app"],
+                                    scratch + "/plannerarena.log", env=dict(os.environ, DATABASE=db_path), cwd=scratch))
     wait_for_server(url, server_box[0])
     for attempt in range(1, ATTEMPTS + 1):
         page = Inputs()
@@ -133,6 +133,7 @@ def main(argv):
     scratch = tempfile.mkdtemp(prefix="cirrt-arena-")
     server_box = []
     failed = True
+    servers.raise_on_sigterm(Failure)
     try:
         page_test(binary, config, venv, scratch, server_box)
         failed = False
@@ -140,12 +141,7 @@ def main(argv):
         print("FAIL: %s" % e, file=sys.stderr)
     finally:
         for server in server_box:
-            server.terminate()
-            try:
-                server.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                server.kill()
-                server.wait()
+            servers.stop(server)
         if failed and os.path.exists(scratch + "/plannerarena.log"):
             print("---- Planner Arena's log (last lines)")
             print("".join(open(scratch + "/plannerarena.log", errors="replace").readlines()[-30:]), end="")

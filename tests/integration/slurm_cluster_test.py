@@ -21,6 +21,8 @@ import sys
 import tempfile
 import time
 
+import daemons as servers
+
 PLANNERS = {"CIRRTstar", "CE-RRT*", "control_SST (jerk)", "geometric_RRTstar"}  # tests/data/tiny_benchmark.cfg
 TASKS = 4
 RUNS = 4  # per planner: one per task
@@ -147,16 +149,13 @@ def cluster_test(binary, readme, config, scratch, env, daemons):
     with open(env["SLURM_CONF"], "w") as f:
         f.write(slurm_conf(scratch, host))
     subprocess.run(["mungekey", "--create", "--keyfile=%s/munge.key" % scratch], check=True)
-    daemons.append(subprocess.Popen(
+    daemons.append(servers.start(
         ["munged", "--foreground", "--force", "--socket=%s/munge.socket" % scratch,
          "--key-file=%s/munge.key" % scratch, "--pid-file=%s/munged.pid" % scratch,
-         "--log-file=%s/munged.log" % scratch, "--seed-file=%s/munged.seed" % scratch],
-        stdout=subprocess.DEVNULL, stderr=open(scratch + "/munged.err", "w")))
+         "--log-file=%s/munged.log" % scratch, "--seed-file=%s/munged.seed" % scratch], scratch + "/munged.err"))
     wait_until("munged's socket", lambda: os.path.exists(scratch + "/munge.socket"), 10)
-    daemons.append(subprocess.Popen(["slurmctld", "-D"], env=env, stdout=subprocess.DEVNULL,
-                                    stderr=open(scratch + "/slurmctld.err", "w")))
-    daemons.append(subprocess.Popen(["slurmd", "-D"], env=env, stdout=subprocess.DEVNULL,
-                                    stderr=open(scratch + "/slurmd.err", "w")))
+    daemons.append(servers.start(["slurmctld", "-D"], scratch + "/slurmctld.err", env=env))
+    daemons.append(servers.start(["slurmd", "-D"], scratch + "/slurmd.err", env=env))
     for d in daemons:
         time.sleep(0.1)
         if d.poll() is not None:
@@ -213,12 +212,7 @@ def stop(daemons, env, scratch, failed):
     if os.path.exists(env["SLURM_CONF"]):
         run(["scancel", "--user", "root"], env, timeout=10)
     for d in reversed(daemons):
-        d.terminate()
-        try:
-            d.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            d.kill()
-            d.wait()
+        servers.stop(d)
     if failed:
         for name in ("munged.log", "munged.err", "slurmctld.log", "slurmctld.err", "slurmd.log", "slurmd.err"):
             path = os.path.join(scratch, name)
@@ -249,6 +243,7 @@ def main(argv):
     env = dict(os.environ, SLURM_CONF=scratch + "/slurm.conf")
     daemons = []
     failed = True
+    servers.raise_on_sigterm(Failure)
     try:
         cluster_test(binary, readme, config, scratch, env, daemons)
         failed = False
