@@ -100,14 +100,17 @@ def page_test(binary, config, venv, scratch, server_box):
     url = "http://127.0.0.1:%d/" % port
     server_box.append(servers.start([venv + "/bin/shiny", "run", "--port", str(port), "plannerarena.app:app"],
                                     scratch + "/plannerarena.log", env=dict(os.environ, DATABASE=db_path), cwd=scratch))
+    start = time.time()
     wait_for_server(url, server_box[0])
+    print("Planner Arena answered after %.1f s" % (time.time() - start))
+    start = time.time()
     for attempt in range(1, ATTEMPTS + 1):
         page = Inputs()
         page.feed(dump_dom(url, scratch))
         if page.planners:
             break
         print("attempt %d: the planner list is not filled in yet" % attempt)
-    print("page: problems %s, planners %s" % (page.problems, page.planners))
+    print("page read in %.1f s: problems %s, planners %s" % (time.time() - start, page.problems, page.planners))
     if sorted(page.planners) != planners:
         raise Failure("Planner Arena's page lists the planners %s, expected the database's %s"
                       % (page.planners, planners))
