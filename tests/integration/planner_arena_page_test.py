@@ -140,7 +140,7 @@ def main(argv):
     try:
         page_test(binary, config, venv, scratch, server_box)
         failed = False
-    except (Failure, subprocess.SubprocessError, OSError) as e:
+    except (Failure, subprocess.SubprocessError, OSError, sqlite3.Error) as e:
         print("FAIL: %s" % e, file=sys.stderr)
     finally:
         for server in server_box:

@@ -247,7 +247,7 @@ def main(argv):
     try:
         cluster_test(binary, readme, config, scratch, env, daemons)
         failed = False
-    except (Failure, subprocess.CalledProcessError, OSError) as e:
+    except (Failure, subprocess.SubprocessError, OSError, sqlite3.Error) as e:
         print("FAIL: %s" % e, file=sys.stderr)
     finally:
         stop(daemons, env, scratch, failed)
