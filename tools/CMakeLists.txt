@@ -13,48 +13,63 @@ target_compile_options(cirrt_scaling PRIVATE ${CIRRT_WARNINGS})
 if(CIRRT_BUILD_TESTS)
     set(configs ${PROJECT_SOURCE_DIR}/benchmark_configs)
     set(data ${PROJECT_SOURCE_DIR}/tests/data)
+    set(out ${CMAKE_CURRENT_BINARY_DIR})
+    # Every command-line test runs through tests/cli/run_and_check.py: the exit status, the output, and each file
+    # the command writes (exists and parses). The planners run on wall-clock (--time); a test that needs a solution
+    # gives the tunnel (solved in about 0.02 s by a release build) 1 s, enough for a sanitized build on a busy machine.
+    set(run_and_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/run_and_check.py)
+    set(csv_header "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision")
     # exit status 0: solved, with every output written
     add_test(NAME CirrtPlan.SolvesTheTunnel
-        COMMAND cirrt_plan ${configs}/tunnel.cfg --time 0.3 --seed 1 --json ${CMAKE_CURRENT_BINARY_DIR}/tunnel.json
-                --csv ${CMAKE_CURRENT_BINARY_DIR}/tunnel.csv)
-    set_tests_properties(CirrtPlan.SolvesTheTunnel PROPERTIES PASS_REGULAR_EXPRESSION "tunnel: solved planner=CIRRTstar")
+        COMMAND ${run_and_check} --remove ${out}/tunnel.json --remove ${out}/tunnel.csv
+                --output "tunnel: solved planner=CIRRTstar " --json ${out}/tunnel.json --csv "${out}/tunnel.csv,${csv_header},10"
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 1 --seed 1 --json ${out}/tunnel.json
+                --csv ${out}/tunnel.csv)
     add_test(NAME CirrtPlan.CollisionExclusiveByName
-        COMMAND cirrt_plan ${configs}/tunnel.cfg --planner cerrtstar --time 0.3 --seed 1)
-    set_tests_properties(CirrtPlan.CollisionExclusiveByName PROPERTIES PASS_REGULAR_EXPRESSION
-        "solved planner=CERRTstar .* collision_nodes=0 contacts=0")
+        COMMAND ${run_and_check} --output "solved planner=CERRTstar .* collision_nodes=0 contacts=0"
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner cerrtstar --time 1 --seed 1)
     # two entries of one type (OMPL.app's way to configure CI and CE): the first, or the one named
-    add_test(NAME CirrtPlan.FirstEntryOfAType COMMAND cirrt_plan ${data}/two_entries.cfg --time 0.2 --seed 1)
-    set_tests_properties(CirrtPlan.FirstEntryOfAType PROPERTIES PASS_REGULAR_EXPRESSION
-        "solved planner=CI-RRT\\* .*collision_nodes=[1-9]")
-    add_test(NAME CirrtPlan.EntryByName COMMAND cirrt_plan ${data}/two_entries.cfg --planner CE-RRT* --time 0.2 --seed 1)
-    set_tests_properties(CirrtPlan.EntryByName PROPERTIES PASS_REGULAR_EXPRESSION
-        "planner=CE-RRT\\* .*collision_nodes=0 ")
-    # a control planner's path (approximate on the tunnel) is reported with its figures, not nan
+    add_test(NAME CirrtPlan.FirstEntryOfAType
+        COMMAND ${run_and_check} --output "solved planner=CI-RRT\\* .*collision_nodes=[1-9]"
+                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --time 1 --seed 1)
+    add_test(NAME CirrtPlan.EntryByName
+        COMMAND ${run_and_check} --output "solved planner=CE-RRT\\* .*collision_nodes=0 "
+                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --planner CE-RRT* --time 1 --seed 1)
+    # a control planner's path (approximate on the tunnel, exit status 1; exact, 0) is reported with its figures,
+    # not nan, at any speed: SST's tree has its start state from the first iteration
     add_test(NAME CirrtPlan.ControlPlannerFigures
-        COMMAND cirrt_plan ${configs}/tunnel.cfg --planner control_sst --time 0.2 --seed 1)
-    set_tests_properties(CirrtPlan.ControlPlannerFigures PROPERTIES
-        PASS_REGULAR_EXPRESSION "planner=control_SST \\(jerk\\) trajectory_time=[0-9]" FAIL_REGULAR_EXPRESSION "nan")
-    # the scaling runner: exit 0, one CSV row per snapshot (header once), the best trajectory checked
+        COMMAND ${run_and_check} --exit 0,1
+                --output "(solved|approximate) planner=control_SST \\(jerk\\) trajectory_time=[0-9]" --not-output nan
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner control_sst --time 0.2 --seed 1)
+    # the scaling runner: exit 0, one CSV row per snapshot (header once), the best trajectory checked. The snapshots
+    # at 0.01 s * 10^(k/10) up to 0.2 s are written however slow the iterations: 14 of them (more if the last
+    # iteration ends late) and the last.
     add_test(NAME CirrtScaling.WritesTheCsv
-        COMMAND sh -c "rm -f \"$1\" && \"$0\" \"$2\" --time 0.2 --index on --csv \"$1\" && \"$0\" \"$2\" --time 0.2 --index off --csv \"$1\" && test $(grep -c ^problem, \"$1\") -eq 1 && test $(grep -c '^tunnel,on,1,' \"$1\") -ge 10 && test $(grep -c '^tunnel,off,1,' \"$1\") -ge 10"
-                $<TARGET_FILE:cirrt_scaling> ${CMAKE_CURRENT_BINARY_DIR}/scaling.csv ${configs}/tunnel.cfg)
-    add_test(NAME CirrtScaling.ChecksTheTrajectory COMMAND cirrt_scaling ${configs}/tunnel.cfg --time 0.2
-        --csv ${CMAKE_CURRENT_BINARY_DIR}/scaling2.csv)
-    set_tests_properties(CirrtScaling.ChecksTheTrajectory PROPERTIES PASS_REGULAR_EXPRESSION "checked valid")
+        COMMAND ${run_and_check} --remove ${out}/scaling.csv
+                --csv "${out}/scaling.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,30"
+                --rows "${out}/scaling.csv,problem,.*,=1" --rows "${out}/scaling.csv,tunnel,on,1,.*,15"
+                --rows "${out}/scaling.csv,tunnel,off,1,.*,15"
+                -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.2 --index on --csv ${out}/scaling.csv
+                --and $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.2 --index off --csv ${out}/scaling.csv)
+    add_test(NAME CirrtScaling.ChecksTheTrajectory
+        COMMAND ${run_and_check} --remove ${out}/scaling2.csv --output "checked valid"
+                --csv "${out}/scaling2.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,20"
+                -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 1 --csv ${out}/scaling2.csv)
     add_test(NAME CirrtScaling.BadIndexExits2
-        COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2 && echo EXIT2" $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg
-                --csv ${CMAKE_CURRENT_BINARY_DIR}/scaling3.csv --index maybe)
-    set_tests_properties(CirrtScaling.BadIndexExits2 PROPERTIES PASS_REGULAR_EXPRESSION "--index: expected on, off or default, got 'maybe'(.|\n)*EXIT2")
-    # exit status 1: not solved in time
+        COMMAND ${run_and_check} --exit 2 --remove ${out}/scaling3.csv --absent ${out}/scaling3.csv
+                --output "--index: expected on, off or default, got 'maybe'"
+                -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling3.csv --index maybe)
+    # exit status 1: not solved in time (at any speed: the goal is unreachable); the plan file is still written
     add_test(NAME CirrtPlan.UnreachableGoalExits1
-        COMMAND sh -c "\"$0\" \"$@\" >/dev/null 2>&1; test $? -eq 1" $<TARGET_FILE:cirrt_plan>
-                ${data}/unreachable.cfg --time 0.2)
-    # exit status 2 and a message naming the option, key or file
+        COMMAND ${run_and_check} --exit 1 --remove ${out}/unreachable.json --output "not_solved planner="
+                --json ${out}/unreachable.json
+                -- $<TARGET_FILE:cirrt_plan> ${data}/unreachable.cfg --time 0.2 --json ${out}/unreachable.json)
+    # exit status 2, a message naming the option, key or file, and no file written
     foreach(case
             "missing_file|--planner|cirrtstar|/nonexistent.cfg|nonexistent.cfg"
             "unknown_planner|${configs}/tunnel.cfg|--planner|rrtconnect|unknown planner 'rrtconnect'"
             "ambiguous_planner|${configs}/tunnel.cfg|--planner|rrt|ambiguous planner name 'rrt': one of geometric_rrt, control_rrt"
-            "control_planner_json|${configs}/tunnel.cfg|--planner|control_sst|--json|x.json|piecewise-constant jerk"
+            "control_planner_json|${configs}/tunnel.cfg|--planner|control_sst|--json|${out}/bad_input.json|piecewise-constant jerk"
             "bad_time|${configs}/tunnel.cfg|--time|-1|--time"
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
@@ -62,7 +77,7 @@ if(CIRRT_BUILD_TESTS)
             "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter"
             "huge_horizon|${data}/huge_horizon.cfg|time_horizon.*out of range"
             "huge_time|${configs}/tunnel.cfg|--time|1e10|--time"
-            "tiny_csv_step|${configs}/tunnel.cfg|--csv-step|1e-300|--csv-step"
+            "tiny_csv_step|${configs}/tunnel.cfg|--csv-step|1e-300|--csv|${out}/bad_input.csv|--csv-step"
             "bad_real_parameter|${data}/bad_goal_bias.cfg|line 14: planner 'cirrtstar': parameter 'goal_bias' = 'abc'"
             "bad_bool_parameter|${data}/bad_bool.cfg|line 14: .*'prescreen' = 'maybe': expected 0 or 1"
             "directory|${data}|is a directory")
@@ -71,21 +86,26 @@ if(CIRRT_BUILD_TESTS)
         list(GET fields -1 message)
         list(REMOVE_AT fields 0 -1)
         add_test(NAME CirrtPlan.BadInputExits2_${name}
-            COMMAND sh -c "\"$0\" \"$@\" 2>&1; test $? -eq 2 && echo EXIT2" $<TARGET_FILE:cirrt_plan> ${fields})
-        set_tests_properties(CirrtPlan.BadInputExits2_${name} PROPERTIES
-            PASS_REGULAR_EXPRESSION "${message}(.|\n)*EXIT2")
+            COMMAND ${run_and_check} --exit 2 --output "${message}"
+                    --remove ${out}/bad_input.json --remove ${out}/bad_input.csv
+                    --absent ${out}/bad_input.json --absent ${out}/bad_input.csv
+                    -- $<TARGET_FILE:cirrt_plan> ${fields})
     endforeach()
+    # the tests above share bad_input.*: one at a time
+    set_property(TEST CirrtPlan.BadInputExits2_control_planner_json CirrtPlan.BadInputExits2_tiny_csv_step
+        PROPERTY RESOURCE_LOCK cirrt_plan_bad_input)
 endif()
 
 if(CIRRT_BUILD_TESTS)
-    # the picture: cirrt_plan runs demos/plot_plan.py with Debian's python3 on the plan it wrote
+    # the picture: cirrt_plan runs demos/plot_plan.py with Debian's python3 on the plan it wrote beside it
     add_test(NAME CirrtPlan.PlotsTheTunnel
-        COMMAND sh -c "\"$0\" \"$@\" && test -s \"$5\"" $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 0.1
-                --plot ${CMAKE_CURRENT_BINARY_DIR}/tunnel.png --seed 2)
+        COMMAND ${run_and_check} --remove ${out}/tunnel.png --remove ${out}/tunnel.png.json
+                --png ${out}/tunnel.png --json ${out}/tunnel.png.json
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 1 --plot ${out}/tunnel.png --seed 2)
     add_test(NAME PlotPlan.BadInputExits2
-        COMMAND sh -c "/usr/bin/python3 \"$0\" /tmp/never.png /nonexistent.json 2>&1; test $? -eq 2 && echo EXIT2"
-                ${PROJECT_SOURCE_DIR}/demos/plot_plan.py)
-    set_tests_properties(PlotPlan.BadInputExits2 PROPERTIES PASS_REGULAR_EXPRESSION "nonexistent.json(.|\n)*EXIT2")
+        COMMAND ${run_and_check} --exit 2 --remove ${out}/never.png --absent ${out}/never.png
+                --output "nonexistent.json"
+                -- /usr/bin/python3 ${PROJECT_SOURCE_DIR}/demos/plot_plan.py ${out}/never.png /nonexistent.json)
 endif()
 
 add_executable(cirrt_benchmark cirrt_benchmark.cpp)
@@ -96,29 +116,50 @@ install(TARGETS cirrt_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(CIRRT_BUILD_TESTS)
     set(bench_dir ${CMAKE_CURRENT_BINARY_DIR}/benchmark_test)
     set(checks ${PROJECT_SOURCE_DIR}/tests/benchmark)
+    # the OMPL version the log must name: the one find_package found (from its omplConfigVersion.cmake)
+    if(NOT ompl_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+")
+        message(FATAL_ERROR "find_package(ompl) set no version (ompl_VERSION='${ompl_VERSION}')")
+    endif()
     # A tiny config end to end: log, database, every planner, our run columns, progress rows; and Planner Arena's
     # loader on the database when `make test` has installed it (build/plannerarena), else skipped (exit 77).
     add_test(NAME CirrtBenchmark.TinyConfigToDatabase
-        COMMAND sh -c "rm -rf $1 && \"$0\" $2 --output $1 --jobs 2 --db $1/tiny.db >/dev/null && /usr/bin/python3 $3/check_benchmark_db.py $1/tiny.db"
-                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/full ${data}/tiny_benchmark.cfg ${checks})
+        COMMAND ${run_and_check} --remove ${bench_dir}/full --text ${bench_dir}/full/tiny.log
+                --sqlite ${bench_dir}/full/tiny.db --output "wrote .*tiny.log.*wrote .*tiny.db.*ok: 8 runs"
+                -- $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg --output ${bench_dir}/full --jobs 2
+                   --db ${bench_dir}/full/tiny.db
+                --and /usr/bin/python3 ${checks}/check_benchmark_db.py ${bench_dir}/full/tiny.db ${ompl_VERSION})
     set(plannerarena_python ${PROJECT_SOURCE_DIR}/build/plannerarena/bin/python)
     add_test(NAME PlannerArena.LoadsTheDatabase
-        COMMAND sh -c "test -x $4 || { echo 'no Planner Arena in build/plannerarena: make test installs it'; exit 77; }; rm -rf $1 && \"$0\" $2 --output $1 --db $1/tiny.db --jobs 2 >/dev/null && /usr/bin/python3 $3/check_benchmark_db.py $1/tiny.db $4"
-                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/arena ${data}/tiny_benchmark.cfg ${checks}
-                ${plannerarena_python})
+        COMMAND sh -c "test -x \"$0\" || { echo 'no Planner Arena in build/plannerarena: make test installs it'; exit 77; }; exec \"$@\""
+                ${plannerarena_python} ${run_and_check} --remove ${bench_dir}/arena --text ${bench_dir}/arena/tiny.log
+                --sqlite ${bench_dir}/arena/tiny.db --output "plannerarena loaded 8 runs"
+                -- $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg --output ${bench_dir}/arena
+                   --db ${bench_dir}/arena/tiny.db --jobs 2
+                --and /usr/bin/python3 ${checks}/check_benchmark_db.py ${bench_dir}/arena/tiny.db ${ompl_VERSION}
+                      ${plannerarena_python})
     set_tests_properties(PlannerArena.LoadsTheDatabase PROPERTIES SKIP_RETURN_CODE 77)
     # shards partition the runs: the union of 2 shards has the seeds of the unsharded run
     add_test(NAME CirrtBenchmark.ShardsPartitionTheRuns
-        COMMAND sh -c "rm -rf $1 && \"$0\" $2 --output $1/full --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 0/2 --jobs 2 >/dev/null 2>&1 && \"$0\" $2 --output $1 --shard 1/2 --jobs 2 >/dev/null 2>&1 && /usr/bin/python3 $3/check_shards.py $1/full/tiny.log $1/tiny.shard-0-of-2.log $1/tiny.shard-1-of-2.log"
-                $<TARGET_FILE:cirrt_benchmark> ${bench_dir}/shards ${data}/tiny_benchmark.cfg ${checks})
+        COMMAND ${run_and_check} --remove ${bench_dir}/shards --text ${bench_dir}/shards/full/tiny.log
+                --text ${bench_dir}/shards/tiny.shard-0-of-2.log --text ${bench_dir}/shards/tiny.shard-1-of-2.log
+                -- $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg --output ${bench_dir}/shards/full --jobs 2
+                --and $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg --output ${bench_dir}/shards
+                      --shard 0/2 --jobs 2
+                --and $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg --output ${bench_dir}/shards
+                      --shard 1/2 --jobs 2
+                --and /usr/bin/python3 ${checks}/check_shards.py ${bench_dir}/shards/full/tiny.log
+                      ${bench_dir}/shards/tiny.shard-0-of-2.log ${bench_dir}/shards/tiny.shard-1-of-2.log)
     # a killed run is a crash in the log (and the database still builds); SIGINT stops everything, cleanly
     add_test(NAME CirrtBenchmark.KilledRunsAndInterruptions
-        COMMAND /usr/bin/python3 ${checks}/check_interruptions.py $<TARGET_FILE:cirrt_benchmark>
-                ${data}/ci_only_benchmark.cfg ${bench_dir}/interruptions)
+        COMMAND ${run_and_check}
+                -- /usr/bin/python3 ${checks}/check_interruptions.py $<TARGET_FILE:cirrt_benchmark>
+                   ${data}/ci_only_benchmark.cfg ${bench_dir}/interruptions)
     # a shard without runs of a config writes no log and is no error
     add_test(NAME CirrtBenchmark.EmptyShard
-        COMMAND cirrt_benchmark ${data}/ci_only_benchmark.cfg --runs 1 --shard 5/10 --output ${bench_dir}/empty)
-    set_tests_properties(CirrtBenchmark.EmptyShard PROPERTIES PASS_REGULAR_EXPRESSION "no runs in shard 5/10")
+        COMMAND ${run_and_check} --remove ${bench_dir}/empty --output "no runs in shard 5/10"
+                --absent ${bench_dir}/empty/tiny.log
+                -- $<TARGET_FILE:cirrt_benchmark> ${data}/ci_only_benchmark.cfg --runs 1 --shard 5/10
+                   --output ${bench_dir}/empty)
     # bad configs and options: exit status 2, the message naming the file, line and key
     foreach(case
             "section|${data}/bad_bench_section.cfg|line 9: unknown section"
@@ -138,8 +179,7 @@ if(CIRRT_BUILD_TESTS)
         list(GET fields -1 message)
         list(REMOVE_AT fields 0 -1)
         add_test(NAME CirrtBenchmark.BadInputExits2_${name}
-            COMMAND sh -c "\"$0\" --output ${bench_dir}/bad \"$@\" 2>&1; test $? -eq 2 && echo EXIT2"
-                    $<TARGET_FILE:cirrt_benchmark> ${fields})
-        set_tests_properties(CirrtBenchmark.BadInputExits2_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${message}(.|\n)*EXIT2")
+            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${bench_dir}/bad --absent ${bench_dir}/bad/tiny.log
+                    -- $<TARGET_FILE:cirrt_benchmark> --output ${bench_dir}/bad ${fields})
     endforeach()
 endif()

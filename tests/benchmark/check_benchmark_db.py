@@ -2,7 +2,8 @@
 """Checks a Planner Arena database built by cirrt_benchmark --db from tests/data/tiny_benchmark.cfg: every planner,
 the run count, cirrt's added run columns, and progress rows for every run (with best cost).
 
-Usage: check_benchmark_db.py DB [PLANNERARENA_PYTHON]
+Usage: check_benchmark_db.py DB OMPL_VERSION [PLANNERARENA_PYTHON]
+OMPL_VERSION is the version of the OMPL the build found (CMake's ompl_VERSION, e.g. 1.5.2): the log's.
 With PLANNERARENA_PYTHON (the python of a virtual environment with plannerarena), the database is also loaded
 with plannerarena.database.load_database, as Planner Arena does."""
 import sqlite3
@@ -15,7 +16,7 @@ COLUMNS = {"trajectory_duration", "jerk_cost", "contacts", "nodes", "collision_n
 
 
 def main(argv):
-    if len(argv) not in (2, 3):
+    if len(argv) not in (3, 4):
         print(__doc__, file=sys.stderr)
         return 2
     db = sqlite3.connect(argv[1])
@@ -41,14 +42,14 @@ def main(argv):
     runs = [r for (r,) in db.execute("SELECT id FROM runs")]
     assert all(rows.get(r, 0) >= 2 for r in runs), rows
     (version,) = db.execute("SELECT version FROM experiments").fetchone()
-    assert version.startswith("OMPL 1."), version
-    if len(argv) == 3:
+    assert version == "OMPL " + argv[2], (version, argv[2])
+    if len(argv) == 4:
         code = ("from plannerarena.database import load_database\n"
                 "d = load_database(%r)\n"
                 "assert d['runs'].height == %d, d['runs'].height\n"
                 "print('plannerarena loaded', d['runs'].height, 'runs of', sorted(d['planner_configs']['planner']))\n"
                 % (argv[1], len(runs)))
-        subprocess.run([argv[2], "-c", code], check=True)
+        subprocess.run([argv[3], "-c", code], check=True)
     print("ok:", len(runs), "runs of", sorted(planners))
     return 0
 
