@@ -232,9 +232,10 @@ TEST(GoalRegion, TheHysstProblemFile)
               nullptr);
 }
 
-TEST(GoalRegion, CIRRTstarSolvesTheHysstProblemWithinOneSecond)
+TEST(GoalRegion, CIRRTstarSolvesTheHysstProblem)
 {
-    // 5 fixed seeds, 1 s each, with the planner entry of the shipped file; the trajectory re-checked by sampling:
+    // 5 fixed seeds, 2000 iterations each (the first solution takes 20 to 80; a release build runs about 8000 in
+    // 1 s), with the planner entry of the shipped file; the trajectory re-checked by sampling:
     // it starts at rest at (1, 2), ends within 0.2 m of (5, 4), keeps every jerk component within its bounds and
     // stays in the workspace x in [0.5, 6], y in [0, 7].
     const cirrt::Problem problem = cirrt::loadProblem(hysstConfig());
@@ -247,7 +248,10 @@ TEST(GoalRegion, CIRRTstarSolvesTheHysstProblemWithinOneSecond)
         ASSERT_NE(planner, nullptr);
         EXPECT_EQ(planner->getPropagationFraction(), 0.8);
         planner->setSeed(seed);
-        ASSERT_EQ(planner->solve(1.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+        ASSERT_EQ(planner->solve(ompl::base::PlannerTerminationCondition(
+                      [&] { return planner->getIterationCount() >= 2000; })),
+                  ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << "seed " << seed;
         const auto trajectory = planner->getBestTrajectory();
         ASSERT_TRUE(trajectory);
         EXPECT_TRUE(trajectory->check());

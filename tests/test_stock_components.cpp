@@ -21,7 +21,6 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Exception.h>
-#include <ompl/util/Time.h>
 
 #include <Eigen/Core>
 
@@ -38,6 +37,14 @@ namespace
     using Eigen::Vector3d;
     using State = MulticopterStateSpace::StateType;
     using ScopedState = ompl::base::ScopedState<MulticopterStateSpace>;
+
+    /** An iteration budget for OMPL's stock planners: they evaluate the termination condition once per iteration,
+        so a condition that counts its own evaluations stops them after n iterations, at any machine speed. */
+    ompl::base::PlannerTerminationCondition iterationBudget(unsigned int n)
+    {
+        auto count = std::make_shared<unsigned int>(0);
+        return ompl::base::PlannerTerminationCondition([count, n] { return ++*count > n; });
+    }
 
     const Vector3d kGravity(0.0, 0.0, -9.81);
 
@@ -548,16 +555,17 @@ TEST(StockComponents, GoalRegionProblemDefinition)
 
 TEST(StockComponents, ControlSSTSolvesTheTunnel)
 {
-    // The stock control-based SST with jerk as the control, on the tunnel, for 5 s. OMPL's RNG is seeded once by
-    // the test runner, so the run depends on the tests before it: only a solution is required, exact or
-    // approximate (in 1 s it finds approximate ones, 3 to 4 in goal distance; see the report of the change).
+    // The stock control-based SST with jerk as the control, on the tunnel, for 5000 iterations (about 0.5 s in a
+    // release build). OMPL's RNG is seeded once by the test runner, so the run depends on the tests before it: only a
+    // solution is required, exact or approximate (in 1 s it finds approximate ones, 3 to 4 in goal distance; see the
+    // report of the change).
     Fixture f(cirrt::loadProblem(tunnelPath()));
     const ompl::base::ProblemDefinitionPtr pdef = cirrt::makeGoalRegionProblemDefinition(f.csi, f.problem);
     pdef->getOptimizationObjective()->setCostThreshold(pdef->getOptimizationObjective()->infiniteCost());
     ompl::base::PlannerPtr planner = std::make_shared<ompl::control::SST>(f.csi);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ompl::base::PlannerStatus status = planner->solve(5.0);
+    const ompl::base::PlannerStatus status = planner->solve(iterationBudget(5000));
     ASSERT_TRUE(status == ompl::base::PlannerStatus::EXACT_SOLUTION ||
                 status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
         << status.asString();
@@ -602,11 +610,10 @@ TEST(StockComponents, GeometricRRTstarSolvesTheTunnel)
     ompl::base::PlannerPtr planner = std::make_shared<ompl::geometric::RRTstar>(f.setup.si);
     planner->setProblemDefinition(pdef);
     planner->setup();
-    const ompl::time::point start = ompl::time::now();
-    const ompl::base::PlannerStatus status = planner->solve(5.0);
-    const double elapsed = ompl::time::seconds(ompl::time::now() - start);
+    // at most 20000 iterations: it stops at its first solution, after 300 to 700 (depending on the RNG's state)
+    const ompl::base::PlannerStatus status = planner->solve(ompl::base::plannerOrTerminationCondition(
+        iterationBudget(20000), ompl::base::exactSolnPlannerTerminationCondition(pdef)));
     ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << status.asString();
-    EXPECT_LT(elapsed, 5.5);
     const auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
     ASSERT_TRUE(path);
     ASSERT_GE(path->getStateCount(), 2u);
