@@ -9,8 +9,10 @@
 #include <ompl/util/Exception.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -20,50 +22,66 @@ using cirrt_test::Vector3;
 
 namespace
 {
-    /** The exact closest point of a triangle to x (Ericson, Real-Time Collision Detection, 5.1.5). */
-    Vector3 closestOnTriangle(const Vector3 &x, const Vector3 &a, const Vector3 &b, const Vector3 &c)
+    /** The closest point of segment [a, b] to x: the projection onto the line, clamped to the segment. */
+    Vector3 closestOnSegment(const Vector3 &x, const Vector3 &a, const Vector3 &b)
+    {
+        const Vector3 ab = b - a;
+        const double length2 = ab.squaredNorm();
+        if (length2 == 0.0)
+            return a;
+        return a + ab * std::clamp((x - a).dot(ab) / length2, 0.0, 1.0);
+    }
+
+    /** The closest point of triangle (a, b, c) to x, as the solution of the quadratic program min |x - p|^2 over
+        p = a + u (b - a) + v (c - a), u, v >= 0, u + v <= 1, by its active sets: the unconstrained minimiser (the
+        projection onto the plane, from the 2x2 normal equations) if it is feasible, else (the objective is convex)
+        the best of the three edges. Not the library's method (Ericson's Voronoi regions), which it checks. */
+    Vector3 closestOnTriangleByActiveSets(const Vector3 &x, const Vector3 &a, const Vector3 &b, const Vector3 &c)
     {
         const Vector3 ab = b - a, ac = c - a, ax = x - a;
-        const double d1 = ab.dot(ax), d2 = ac.dot(ax);
-        if (d1 <= 0 && d2 <= 0)
-            return a;
-        const Vector3 bx = x - b;
-        const double d3 = ab.dot(bx), d4 = ac.dot(bx);
-        if (d3 >= 0 && d4 <= d3)
-            return b;
-        const double vc = d1 * d4 - d3 * d2;
-        if (vc <= 0 && d1 >= 0 && d3 <= 0)
-            return a + ab * (d1 / (d1 - d3));
-        const Vector3 cx = x - c;
-        const double d5 = ab.dot(cx), d6 = ac.dot(cx);
-        if (d6 >= 0 && d5 <= d6)
-            return c;
-        const double vb = d5 * d2 - d1 * d6;
-        if (vb <= 0 && d2 >= 0 && d6 <= 0)
-            return a + ac * (d2 / (d2 - d6));
-        const double va = d3 * d6 - d5 * d4;
-        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-            return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-        const double denom = 1.0 / (va + vb + vc);
-        return a + ab * (vb * denom) + ac * (vc * denom);
+        const double g11 = ab.dot(ab), g12 = ab.dot(ac), g22 = ac.dot(ac);
+        const double det = g11 * g22 - g12 * g12;
+        if (det > 1e-14 * g11 * g22)
+        {
+            const double r1 = ab.dot(ax), r2 = ac.dot(ax);
+            const double u = (g22 * r1 - g12 * r2) / det, v = (g11 * r2 - g12 * r1) / det;
+            if (u >= 0.0 && v >= 0.0 && u + v <= 1.0)
+                return a + u * ab + v * ac;
+        }
+        Vector3 best = closestOnSegment(x, a, b);
+        for (const Vector3 &q : {closestOnSegment(x, b, c), closestOnSegment(x, c, a)})
+            if ((x - q).squaredNorm() < (x - best).squaredNorm())
+                best = q;
+        return best;
     }
 }  // namespace
 
 namespace cirrt_test
 {
-    /** Signed distance from x to a hull by its triangles (outside) and facet planes (inside, negative): a
-        second method beside FCL's GJK. */
+    /** Signed distance from x to a hull by its triangles: outside, the nearest of the triangles' closest points (by
+        the active-set QP above); inside, minus the distance to the nearest triangle's plane (each plane from its
+        triangle's corners, oriented away from the mean of the vertices). A second method beside FCL's GJK and the
+        library's fallback; it depends on the library only through the triangle list. */
     double distanceByTriangles(const ConvexObstacle &o, const Vector3 &x)
     {
+        const auto &v = o.getVertices();
+        Vector3 mean = Vector3::Zero();
+        for (const auto &p : v)
+            mean += p;
+        mean /= static_cast<double>(v.size());
         double plane = -std::numeric_limits<double>::infinity();
-        for (const auto &p : o.getPlanes())
-            plane = std::max(plane, p.head<3>().dot(x) - p[3]);
+        for (const auto &t : o.getTriangles())
+        {
+            Vector3 n = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
+            if (n.dot(mean - v[t[0]]) > 0.0)
+                n = -n;
+            plane = std::max(plane, n.dot(x - v[t[0]]));
+        }
         if (plane <= 0.0)
             return plane;
         double best = std::numeric_limits<double>::infinity();
-        const auto &v = o.getVertices();
         for (const auto &t : o.getTriangles())
-            best = std::min(best, (x - closestOnTriangle(x, v[t[0]], v[t[1]], v[t[2]])).norm());
+            best = std::min(best, (x - closestOnTriangleByActiveSets(x, v[t[0]], v[t[1]], v[t[2]])).norm());
         return best;
     }
 }  // namespace cirrt_test
@@ -123,6 +141,25 @@ TEST(ConvexObstacle, RandomHullsAgreeWithTriangles)
         for (int i = 0; i < n; ++i)
             vertices.push_back(cirrt_test::uniformVector(rng, 1));
         const ConvexObstacle hull = ConvexObstacle::hull("h", vertices);
+        // the triangles (distanceByTriangles' only input from the library) bound the hull of the input points: a
+        // closed surface (each edge in two triangles) with every input point on the inner side of every triangle
+        std::map<std::pair<int, int>, int> edges;
+        const auto &v = hull.getVertices();
+        for (const auto &t : hull.getTriangles())
+        {
+            for (int e = 0; e < 3; ++e)
+                ++edges[std::minmax(t[e], t[(e + 1) % 3])];
+            const Vector3 normal = (v[t[1]] - v[t[0]]).cross(v[t[2]] - v[t[0]]).normalized();
+            double lo = 0.0, hi = 0.0;
+            for (const auto &q : vertices)
+            {
+                lo = std::min(lo, normal.dot(q - v[t[0]]));
+                hi = std::max(hi, normal.dot(q - v[t[0]]));
+            }
+            EXPECT_LT(std::min(-lo, hi), 1e-12) << "hull " << k << ": input points on both sides of a triangle";
+        }
+        for (const auto &[edge, count] : edges)
+            EXPECT_EQ(count, 2) << "hull " << k << ": edge " << edge.first << "-" << edge.second;
         for (int i = 0; i < 200; ++i)
         {
             const Vector3 x = cirrt_test::uniformVector(rng, 2);
@@ -164,6 +201,102 @@ TEST(ConvexObstacle, HullClosestPointWhereGjkStopsShort)
     const auto p = hull.closestPoint(x);
     EXPECT_NEAR(p.distance, cirrt_test::distanceByTriangles(hull, x), 1e-12);
     EXPECT_NEAR(p.distance, 0.093055, 1e-6);
+}
+
+TEST(ConvexObstacle, HullFallbackAgreesWithTheQuadraticProgram)
+{
+    // Hulls and points (found by a random search with the library's triangle fallback broken) for which FCL's GJK
+    // stops short and the library searches its triangles: the distance against the active-set QP's, to round-off.
+    struct Case
+    {
+        std::vector<Vector3> vertices;
+        Vector3 x;
+    };
+    const std::vector<Case> cases = {
+        {{Vector3(0.84138084221740117, -2.6613436372531294, 1.4227084019641532),
+              Vector3(1.5117568898455329, -2.0075619074693574, -0.01563252793643477),
+              Vector3(0.34671063273027336, -2.4684645654597812, 0.80935408614402737),
+              Vector3(1.3859899356436391, -3.0996397067893993, 0.1336799570953292),
+              Vector3(1.2290350534959393, -2.5474750978264078, 0.56089682432068655),
+              Vector3(0.45825799341127904, -1.5809612639594839, -0.097444388490296019),
+              Vector3(1.3790456028296327, -2.7910779743396299, 1.1638483668730082),
+              Vector3(0.65095962313774014, -1.9248718547968562, 1.5197555964681406),
+              Vector3(1.2926835034890696, -1.2817135271210711, -0.32487978215556557),
+              Vector3(2.1485471186583807, -2.376018186138817, 0.10266311535658335),
+              Vector3(0.35689556400784372, -2.7217535438035774, 1.3737095204459868),
+              Vector3(1.246301810356953, -3.1858627613741524, 0.12830182157246106),
+              Vector3(1.9482138520489056, -2.9258407567864531, 1.2460197400721562)},
+         Vector3(2.276818816427852, -2.5418522068931768, -0.77846783670744135)},
+        {{Vector3(-2.0502200860904871, -2.5565254747077022, -0.0023465781814377973),
+              Vector3(-1.5959693152751508, -3.1859095648019577, -0.93236444763957271),
+              Vector3(-1.94568082463518, -3.036583369931475, -0.56937138043826307),
+              Vector3(-1.016841112851872, -2.9503524301723871, -1.190325970091398),
+              Vector3(-1.5143226218131525, -2.179980069267236, -1.1433628855323401),
+              Vector3(-1.7121032955903719, -1.857653623995988, 0.5749307717320169),
+              Vector3(-1.9970436734850665, -3.0836832288500347, -1.044333465017548),
+              Vector3(-1.0200981070543755, -3.3904596188981859, -0.52634011652051349),
+              Vector3(-1.7982381946076735, -3.1612281033521175, 0.34053168672611034),
+              Vector3(-0.94131743686446745, -2.5802416416211522, 0.36498792651110934),
+              Vector3(-2.5658771560107501, -3.318247932222663, 0.39920969934622663),
+              Vector3(-1.0927859179558157, -3.3172401184848068, -0.098728757605976991),
+              Vector3(-2.499299312837612, -2.2202906445273927, -0.10225646947029632)},
+         Vector3(-2.3128039231195245, -4.1187650146309061, -0.94024058125678023)},
+        {{Vector3(1.6916294695825873, -1.0680734089895476, -2.7055988308838161),
+              Vector3(2.1345903028610831, -1.2561105976546529, -2.9344357115007913),
+              Vector3(1.6769443243497237, -1.1246268284561027, -2.8293183712801864),
+              Vector3(1.6253682139161711, -0.95083504100778882, -2.9283987303166743),
+              Vector3(1.829510515278904, -1.0614324160058497, -2.5495487086825492),
+              Vector3(1.7656854861481894, -0.78352155891419506, -2.6743458950805654),
+              Vector3(1.8261764800000555, -0.81478594506617563, -2.845528803065871),
+              Vector3(1.8461037308576569, -1.0023630289506618, -2.5810480168654801),
+              Vector3(1.8078997491022226, -1.1909662749024676, -3.0006775808392692),
+              Vector3(1.9040490912314767, -0.86524280927309782, -2.4622404171052628),
+              Vector3(1.5756101469801715, -0.7758534275632456, -2.522287849444802),
+              Vector3(1.5952976865305482, -1.0733881118748672, -2.8893260006315851),
+              Vector3(1.900120365718482, -1.1937781135703913, -2.822408068663584),
+              Vector3(2.0077576032855822, -1.0690357404461646, -2.5670556823066071),
+              Vector3(2.0848504617813446, -1.2406437002520638, -2.7828996160335664),
+              Vector3(1.7793925876126091, -0.76694053418399255, -2.9405163788890123),
+              Vector3(1.9736935964750102, -1.2418093021553875, -2.7396889455903799),
+              Vector3(1.9786837093237732, -1.1334393171020827, -2.9336395908692805),
+              Vector3(1.8102030056263509, -0.8009716858868281, -2.6789348588735633)},
+         Vector3(2.1660104073566186, -0.032692553551487702, -2.8891397447059832)},
+        {{Vector3(-0.85612242976884323, 2.0243692929973292, 2.5867004600387165),
+              Vector3(-1.4850466915762559, 2.8363788354085147, 1.2052424862923765),
+              Vector3(-0.42071768848562496, 3.1004072551600235, 1.0039569555842902),
+              Vector3(-1.6869078163359519, 2.0264620946360967, 1.6502530747529225),
+              Vector3(-1.0068940909124897, 2.6654224224636156, 2.1315794215485133),
+              Vector3(-0.92707040375766625, 3.290962609593068, 1.4469466956369454),
+              Vector3(-2.2272939599351202, 2.6590189361203165, 1.8842906616911126),
+              Vector3(-1.1440926357930474, 3.0252243398216567, 2.7511402693171547),
+              Vector3(-0.44604733832909393, 2.9535793733620546, 0.77727309822588642),
+              Vector3(-0.80619071644264717, 2.1138843879639757, 0.61829821198555179),
+              Vector3(-0.94648474004320726, 2.0472582101078722, 1.9136010295388441),
+              Vector3(-0.77351086472752617, 3.5848832662947707, 1.0701895800082344),
+              Vector3(-1.5760937605420049, 2.2064043682809862, 2.3767190205862709),
+              Vector3(-0.9337463488214337, 3.4026499197976348, 1.590679348837698),
+              Vector3(-1.4991591148422367, 2.7310594023054451, 0.63464948770468799),
+              Vector3(-0.68279873114084721, 1.9128938305695349, 1.9942706339306491),
+              Vector3(-0.77117031965845673, 3.8008941081975118, 1.936549819099789),
+              Vector3(-1.4045313204481771, 3.2785354572670364, 0.66418069484658693),
+              Vector3(-1.7829487658144894, 2.5837027703472355, 2.7671194356460473),
+              Vector3(-2.0577234097757358, 2.6811097032363955, 2.1291613564343601),
+              Vector3(-1.0648112986330225, 2.7048567746302736, 2.580447212053492),
+              Vector3(-1.6838964109948655, 2.1014424529961113, 0.74910146472612082),
+              Vector3(-0.44797381462973651, 2.9206146815449534, 0.63449297320181186),
+              Vector3(-1.0619260358105289, 2.2904688030518261, 1.7818099046440303),
+              Vector3(-1.7762035270301437, 2.0191386649743785, 2.4828874540951089),
+              Vector3(-1.8434156601951082, 2.8874196843873401, 2.6197721819704292),
+              Vector3(-0.69852938968492873, 3.7988283093406494, 1.0124565555346727),
+              Vector3(-0.30573790876131368, 3.3690362365617887, 1.3829898562486438)},
+         Vector3(-1.8335577432805721, 2.2964624792257435, 0.63075319251160233)},
+    };
+    for (std::size_t k = 0; k < cases.size(); ++k)
+    {
+        const ConvexObstacle hull = ConvexObstacle::hull("h", cases[k].vertices);
+        const auto p = hull.closestPoint(cases[k].x);
+        EXPECT_NEAR(p.distance, cirrt_test::distanceByTriangles(hull, cases[k].x), 1e-12) << "case " << k;
+    }
 }
 
 TEST(ConvexObstacle, RejectsBadShapes)
