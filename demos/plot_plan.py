@@ -366,15 +366,30 @@ def plot_panels(plans, title):
         ax.set_title(describe(plan), fontsize="medium")
         finish_axes(ax, plan["world"])
     with_tree = any(p["tree"] is not None for p in plans)
-    fig.legend(handles=legend_handles(with_tree), loc="lower center", ncol=6, fontsize="small", frameon=False,
-               bbox_to_anchor=(0.5, 0.0))
+    legend = fit_legend(fig, legend_handles(with_tree))
     if title is None:
         names = sorted({p["problem"].get("name", "") for p in plans} - {""})
         title = ", ".join(names) if names else None
     if title:
         fig.suptitle(title)
-    fig.tight_layout(rect=(0, 0.5 / (height + 1.6), 1, 1))
+    renderer = fig.canvas.get_renderer()
+    bottom = (legend.get_window_extent(renderer).height + 6) / fig.bbox.height
+    fig.tight_layout(rect=(0, bottom, 1, 1))
     return fig
+
+
+def fit_legend(fig, handles):
+    """The figure's legend below the axes, in as many columns as fit the figure's width (one row for a wide figure,
+    more rows for a narrow one): no entry is cut at the figure's edges."""
+    renderer = fig.canvas.get_renderer()
+    for ncol in range(len(handles), 1, -1):
+        legend = fig.legend(handles=handles, loc="lower center", ncol=ncol, fontsize="small", frameon=False,
+                            bbox_to_anchor=(0.5, 0.0))
+        if legend.get_window_extent(renderer).width <= 0.98 * fig.bbox.width:
+            return legend
+        legend.remove()
+    return fig.legend(handles=handles, loc="lower center", ncol=1, fontsize="small", frameon=False,
+                      bbox_to_anchor=(0.5, 0.0))
 
 
 def plot_overlay(plans, title):
