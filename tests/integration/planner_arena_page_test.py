@@ -77,7 +77,9 @@ def wait_for_server(url, server, timeout=60.0):
 
 
 def dump_dom(url, scratch):
-    cmd = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
+    # no background networking: on a machine without internet its connections fail and slow every start
+    cmd = ["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-quic",
+           "--disable-background-networking", "--disable-component-update", "--disable-sync",
            "--user-data-dir=" + scratch + "/chromium", "--virtual-time-budget=10000", "--dump-dom", url]
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
     if out.returncode != 0:
