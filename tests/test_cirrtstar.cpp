@@ -17,6 +17,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
 
 #include <cmath>
 #include <memory>
@@ -290,6 +291,25 @@ TEST(CIRRTstar, HonoursTheTerminationConditionAndClear)
     t.pdef->clearSolutionPaths();
     ASSERT_EQ(p->solve(iterations(p, 1500)), ompl::base::PlannerStatus::EXACT_SOLUTION);
     validate(*p->getBestTrajectory());
+}
+
+TEST(CIRRTstar, HonoursAWallClockBudget)
+{
+    // The one test of the suite that measures time: solve(0.3 s) returns within a generous margin, also with a
+    // tree of thousands of nodes, where one iteration checks many candidates. Sanitizer builds run 3-10x slower
+    // and measure memory, not time: skipped there.
+#ifdef CIRRT_SANITIZED_BUILD
+    GTEST_SKIP() << "a wall-clock test: not run under sanitizers";
+#endif
+    const Tunnel t;
+    const auto p = planner(t, true, 4);
+    p->solve(iterations(p, 4000));
+    ASSERT_GT(p->getNodeCount(), 1000u);
+    const ompl::time::point start = ompl::time::now();
+    p->solve(0.3);
+    const double elapsed = ompl::time::seconds(ompl::time::now() - start);
+    EXPECT_GE(elapsed, 0.3);  // the budget is used: the tunnel's tree keeps growing
+    EXPECT_LT(elapsed, 0.3 + 0.5);
 }
 
 TEST(CIRRTstar, PlannerDataTagsMatchTheCollisionNodes)
