@@ -94,6 +94,8 @@ endif()
 # be moved and needs no LD_LIBRARY_PATH.
 file(RELATIVE_PATH CIRRT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
+# and the dependencies where the build found them (an OMPL in /opt/ompl, say); system directories are left out
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 add_subdirectory(tools)
 # cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
 install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)

@@ -1,7 +1,9 @@
 // Tests of the pieces that let OMPL's stock planners solve cirrt's problems: the triple-integrator propagator and its
 // receding-horizon steer, the minimum-time objective, the goal region, the control space information and the goal
 // region problem definition, and two stock planners end to end on the tunnel.
+#include "cirrt/benchmark/PathFigures.h"
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
+#include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 #include "cirrt/setup/ControlSetup.h"
 #include "cirrt/setup/ProblemSetup.h"
@@ -205,6 +207,51 @@ TEST(StockComponents, PropagateIntegratesTheTripleIntegratorExactly)
         propagator->propagate(start.get(), control, 0.0, result.get());
         EXPECT_EQ(f.setup.space->distance(start.get(), result.get()), 0.0);
         f.csi->freeControl(control);
+    }
+}
+
+TEST(StockComponents, ControlPathFiguresAreThoseOfItsConstantJerkArcs)
+{
+    // A control path of constant-jerk arcs: pathFigures() (through MulticopterTrajectory::fromPath) gives its
+    // duration, the sum of the arcs' durations, and its jerk cost (seed paper Eq. 1), the sum of |j_k|^2 dt_k.
+    for (const unsigned int d : {2u, 3u})
+    {
+        Fixture f(openProblem(d));
+        const auto propagator = f.csi->getStatePropagator();
+        std::mt19937_64 rng(7 + d);
+        std::uniform_real_distribution<double> uj(-4.0, 4.0), ud(0.05, 0.4);
+        ScopedState state(f.setup.space), next(f.setup.space);
+        randomState(rng, state.get());
+        auto path = std::make_shared<ompl::control::PathControl>(f.csi);
+        path->append(state.get());
+        ompl::control::Control *control = f.csi->allocControl();
+        double duration = 0.0, cost = 0.0;
+        for (int k = 0; k < 12; ++k)
+        {
+            const Vector3d j(uj(rng), uj(rng), d == 3 ? uj(rng) : 0.0);
+            const double dt = ud(rng);
+            setJerk(control, j, d);
+            propagator->propagate(state.get(), control, dt, next.get());
+            path->append(next.get(), control, dt);
+            state = next;
+            duration += dt;
+            cost += j.squaredNorm() * dt;
+        }
+        f.csi->freeControl(control);
+        const cirrt::PathFigures figures = cirrt::pathFigures(path);
+        EXPECT_NEAR(figures.duration, duration, 1e-12 * duration);
+        EXPECT_NEAR(figures.jerkCost, cost, 1e-8 * cost);
+        EXPECT_EQ(figures.contacts, 0u);
+        const auto trajectory = cirrt::MulticopterTrajectory::fromPath(path);
+        ASSERT_NE(trajectory, nullptr);
+        EXPECT_GE(trajectory->getSegments().size(), 12u);  // asGeometric() adds the propagation steps
+        // a trajectory is its own; no path, no trajectory (and figures of nothing: no duration, no cost)
+        EXPECT_EQ(cirrt::MulticopterTrajectory::fromPath(std::const_pointer_cast<cirrt::MulticopterTrajectory>(
+                      trajectory)),
+                  trajectory);
+        EXPECT_EQ(cirrt::MulticopterTrajectory::fromPath(nullptr), nullptr);
+        EXPECT_TRUE(std::isinf(cirrt::pathFigures(nullptr).duration));
+        EXPECT_TRUE(std::isnan(cirrt::pathFigures(nullptr).jerkCost));
     }
 }
 

@@ -15,26 +15,36 @@ if(CIRRT_BUILD_TESTS)
     set(data ${PROJECT_SOURCE_DIR}/tests/data)
     set(out ${CMAKE_CURRENT_BINARY_DIR})
     # Every command-line test runs through tests/cli/run_and_check.py: the exit status, the output, and each file
-    # the command writes (exists and parses). The planners run on wall-clock (--time); a test that needs a solution
-    # gives the tunnel (solved in about 0.02 s by a release build) 1 s, enough for a sanitized build on a busy machine.
+    # the command writes (exists and parses). A test that needs CIRRTstar's solution runs on an iteration budget
+    # (--iterations, with a --time far above what it takes, even sanitized on a busy machine): the tunnel's first
+    # solution comes within 600 iterations.
     set(run_and_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/run_and_check.py)
     set(csv_header "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision")
     # exit status 0: solved, with every output written
     add_test(NAME CirrtPlan.SolvesTheTunnel
         COMMAND ${run_and_check} --remove ${out}/tunnel.json --remove ${out}/tunnel.csv
                 --output "tunnel: solved planner=CIRRTstar " --json ${out}/tunnel.json --csv "${out}/tunnel.csv,${csv_header},10"
-                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 1 --seed 1 --json ${out}/tunnel.json
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 1500 --seed 1 --json ${out}/tunnel.json
                 --csv ${out}/tunnel.csv)
+    # an iteration budget and a seed give the same plan, byte for byte, whatever the machine's speed
+    add_test(NAME CirrtPlan.IterationBudgetGivesTheSamePlan
+        COMMAND ${run_and_check} --remove ${out}/same-a.json --remove ${out}/same-b.json
+                --output "tunnel: solved planner=CIRRTstar .*nodes=[0-9]+ .*tunnel: solved planner=CIRRTstar"
+                --json ${out}/same-a.json --same ${out}/same-a.json,${out}/same-b.json
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4
+                --json ${out}/same-a.json
+                --and $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4
+                --json ${out}/same-b.json)
     add_test(NAME CirrtPlan.CollisionExclusiveByName
         COMMAND ${run_and_check} --output "solved planner=CERRTstar .* collision_nodes=0 contacts=0"
-                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner cerrtstar --time 1 --seed 1)
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner cerrtstar --time 60 --iterations 1500 --seed 1)
     # two entries of one type (OMPL.app's way to configure CI and CE): the first, or the one named
     add_test(NAME CirrtPlan.FirstEntryOfAType
         COMMAND ${run_and_check} --output "solved planner=CI-RRT\\* .*collision_nodes=[1-9]"
-                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --time 1 --seed 1)
+                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --time 60 --iterations 1500 --seed 1)
     add_test(NAME CirrtPlan.EntryByName
         COMMAND ${run_and_check} --output "solved planner=CE-RRT\\* .*collision_nodes=0 "
-                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --planner CE-RRT* --time 1 --seed 1)
+                -- $<TARGET_FILE:cirrt_plan> ${data}/two_entries.cfg --planner CE-RRT* --time 60 --iterations 1500 --seed 1)
     # a control planner's path (approximate on the tunnel, exit status 1; exact, 0) is reported with its figures,
     # not nan, at any speed: SST's tree has its start state from the first iteration
     add_test(NAME CirrtPlan.ControlPlannerFigures
@@ -73,7 +83,7 @@ if(CIRRT_BUILD_TESTS)
             "bad_time|${configs}/tunnel.cfg|--time|-1|--time"
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
-            "bad_planner_value|${data}/bad_planner.cfg|goal_bias"
+            "bad_planner_value|${data}/bad_planner.cfg|parameter 'goal_bias' = '7': CIRRTstar: goal_bias must be in \\[0, 1\\], got 7"
             "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter"
             "huge_horizon|${data}/huge_horizon.cfg|time_horizon.*out of range"
             "huge_time|${configs}/tunnel.cfg|--time|1e10|--time"
@@ -101,7 +111,7 @@ if(CIRRT_BUILD_TESTS)
     add_test(NAME CirrtPlan.PlotsTheTunnel
         COMMAND ${run_and_check} --remove ${out}/tunnel.png --remove ${out}/tunnel.png.json
                 --png ${out}/tunnel.png --json ${out}/tunnel.png.json
-                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 1 --plot ${out}/tunnel.png --seed 2)
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 1500 --plot ${out}/tunnel.png --seed 2)
     add_test(NAME PlotPlan.BadInputExits2
         COMMAND ${run_and_check} --exit 2 --remove ${out}/never.png --absent ${out}/never.png
                 --output "nonexistent.json"

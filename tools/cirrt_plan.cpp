@@ -3,7 +3,8 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-// cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE] [--plot FILE]
+// cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--json FILE] [--csv FILE]
+//            [--plot FILE]
 //
 // Solves a problem file once and prints one summary line. Exit status: 0 solved, 1 not solved in time, 2 bad
 // input (the message names the option, key or file).
@@ -16,6 +17,7 @@
 #include "cirrt/setup/PlannerSetup.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
@@ -23,11 +25,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -43,11 +47,14 @@ namespace
     using cirrt_tools::BadInput;
 
     const char *usage =
-        "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--seed N] [--json FILE] [--csv FILE]\n"
-        "                  [--csv-step SEC] [--plot FILE] [--quiet]\n"
+        "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--json FILE]\n"
+        "                  [--csv FILE] [--csv-step SEC] [--plot FILE] [--quiet]\n"
         "  --planner NAME  cirrtstar (collision-inclusive, default), cerrtstar (collision-exclusive), or an OMPL\n"
         "                  planner by its benchmark name (geometric_rrtstar, control_sst; a unique short name works)\n"
         "  --time SEC      planning time (default 1)\n"
+        "  --iterations N  stop after N iterations as well (whichever comes first): CIRRTstar's iteration count;\n"
+        "                  OMPL's planners, N evaluations of the termination condition (one per iteration).\n"
+        "                  With --seed, CIRRTstar's plan then does not depend on the machine's speed\n"
         "  --seed N        seed of OMPL's random number generators (default: OMPL's random seed)\n"
         "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
         "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
@@ -59,6 +66,27 @@ namespace
     {
         std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
         return s;
+    }
+
+    /** \e time seconds, or \e iterations iterations when given: CIRRTstar counts its own, OMPL's planners evaluate
+        the condition once per iteration. */
+    ompl::base::PlannerTerminationCondition terminationCondition(const ompl::base::Planner &planner, double time,
+                                                                 std::optional<unsigned long> iterations)
+    {
+        const ompl::base::PlannerTerminationCondition timed = ompl::base::timedPlannerTerminationCondition(time);
+        if (!iterations)
+            return timed;
+        if (const auto *ours = dynamic_cast<const cirrt::CIRRTstar *>(&planner))
+        {
+            const std::uint64_t last = ours->getIterationCount() + *iterations;
+            return ompl::base::plannerOrTerminationCondition(
+                timed, ompl::base::PlannerTerminationCondition([ours, last]
+                                                               { return ours->getIterationCount() >= last; }));
+        }
+        auto evaluations = std::make_shared<unsigned long>(0);
+        const unsigned long n = *iterations;
+        return ompl::base::plannerOrTerminationCondition(
+            timed, ompl::base::PlannerTerminationCondition([evaluations, n] { return ++*evaluations > n; }));
     }
 
     /** The plot script: installed beside the tools (bin/../share/cirrt/plot_plan.py), else the source tree's. */
@@ -82,6 +110,7 @@ int main(int argc, char **argv)
     double time = 1.0, csvStep = 0.01;
     bool haveSeed = false, quiet = false;
     unsigned long seed = 0;
+    std::optional<unsigned long> iterations;
     cirrt::Problem problem;
     std::optional<cirrt::PlannerSetup> setup;
     ompl::base::PlannerPtr planner;
@@ -99,6 +128,8 @@ int main(int argc, char **argv)
                 plannerName = lower(args.value());
             else if (arg == "--time")
                 time = args.number(1e-3, 1e6, "number of seconds");
+            else if (arg == "--iterations")
+                iterations = args.count();
             else if (arg == "--seed")
             {
                 seed = args.integer(18);
@@ -182,7 +213,7 @@ int main(int argc, char **argv)
     ompl::base::PlannerStatus status;
     try
     {
-        status = planner->solve(time);
+        status = planner->solve(terminationCondition(*planner, time, iterations));
     }
     catch (const std::exception &e)  // values the checks let through but the planner cannot work with
     {

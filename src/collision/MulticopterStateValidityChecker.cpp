@@ -14,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 cirrt::MulticopterStateValidityChecker::MulticopterStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                                         WorldPtr world, double vehicleRadius,
@@ -55,20 +54,25 @@ cirrt::StateViolation::Rule cirrt::MulticopterStateValidityChecker::firstViolati
     {
         if (detail == nullptr)
             return Rule::PositionBounds;  // isValid() needs no reason
+        // the first component whose subspace rejects it (OMPL's tolerances), and its first axis out of bounds
         const auto *space = si_->getStateSpace()->as<MulticopterStateSpace>();
         const unsigned int d = space->getSpatialDimension();
-        const std::pair<Rule, const ompl::base::RealVectorBounds *> rules[] = {
-            {Rule::PositionBounds, &space->getPositionBounds()},
-            {Rule::VelocityBounds, &space->getVelocityBounds()},
-            {Rule::AccelerationBounds, &space->getAccelerationBounds()}};
+        const Rule rules[] = {Rule::PositionBounds, Rule::VelocityBounds, Rule::AccelerationBounds};
+        const ompl::base::RealVectorBounds *bounds[] = {&space->getPositionBounds(), &space->getVelocityBounds(),
+                                                        &space->getAccelerationBounds()};
         const Eigen::Vector3d values[] = {s->position3(), s->velocity3(), s->acceleration3()};
-        for (int k = 0; k < 3; ++k)
+        for (unsigned int k = 0; k < 3; ++k)
+        {
+            if (space->getSubspace(k)->satisfiesBounds(s->components[k]))
+                continue;
             for (unsigned int i = 0; i < d; ++i)
-                if (!(values[k][i] >= rules[k].second->low[i] && values[k][i] <= rules[k].second->high[i]))
+                if (!(values[k][i] >= bounds[k]->low[i] && values[k][i] <= bounds[k]->high[i]))
                 {
                     setAxis(i);
-                    return rules[k].first;
+                    break;
                 }
+            return rules[k];
+        }
         return Rule::TimeBounds;
     }
     const Eigen::Vector3d x = s->position3();
@@ -77,7 +81,7 @@ cirrt::StateViolation::Rule cirrt::MulticopterStateValidityChecker::firstViolati
         return Rule::Thrust;
     if (const auto &bounds = world_->getBounds())
         for (unsigned int i = 0; i < 3; ++i)
-            if (x[i] - radius_ < bounds->min()[i] || x[i] + radius_ > bounds->max()[i])
+            if (!(x[i] - radius_ >= bounds->min()[i] && x[i] + radius_ <= bounds->max()[i]))  // NaN too
             {
                 setAxis(i);
                 return Rule::Workspace;

@@ -70,7 +70,7 @@ namespace
         p.goal = readState(r, "goal", p.dimension);
     }
 
-    /** Keys velocity.max, acceleration.max and vehicle.* (radius, thrust, rate and jerk limits). */
+    /** Keys velocity.max, acceleration.max and vehicle.* (radius, thrust and rate limits). */
     void readVehicle(const Reader &r, cirrt::Problem &p)
     {
         p.velocityMax = r.real("problem.velocity.max", p.velocityMax, Range::Positive);
@@ -87,22 +87,6 @@ namespace
                            formatNumber(p.thrustMax) + ")");
         }
         p.rateMax = r.real("problem.vehicle.rate.max", p.rateMax, Range::Positive, true);
-        for (int m = 0; m < 2; ++m)
-            for (unsigned int i = 0; i < 3; ++i)
-            {
-                const std::string side = std::string(m == 0 ? "min." : "max.") + axisNames[i];
-                const Entry *e = r.find("problem.vehicle.jerk." + side);
-                if (e == nullptr)
-                    continue;
-                if (i >= p.dimension)
-                    r.fail(*e, "must be absent in a 2D problem (dimension = 2), got '" + e->value + "'");
-                const double x = r.real(*e);
-                if (m == 0 ? !(x < 0.0) : !(x > 0.0))
-                    r.fail(*e, std::string("a ") + (m == 0 ? "lower" : "upper") + " jerk bound must be " +
-                                   (m == 0 ? "negative" : "positive") + " (a vehicle at rest must be feasible), got '" +
-                                   e->value + "'");
-                (m == 0 ? p.jerkMin : p.jerkMax)[i] = x;
-            }
     }
 
     /** Keys collision.* (the restitution model of Sec. III-C and the contact time tolerance). */
@@ -138,6 +122,27 @@ namespace
             r.fail(*r.find("problem.goal.threshold"),
                    "0 gives the planners that cannot reach a goal exactly a region without volume; it needs "
                    "goal.tolerance > 0, goal.velocity = free and goal.acceleration = free, got '0'");
+    }
+
+    /** Keys vehicle.jerk.min.* and vehicle.jerk.max.* (per-axis jerk bounds). */
+    void readJerkBounds(const Reader &r, cirrt::Problem &p)
+    {
+        for (int m = 0; m < 2; ++m)
+            for (unsigned int i = 0; i < 3; ++i)
+            {
+                const std::string side = std::string(m == 0 ? "min." : "max.") + axisNames[i];
+                const Entry *e = r.find("problem.vehicle.jerk." + side);
+                if (e == nullptr)
+                    continue;
+                if (i >= p.dimension)
+                    r.fail(*e, "must be absent in a 2D problem (dimension = 2), got '" + e->value + "'");
+                const double x = r.real(*e);
+                if (m == 0 ? !(x < 0.0) : !(x > 0.0))
+                    r.fail(*e, std::string("a ") + (m == 0 ? "lower" : "upper") + " jerk bound must be " +
+                                   (m == 0 ? "negative" : "positive") + " (a vehicle at rest must be feasible), got '" +
+                                   e->value + "'");
+                (m == 0 ? p.jerkMin : p.jerkMax)[i] = x;
+            }
     }
 
     /** Keys time_horizon and gravity, and the [benchmark] section. */
@@ -242,6 +247,7 @@ cirrt::Problem cirrt::parseProblem(const std::string &text, const std::string &s
     readVehicle(r, p);
     readCollisionModel(r, p);
     readGoalRegion(r, p);
+    readJerkBounds(r, p);
     readHorizonAndBenchmark(r, p);
     problem_file::readPlanners(source, entries, p);
 

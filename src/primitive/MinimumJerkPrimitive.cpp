@@ -58,13 +58,7 @@ cirrt::MinimumJerkPrimitive::MinimumJerkPrimitive(const Vector3 &p0, const Vecto
     : p0_(p0), v0_(v0), a0_(a0), T_(duration), constraint_(constraint)
 {
     using C = EndStateConstraint;
-    const bool usesPosition = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
-                              constraint == C::PositionAcceleration || constraint == C::Position;
-    const bool usesVelocity = constraint == C::PositionVelocityAcceleration || constraint == C::PositionVelocity ||
-                              constraint == C::VelocityAcceleration || constraint == C::Velocity;
-    const bool usesAcceleration = constraint == C::PositionVelocityAcceleration ||
-                                  constraint == C::PositionAcceleration || constraint == C::VelocityAcceleration ||
-                                  constraint == C::Acceleration;
+    const auto [usesPosition, usesVelocity, usesAcceleration] = fixedComponents(constraint);
 
     // One test for all inputs on the fast path: a NaN or infinity anywhere makes the sum non-finite.
     const double sum = p0.sum() + v0.sum() + a0.sum() + (usesPosition ? pf.sum() : 0.0) +

@@ -13,16 +13,19 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <mutex>
 #include <string>
 
 namespace
 {
     /** While it lives, OMPL's warnings are kept (the last one), not printed: params().setParam() reports a setter's
-        std::invalid_argument only as a warning and false. */
+        std::invalid_argument only as a warning and false. OMPL's output handler is process-wide: one capture at a
+        time (a second thread's would restore a handler already destroyed). */
     class WarningCapture : public ompl::msg::OutputHandler
     {
     public:
-        WarningCapture() : previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
+        WarningCapture()
+          : lock_(mutex()), previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
         {
             ompl::msg::useOutputHandler(this);
             ompl::msg::setLogLevel(std::min(level_, ompl::msg::LOG_WARN));
@@ -47,6 +50,13 @@ namespace
         }
 
     private:
+        static std::mutex &mutex()
+        {
+            static std::mutex m;
+            return m;
+        }
+
+        std::lock_guard<std::mutex> lock_;
         ompl::msg::OutputHandler *previous_;
         ompl::msg::LogLevel level_;
         std::string last_;

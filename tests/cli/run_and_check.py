@@ -20,6 +20,7 @@ output of all commands together, stdout then stderr of each.
   --sqlite FILE         FILE exists and is an SQLite database with at least one table
   --text FILE           FILE exists and is not empty
   --absent FILE         FILE does not exist after the commands
+  --same FILE,OTHER     FILE and OTHER exist and hold the same bytes
 Exit status: 0 every check passed, 1 a check failed (the failed check on stderr), 2 bad usage."""
 import csv
 import json
@@ -94,6 +95,14 @@ def check_sqlite(path):
         raise CheckFailed("%s: an SQLite database without tables" % path)
 
 
+def check_same(path, other):
+    if not os.path.isfile(other):
+        raise CheckFailed("%s: no such file (expected the same bytes as %s)" % (other, path))
+    with open(path, "rb") as a, open(other, "rb") as b:
+        if a.read() != b.read():
+            raise CheckFailed("%s and %s differ" % (path, other))
+
+
 def check_text(path):
     if os.path.getsize(path) == 0:
         raise CheckFailed("%s: empty" % path)
@@ -124,6 +133,10 @@ def parse(argv):
             settings["exit"] = {int(v) for v in value.split(",")}
         elif key in ("output", "not-output", "remove", "absent"):
             settings[key].append(value)
+        elif key == "same":
+            if value.count(",") != 1:
+                raise ValueError("--same FILE,OTHER: got %r" % value)
+            settings["files"].append((key, value.split(",")))
         elif key in ("json", "png", "sqlite", "text"):
             settings["files"].append((key, [value]))
         elif key in ("csv", "rows"):
@@ -139,7 +152,7 @@ def parse(argv):
 
 
 CHECKS = {"json": check_json, "csv": check_csv, "rows": check_rows, "png": check_png, "sqlite": check_sqlite,
-          "text": check_text}
+          "text": check_text, "same": check_same}
 
 
 def main(argv):

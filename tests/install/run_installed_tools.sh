@@ -26,7 +26,7 @@ done
 
 # the installed tools run: a plan of the tunnel with every output, and the benchmark tool's help
 status=0
-"$bin/cirrt_plan" "$configs/tunnel.cfg" --time 0.5 --seed 1 --json "$scratch/tunnel.json" \
+"$bin/cirrt_plan" "$configs/tunnel.cfg" --iterations 1500 --time 60 --seed 1 --json "$scratch/tunnel.json" \
     --csv "$scratch/tunnel.csv" --plot "$scratch/tunnel.png" >"$scratch/plan.out" 2>&1 || status=$?
 cat "$scratch/plan.out"
 [ "$status" -eq 0 ] || fail "installed cirrt_plan exited with $status"

@@ -15,6 +15,8 @@ import tempfile
 LAYERS = ["util", "primitive", "spaces", "collision", "planners", "io", "setup", "benchmark"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]cirrt/([A-Za-z_]+)/[^">]+[">]', re.M)
 LOCAL = re.compile(r'^\s*#\s*include\s*"([^"/]+)"', re.M)
+# a quoted include that climbs out of its folder would bypass the layers
+CLIMB = re.compile(r'^\s*#\s*include\s*"([^"]*\.\.[^"]*)"', re.M)
 
 
 def violations(root: pathlib.Path):
@@ -23,6 +25,8 @@ def violations(root: pathlib.Path):
         if not top.is_dir():
             found.append(f"{top}: missing")
             continue
+        for path in sorted(p for p in top.iterdir() if p.is_file() and p.suffix in (".h", ".hpp", ".cpp")):
+            found.append(f"{path}: outside every layer (put it in one of {', '.join(LAYERS)})")
         for folder in sorted(p for p in top.iterdir() if p.is_dir()):
             if folder.name not in LAYERS:
                 found.append(f"{folder}: not a layer (tests/layering/check_layers.py lists {', '.join(LAYERS)})")
@@ -40,6 +44,9 @@ def violations(root: pathlib.Path):
                     elif LAYERS.index(layer) > rank:
                         found.append(f"{path}:{line}: {folder.name}/ includes the higher layer {layer}/: "
                                      f"{match.group(0).strip()}")
+                for match in CLIMB.finditer(text):
+                    line = text.count("\n", 0, match.start()) + 1
+                    found.append(f"{path}:{line}: includes \"{match.group(1)}\" by a relative path out of its folder")
                 # a private header must sit in the including file's own folder
                 for match in LOCAL.finditer(text):
                     if not (path.parent / match.group(1)).is_file():
@@ -59,9 +66,16 @@ def self_test():
         (root / "src/primitive/Q.cpp").write_text('#include "cirrt/primitive/Q.h"\n#include "cirrt/planners/P.h"\n')
         found = violations(root)
         assert len(found) == 1 and "higher layer planners/" in found[0] and "Q.cpp:2" in found[0], found
+        (root / "src/primitive/Q.cpp").write_text('#include "../planners/P.h"\n')
+        found = violations(root)
+        assert len(found) == 1 and "relative path" in found[0], found
+        (root / "src/primitive/Q.cpp").write_text('#include "cirrt/primitive/Q.h"\n')
+        (root / "src/Loose.cpp").write_text("\n")
+        assert any("outside every layer" in v for v in violations(root)), violations(root)
+        (root / "src/Loose.cpp").unlink()
         (root / "src/tools").mkdir()
         assert any("not a layer" in v for v in violations(root)), violations(root)
-    print("self-test: an upward include and an unknown folder are found")
+    print("self-test: an upward include, a relative climb, a loose file and an unknown folder are found")
 
 
 def main():

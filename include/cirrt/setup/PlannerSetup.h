@@ -39,8 +39,8 @@ namespace cirrt
         everything it runs on. \throws ompl::Exception naming the problem file and line for an unknown or
         ambiguous planner name, an unknown parameter or a bad value (with the reason the planner's setter gave:
         OMPL's setParam() only logs it, so while the parameters are set OMPL's output handler is replaced by one
-        that keeps the last warning; this is process-wide, so do not set up planners while other threads log
-        through OMPL). */
+        that keeps the last warning, one call at a time; other threads' OMPL warnings in that moment are not
+        printed). */
     PlannerSetup makePlannerSetup(const Problem &problem, const PlannerEntry &entry);
 
     /** \brief Check the planner entries of \e problem (names and parameters) without running them; returns the
