@@ -13,30 +13,79 @@ target_link_libraries(ci_vs_ce PRIVATE cirrt::cirrt)
 target_compile_options(ci_vs_ce PRIVATE ${CIRRT_WARNINGS})
 
 if(CIRRT_BUILD_TESTS)
+    # Through tests/cli/run_and_check.py, as the tools' tests: the exit status, the message, every file written.
+    set(run_and_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/run_and_check.py)
+    set(out ${CMAKE_CURRENT_BINARY_DIR})
+    set(configs ${PROJECT_SOURCE_DIR}/benchmark_configs)
+    # the default primitive (1.5 s, sampled every 5 ms): its verdict, and 301 rows of 13 numbers after the header
     add_test(NAME PrimitiveDemo.WritesSamples
-        COMMAND primitive_demo --csv ${CMAKE_CURRENT_BINARY_DIR}/primitive_demo_test.csv)
-    # Bad input: exit status 2 and a message naming the option.
-    foreach(bad "--duration;-1" "--duration;nan" "--fmin;31" "--from;1,2,3" "--to;1,2,3,4,5,6,7,8,x" "--bogus;1"
-                "--step;0" "--duration")
-        string(REPLACE ";" "_" name "${bad}")
-        add_test(NAME PrimitiveDemo.BadInputExits2${name}
-            COMMAND sh -c "\"$0\" \"$@\" 2>/dev/null; test $? -eq 2" $<TARGET_FILE:primitive_demo> ${bad})
+        COMMAND ${run_and_check} --remove ${out}/primitive_demo_test.csv
+                --rows "${out}/primitive_demo_test.csv,# verdict feasible,=1"
+                --rows "${out}/primitive_demo_test.csv,t(,[a-z_]+){12},=1"
+                --rows "${out}/primitive_demo_test.csv,[-0-9.e+]+(,[-0-9.e+]+){12},301"
+                -- $<TARGET_FILE:primitive_demo> --csv ${out}/primitive_demo_test.csv)
+    # Bad input: exit status 2, a message naming the option and the value, no file written.
+    foreach(case
+            "duration|--duration|-1|duration must be positive and finite, got -1"
+            "duration_nan|--duration|nan|--duration: 'nan' is not a number"
+            "fmin|--fmin|31|maximum thrust must be at least the minimum thrust 31"
+            "from|--from|1,2,3|--from: expected 9 comma-separated numbers, got '1,2,3'"
+            "to|--to|1,2,3,4,5,6,7,8,x|--to: 'x' in '1,2,3,4,5,6,7,8,x' is not a finite number"
+            "bogus|--bogus|1|unknown option '--bogus'"
+            "step|--step|0|--step: must be positive"
+            "missing_value|--duration|--duration: missing value")
+        string(REPLACE "|" ";" fields "${case}")
+        list(GET fields 0 name)
+        list(GET fields -1 message)
+        list(REMOVE_AT fields 0 -1)
+        add_test(NAME PrimitiveDemo.BadInputExits2_${name}
+            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${out}/bad_${name}.csv
+                    --absent ${out}/bad_${name}.csv
+                    -- $<TARGET_FILE:primitive_demo> --csv ${out}/bad_${name}.csv ${fields})
     endforeach()
 endif()
 
 if(CIRRT_BUILD_TESTS)
     # The Monte Carlo program end to end on a few short runs, and its shards: the union of shards 0/2 and 1/2
-    # runs exactly the seeds of the unsharded run.
+    # runs exactly the seeds of the unsharded run (tests/cli/check_monte_carlo.py), and the plot script draws both.
     set(mc_dir ${CMAKE_CURRENT_BINARY_DIR}/mc_test)
+    set(mc $<TARGET_FILE:monte_carlo> ${configs}/tunnel.cfg --runs 4 --time 0.05)
+    set(runs_header "planner,run,seed,time,best_trajectory_time,nodes")
+    set(summary_header "planner,time,runs,solved_fraction,median_best_trajectory_time,median_nodes")
     add_test(NAME MonteCarlo.ShardsPartitionTheRuns
-        COMMAND sh -c "mkdir -p $1 && \"$0\" $2 --runs 4 --time 0.05 --jobs 2 --csv $1/all.csv --summary $1/s.csv 2>/dev/null && \"$0\" $2 --runs 4 --time 0.05 --shard 0/2 --csv $1/a.csv --summary $1/sa.csv 2>/dev/null && \"$0\" $2 --runs 4 --time 0.05 --shard 1/2 --csv $1/b.csv --summary $1/sb.csv 2>/dev/null && cut -d, -f1,3 $1/all.csv | sort -u > $1/all.seeds && cat $1/a.csv $1/b.csv | grep -v ^planner | cut -d, -f1,3 | sort -u > $1/ab.seeds && grep -v ^planner $1/all.seeds | diff - $1/ab.seeds && test $(grep -c CIRRTstar $1/all.seeds) -eq 4 && /usr/bin/python3 $3 $1/s.csv $1/mc.png && test -s $1/mc.png && /usr/bin/python3 $3 --runs $1/a.csv $1/b.csv $1/mc2.png --summary $1/s2.csv && test -s $1/mc2.png && ! /usr/bin/python3 $3 --runs $1/a.csv $1/a.csv $1/mc3.png 2>/dev/null"
-                $<TARGET_FILE:monte_carlo> ${mc_dir} ${PROJECT_SOURCE_DIR}/benchmark_configs/tunnel.cfg
-                ${PROJECT_SOURCE_DIR}/demos/plot_monte_carlo.py)
-    foreach(bad "--runs;x" "--time;0" "--shard;2/2" "--bogus" "/nonexistent.cfg")
-        string(REPLACE ";" "_" name "${bad}")
-        string(REPLACE "/" "_" name "${name}")
-        add_test(NAME MonteCarlo.BadInputExits2${name}
-            COMMAND sh -c "\"$0\" \"$@\" 2>/dev/null; test $? -eq 2" $<TARGET_FILE:monte_carlo>
-                    ${PROJECT_SOURCE_DIR}/benchmark_configs/tunnel.cfg ${bad})
+        COMMAND ${run_and_check} --remove ${mc_dir}
+                --csv "${mc_dir}/all.csv,${runs_header},8" --csv "${mc_dir}/a.csv,${runs_header},4"
+                --csv "${mc_dir}/b.csv,${runs_header},4" --csv "${mc_dir}/s.csv,${summary_header},2"
+                --csv "${mc_dir}/sa.csv,${summary_header},2" --csv "${mc_dir}/sb.csv,${summary_header},2"
+                --png ${mc_dir}/mc.png --png ${mc_dir}/mc2.png --csv "${mc_dir}/s2.csv,${summary_header},2"
+                -- /bin/mkdir -p ${mc_dir}
+                --and ${mc} --jobs 2 --csv ${mc_dir}/all.csv --summary ${mc_dir}/s.csv
+                --and ${mc} --shard 0/2 --csv ${mc_dir}/a.csv --summary ${mc_dir}/sa.csv
+                --and ${mc} --shard 1/2 --csv ${mc_dir}/b.csv --summary ${mc_dir}/sb.csv
+                --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_monte_carlo.py ${mc_dir}/all.csv
+                      ${mc_dir}/a.csv ${mc_dir}/b.csv
+                --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/demos/plot_monte_carlo.py ${mc_dir}/s.csv ${mc_dir}/mc.png
+                --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/demos/plot_monte_carlo.py --runs ${mc_dir}/a.csv
+                      ${mc_dir}/b.csv ${mc_dir}/mc2.png --summary ${mc_dir}/s2.csv)
+    # the plot script refuses a shard given twice
+    add_test(NAME MonteCarlo.PlotRefusesAShardTwice
+        COMMAND ${run_and_check} --exit 1,2 --remove ${mc_dir}-twice.png --absent ${mc_dir}-twice.png
+                -- /usr/bin/python3 ${PROJECT_SOURCE_DIR}/demos/plot_monte_carlo.py --runs ${mc_dir}/a.csv
+                   ${mc_dir}/a.csv ${mc_dir}-twice.png)
+    set_tests_properties(MonteCarlo.PlotRefusesAShardTwice PROPERTIES DEPENDS MonteCarlo.ShardsPartitionTheRuns)
+    foreach(case
+            "runs|--runs|x|--runs: expected a non-negative integer, got 'x'"
+            "time|--time|0|--time: expected a number of seconds >= 0.01, got '0'"
+            "shard|--shard|2/2|--shard: expected 0 <= I < N, got '2/2'"
+            "bogus|--bogus|--bogus: unknown option"
+            "second_file|/nonexistent.cfg|/nonexistent.cfg: only one problem file is accepted")
+        string(REPLACE "|" ";" fields "${case}")
+        list(GET fields 0 name)
+        list(GET fields -1 message)
+        list(REMOVE_AT fields 0 -1)
+        add_test(NAME MonteCarlo.BadInputExits2_${name}
+            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${out}/bad_mc_${name}.csv
+                    --absent ${out}/bad_mc_${name}.csv
+                    -- $<TARGET_FILE:monte_carlo> ${configs}/tunnel.cfg --csv ${out}/bad_mc_${name}.csv ${fields})
     endforeach()
 endif()

@@ -190,9 +190,13 @@ namespace
     using Improvements = std::vector<std::pair<std::uint64_t, double>>;
     void recordImprovements(const Tunnel &t, const std::shared_ptr<CIRRTstar> &p, Improvements &out)
     {
+        // the raw pointer: a shared one in the problem definition's callback would keep planner and problem
+        // definition alive in a cycle
+        const CIRRTstar *planner = p.get();
         t.pdef->setIntermediateSolutionCallback(
-            [p, &out](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
-                      const ompl::base::Cost cost) { out.emplace_back(p->getIterationCount(), cost.value()); });
+            [planner, &out](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                            const ompl::base::Cost cost)
+            { out.emplace_back(planner->getIterationCount(), cost.value()); });
     }
 
     /** The trajectory's time from its segments: the sum of the primitives' durations. */
