@@ -74,7 +74,9 @@ if(CIRRT_BUILD_TESTS)
                    ${mc_dir}/a.csv ${mc_dir}-twice.png)
     set_tests_properties(MonteCarlo.PlotRefusesAShardTwice PROPERTIES DEPENDS MonteCarlo.ShardsPartitionTheRuns)
     foreach(case
-            "runs|--runs|x|--runs: expected a non-negative integer, got 'x'"
+            "runs|--runs|x|--runs: expected an integer >= 1, got 'x'"
+            "no_runs|--runs|0|--runs: expected an integer >= 1, got '0'"
+            "jobs|--jobs|257|--jobs: expected an integer in \\[1, 256\\], got '257'"
             "time|--time|0|--time: expected a number of seconds >= 0.01, got '0'"
             "shard|--shard|2/2|--shard: expected 0 <= I < N, got '2/2'"
             "bogus|--bogus|--bogus: unknown option"

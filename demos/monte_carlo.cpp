@@ -89,9 +89,9 @@ namespace
         {
             const std::string &arg = args.current();
             if (arg == "--runs")
-                o.runs = args.integer();
+                o.runs = args.count();
             else if (arg == "--jobs")
-                o.jobs = args.integer();
+                o.jobs = args.jobs();
             else if (arg == "--seed")
                 o.seedBase = args.integer();
             else if (arg == "--time")
@@ -122,8 +122,6 @@ namespace
         }
         if (o.problemPath.empty())
             throw BadInput("missing the problem file");
-        if (o.runs == 0 || o.jobs == 0)
-            throw BadInput("--runs and --jobs must be positive");
         return o;
     }
 }  // namespace

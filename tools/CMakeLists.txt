@@ -171,6 +171,18 @@ if(CIRRT_BUILD_TESTS)
                 --absent ${bench_dir}/empty/tiny.log
                 -- $<TARGET_FILE:cirrt_benchmark> ${data}/ci_only_benchmark.cfg --runs 1 --shard 5/10
                    --output ${bench_dir}/empty)
+    # the scratch directory (in TMPDIR) is gone after a run, after a bad config and after a bad option
+    add_test(NAME CirrtBenchmark.LeavesNoScratchDirectory
+        COMMAND ${run_and_check} --exit 0,2 --remove ${bench_dir}/tmp --remove ${bench_dir}/scratch
+                --output "planner 'rrtconnect': unknown planner" --output "both are problem 'tiny'"
+                -- /bin/mkdir -p ${bench_dir}/tmp
+                --and /usr/bin/env TMPDIR=${bench_dir}/tmp $<TARGET_FILE:cirrt_benchmark> ${data}/ci_only_benchmark.cfg
+                      --runs 1 --time 0.05 --output ${bench_dir}/scratch
+                --and /usr/bin/env TMPDIR=${bench_dir}/tmp $<TARGET_FILE:cirrt_benchmark> ${data}/bad_bench_planner.cfg
+                      --output ${bench_dir}/scratch
+                --and /usr/bin/env TMPDIR=${bench_dir}/tmp $<TARGET_FILE:cirrt_benchmark> ${data}/tiny_benchmark.cfg
+                      ${data}/ci_only_benchmark.cfg --output ${bench_dir}/scratch
+                --and /bin/sh -c "test -z \"$(ls -A \"$0\")\"" ${bench_dir}/tmp)
     # bad configs and options: exit status 2, the message naming the file, line and key
     foreach(case
             "section|${data}/bad_bench_section.cfg|line 9: unknown section"
@@ -181,6 +193,7 @@ if(CIRRT_BUILD_TESTS)
             "world|${data}/bad_bench_world.cfg|line 2: key 'world'.*no_such_world.yaml"
             "shard|${data}/tiny_benchmark.cfg|--shard|2/2|--shard: expected 0 <= I < N"
             "runs|${data}/tiny_benchmark.cfg|--runs|0|--runs"
+            "jobs|${data}/tiny_benchmark.cfg|--jobs|100000|--jobs: expected an integer in \\[1, 256\\], got '100000'"
             "no_config|--jobs|2|no config file"
             "duplicate_names|${data}/bad_bench_duplicate.cfg|lines 10 and 11: two planners named 'CIRRTstar'"
             "two_configs_one_name|${data}/tiny_benchmark.cfg|${data}/ci_only_benchmark.cfg|both are problem 'tiny'"

@@ -158,6 +158,20 @@ namespace cirrt_tools
             return parseInteger(current_, value(), 1);
         }
 
+        /** \brief The number of parallel jobs: an integer in [1, maxJobs] (more processes or threads than that
+            only exhaust the machine). */
+        unsigned long jobs()
+        {
+            const std::string text = value();
+            const std::string expected = "an integer in [1, " + std::to_string(maxJobs) + "]";
+            if (parseInteger(current_, text, 1, expected) > maxJobs)
+                throw BadInput(current_ + ": expected " + expected + ", got '" + text + "'");
+            return std::stoul(text);
+        }
+
+        /** \brief The largest --jobs. */
+        static constexpr unsigned long maxJobs = 256;
+
         /** \brief The error of an unknown option: "OPTION: unknown option". */
         BadInput unknownOption() const
         {

@@ -22,37 +22,55 @@
 #include <ompl/util/Console.h>
 
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
 using namespace cirrt_benchmark;
 
+namespace
+{
+    /** The tool: check the configs, plan the runs of the shard, run them, write the logs and the database. */
+    int benchmark(int argc, char **argv)
+    {
+        const Options options = parseOptions(argc, argv);
+        if (options.help)
+        {
+            std::cout << usage;
+            return 0;
+        }
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        catchInterruptions();
+
+        // Read and check every config before running anything; the runs of this shard.
+        const std::filesystem::path scratch = makeScratchDirectory();
+        const std::vector<Config> configs = loadConfigs(options, scratch);
+        const std::vector<Job> work = planRuns(configs, options, scratch);
+
+        // Run them, --jobs at a time, each in a fresh process.
+        const auto started = std::chrono::steady_clock::now();
+        const auto exitStatus = runJobs(configs, work, options.jobs, scratch, started);
+        if (!exitStatus)
+            return 130;
+
+        // The logs, written by OMPL's writer, and the database built from them.
+        const LogsWritten written = writeLogs(configs, work, *exitStatus, options, started);
+        std::filesystem::remove_all(scratch);
+        if (!options.db.empty() && !written.logs.empty() && !buildDatabase(options.db, written.logs))
+            return 1;
+        return written.failed ? 1 : 0;
+    }
+}  // namespace
+
 int main(int argc, char **argv)
 {
-    const Options options = parseOptions(argc, argv);
-    if (options.help)
+    try
     {
-        std::cout << usage;
-        return 0;
+        return benchmark(argc, argv);
     }
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    catchInterruptions();
-
-    // Read and check every config before running anything; the runs of this shard.
-    const std::filesystem::path scratch = makeScratchDirectory();
-    const std::vector<Config> configs = loadConfigs(options, scratch);
-    const std::vector<Job> work = planRuns(configs, options, scratch);
-
-    // Run them, --jobs at a time, each in a fresh process.
-    const auto started = std::chrono::steady_clock::now();
-    const auto exitStatus = runJobs(configs, work, options.jobs, scratch, started);
-    if (!exitStatus)
-        return 130;
-
-    // The logs, written by OMPL's writer, and the database built from them.
-    const LogsWritten written = writeLogs(configs, work, *exitStatus, options, started);
-    std::filesystem::remove_all(scratch);
-    if (!options.db.empty() && !written.logs.empty() && !buildDatabase(options.db, written.logs))
+    catch (const std::exception &e)  // nothing the checks let through should get here; the scratch directory goes
+    {
+        std::cerr << "cirrt_benchmark: " << e.what() << "\n";
         return 1;
-    return written.failed ? 1 : 0;
+    }
 }

@@ -64,7 +64,7 @@ namespace cirrt_benchmark
                                                     "'");
                 }
                 else if (arg == "--jobs")
-                    options.jobs = args.count();
+                    options.jobs = args.jobs();
                 else if (arg == "--shard")
                 {
                     const cirrt_tools::Shard shard = cirrt_tools::parseShard(arg, args.value(), 1);

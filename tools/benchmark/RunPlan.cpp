@@ -19,6 +19,20 @@ namespace cirrt_benchmark
 {
     namespace
     {
+        /** The scratch directory and the process that made it: removed when that process exits by any path
+            (return from main(), std::exit() through bad(); the runs' children leave by std::_Exit()). */
+        std::filesystem::path scratchDirectory;
+        pid_t scratchOwner = 0;
+
+        void removeScratchDirectory()
+        {
+            if (getpid() == scratchOwner && !scratchDirectory.empty())
+            {
+                std::error_code error;
+                std::filesystem::remove_all(scratchDirectory, error);
+            }
+        }
+
         /** Bad input in a config: remove the scratch directory, then exit with status 2 (no usage). */
         [[noreturn]] void badConfig(const std::filesystem::path &scratch, const std::string &message)
         {
@@ -87,6 +101,9 @@ namespace cirrt_benchmark
                                   .string();
         if (mkdtemp(pattern.data()) == nullptr)
             bad("cannot create a scratch directory in " + std::filesystem::temp_directory_path().string(), false);
+        scratchDirectory = pattern;
+        scratchOwner = getpid();
+        std::atexit(removeScratchDirectory);
         return pattern;
     }
 

@@ -37,7 +37,8 @@ namespace cirrt_benchmark
     };
 
     /** \brief A fresh scratch directory in the temporary directory (the workers' results go there); exits through
-        bad() if it cannot be made. */
+        bad() if it cannot be made. It is removed when this process exits, whichever way (an exception that
+        leaves main() is caught there). */
     std::filesystem::path makeScratchDirectory();
 
     /** \brief Read and check every config of \e options before anything runs: its problem file, its planner
