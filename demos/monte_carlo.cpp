@@ -25,12 +25,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -124,6 +127,133 @@ namespace
             throw BadInput("missing the problem file");
         return o;
     }
+
+    const char *const plannerNames[2] = {"CIRRTstar", "CERRTstar"};
+
+    /** The experiment's runs of this shard and what they recorded: samples[planner][k][checkpoint] of run
+        runs[k] (planner 0: CIRRTstar, 1: CERRTstar). */
+    struct Results
+    {
+        std::vector<unsigned long> runs;
+        std::vector<double> times;
+        std::vector<std::vector<std::vector<Sample>>> samples;
+    };
+
+    /** One run: \e planner (0 CI, 1 CE) with \e seed, the best trajectory time and the node count at each of
+        \e times. The termination condition is evaluated every iteration (and often inside one): it records the
+        search at each checkpoint it passes, without a second thread. */
+    std::vector<Sample> runOnce(const cirrt::Problem &problem, int planner, std::uint_fast32_t seed,
+                                const std::vector<double> &times)
+    {
+        const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+        auto p = std::make_shared<cirrt::CIRRTstar>(setup.si, planner == 0);
+        p->setSeed(seed);
+        p->setProblemDefinition(setup.pdef);
+        p->setup();
+        std::vector<Sample> out(times.size());
+        std::size_t c = 0;
+        const ompl::time::point start = ompl::time::now();
+        p->solve(ompl::base::PlannerTerminationCondition(
+            [&]
+            {
+                const double elapsed = ompl::time::seconds(ompl::time::now() - start);
+                while (c < times.size() && elapsed >= times[c])
+                    out[c++] = {p->getBestTime(), p->getNodeCount()};
+                return c == times.size();
+            }));
+        while (c < times.size())
+            out[c++] = {p->getBestTime(), p->getNodeCount()};
+        return out;
+    }
+
+    /** Every run of the shard, both planners, \e jobs threads at a time, with a progress line on stderr.
+        \throws std::runtime_error with the message of a run that failed. */
+    Results runAll(const cirrt::Problem &problem, const Options &o)
+    {
+        Results r;
+        r.times = checkpoints(o.budget);
+        for (unsigned long run = o.shard; run < o.runs; run += o.shards)
+            r.runs.push_back(run);
+        r.samples.assign(2, std::vector<std::vector<Sample>>(r.runs.size()));
+        std::atomic<std::size_t> next{0}, done{0};
+        const std::size_t total = 2 * r.runs.size();
+        const auto started = std::chrono::steady_clock::now();
+        std::mutex errorMutex;
+        std::string error;
+        const auto worker = [&]
+        {
+            for (std::size_t job; (job = next.fetch_add(1)) < total;)
+            {
+                const int p = static_cast<int>(job % 2);
+                const std::size_t k = job / 2;
+                try
+                {
+                    const auto seed = static_cast<std::uint_fast32_t>(o.seedBase + r.runs[k]);
+                    r.samples[p][k] = runOnce(problem, p, seed, r.times);
+                }
+                catch (const std::exception &e)
+                {
+                    std::lock_guard<std::mutex> lock(errorMutex);
+                    error = e.what();
+                }
+                const std::size_t d = ++done;
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+                std::fprintf(stderr, "\rmonte_carlo: %zu/%zu runs, %.0f s elapsed, about %.0f s left   ", d, total,
+                             elapsed, elapsed / static_cast<double>(d) * static_cast<double>(total - d));
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned long j = 0; j < std::min<unsigned long>(o.jobs, total); ++j)
+            pool.emplace_back(worker);
+        for (auto &t : pool)
+            t.join();
+        std::fprintf(stderr, "\n");
+        if (!error.empty())
+            throw std::runtime_error(error);
+        return r;
+    }
+
+    /** One row per planner, run and checkpoint (an unsolved run's best time is empty). */
+    void writeRuns(const Results &r, unsigned long seedBase, std::ostream &csv)
+    {
+        csv << "planner,run,seed,time,best_trajectory_time,nodes\n";
+        csv.precision(10);
+        for (int p = 0; p < 2; ++p)
+            for (std::size_t k = 0; k < r.runs.size(); ++k)
+                for (std::size_t c = 0; c < r.times.size(); ++c)
+                {
+                    const Sample &s = r.samples[p][k][c];
+                    csv << plannerNames[p] << ',' << r.runs[k] << ',' << seedBase + r.runs[k] << ',' << r.times[c]
+                        << ',';
+                    if (std::isfinite(s.best))
+                        csv << s.best;
+                    csv << ',' << s.nodes << '\n';
+                }
+    }
+
+    /** Medians per planner and checkpoint; unsolved runs count as infinitely long (the median is then undefined
+        until more than half of the runs have a solution). */
+    void writeSummary(const Results &r, std::FILE *summary)
+    {
+        std::fprintf(summary, "planner,time,runs,solved_fraction,median_best_trajectory_time,median_nodes\n");
+        for (int p = 0; p < 2; ++p)
+            for (std::size_t c = 0; c < r.times.size(); ++c)
+            {
+                std::vector<double> best, nodes;
+                std::size_t solved = 0;
+                for (std::size_t k = 0; k < r.runs.size(); ++k)
+                {
+                    best.push_back(r.samples[p][k][c].best);
+                    nodes.push_back(static_cast<double>(r.samples[p][k][c].nodes));
+                    solved += std::isfinite(r.samples[p][k][c].best);
+                }
+                const double m = median(best);
+                std::fprintf(summary, "%s,%.4g,%zu,%.4f,%s,%.1f\n", plannerNames[p], r.times[c], r.runs.size(),
+                             static_cast<double>(solved) / static_cast<double>(r.runs.size()),
+                             std::isfinite(m) ? std::to_string(m).c_str() : "", median(nodes));
+            }
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -138,138 +268,30 @@ int main(int argc, char **argv)
         std::cerr << "monte_carlo: " << e.what() << "\n" << usage;
         return 2;
     }
-    const std::string &problemPath = options.problemPath, &csvPath = options.csvPath,
-                      &summaryPath = options.summaryPath;
-    const unsigned long runs = options.runs, jobs = options.jobs, shard = options.shard, shards = options.shards,
-                        seedBase = options.seedBase;
-    const double budget = options.budget;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-
-    cirrt::Problem problem;
     try
     {
-        problem = cirrt::loadProblem(problemPath);
+        const cirrt::Problem problem = cirrt::loadProblem(options.problemPath);
         cirrt::makeProblemSetup(problem);  // reject a bad start or goal before starting any thread
+        const Results results = runAll(problem, options);
+        if (!options.csvPath.empty())
+        {
+            std::ofstream csv(options.csvPath);
+            if (!csv)
+                throw std::runtime_error(options.csvPath + ": cannot write");
+            writeRuns(results, options.seedBase, csv);
+        }
+        std::FILE *summary = options.summaryPath.empty() ? stdout : std::fopen(options.summaryPath.c_str(), "w");
+        if (summary == nullptr)
+            throw std::runtime_error(options.summaryPath + ": cannot write");
+        writeSummary(results, summary);
+        if (summary != stdout)
+            std::fclose(summary);
     }
-    catch (const std::exception &e)
+    catch (const std::exception &e)  // a bad problem file, a run that failed, an output that cannot be written
     {
         std::cerr << "monte_carlo: " << e.what() << "\n";
         return 2;
     }
-
-    const std::vector<double> times = checkpoints(budget);
-    std::vector<unsigned long> mine;
-    for (unsigned long r = shard; r < runs; r += shards)
-        mine.push_back(r);
-    // results[planner][k][checkpoint]
-    std::vector<std::vector<std::vector<Sample>>> results(
-        2, std::vector<std::vector<Sample>>(mine.size(), std::vector<Sample>(times.size())));
-    std::atomic<std::size_t> next{0}, done{0};
-    const std::size_t total = 2 * mine.size();
-    const auto started = std::chrono::steady_clock::now();
-    std::mutex errorMutex;
-    std::string error;
-
-    const auto worker = [&]()
-    {
-        for (std::size_t job; (job = next.fetch_add(1)) < total;)
-        {
-            const int p = static_cast<int>(job % 2);
-            const std::size_t k = job / 2;
-            try
-            {
-                const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
-                auto planner = std::make_shared<cirrt::CIRRTstar>(setup.si, p == 0);
-                planner->setSeed(static_cast<std::uint_fast32_t>(seedBase + mine[k]));
-                planner->setProblemDefinition(setup.pdef);
-                planner->setup();
-                // The termination condition is evaluated every iteration (and often inside one): it records the
-                // state of the search at each checkpoint it passes, without a second thread.
-                std::vector<Sample> &out = results[p][k];
-                std::size_t c = 0;
-                const ompl::time::point start = ompl::time::now();
-                planner->solve(ompl::base::PlannerTerminationCondition(
-                    [&]
-                    {
-                        const double elapsed = ompl::time::seconds(ompl::time::now() - start);
-                        while (c < times.size() && elapsed >= times[c])
-                            out[c++] = {planner->getBestTime(), planner->getNodeCount()};
-                        return c == times.size();
-                    }));
-                while (c < times.size())
-                    out[c++] = {planner->getBestTime(), planner->getNodeCount()};
-            }
-            catch (const std::exception &e)
-            {
-                std::lock_guard<std::mutex> lock(errorMutex);
-                error = e.what();
-            }
-            const std::size_t d = ++done;
-            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-            std::fprintf(stderr, "\rmonte_carlo: %zu/%zu runs, %.0f s elapsed, about %.0f s left   ", d, total, elapsed,
-                         elapsed / static_cast<double>(d) * static_cast<double>(total - d));
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned long j = 0; j < std::min<unsigned long>(jobs, total); ++j)
-        pool.emplace_back(worker);
-    for (auto &t : pool)
-        t.join();
-    std::fprintf(stderr, "\n");
-    if (!error.empty())
-    {
-        std::cerr << "monte_carlo: " << error << "\n";
-        return 2;
-    }
-
-    const char *names[2] = {"CIRRTstar", "CERRTstar"};
-    if (!csvPath.empty())
-    {
-        std::ofstream csv(csvPath);
-        if (!csv)
-        {
-            std::cerr << "monte_carlo: " << csvPath << ": cannot write\n";
-            return 2;
-        }
-        csv << "planner,run,seed,time,best_trajectory_time,nodes\n";
-        csv.precision(10);
-        for (int p = 0; p < 2; ++p)
-            for (std::size_t k = 0; k < mine.size(); ++k)
-                for (std::size_t c = 0; c < times.size(); ++c)
-                {
-                    const Sample &s = results[p][k][c];
-                    csv << names[p] << ',' << mine[k] << ',' << seedBase + mine[k] << ',' << times[c] << ',';
-                    if (std::isfinite(s.best))
-                        csv << s.best;
-                    csv << ',' << s.nodes << '\n';
-                }
-    }
-    // medians per checkpoint; unsolved runs count as infinitely long (the median is then undefined until more
-    // than half of the runs have a solution)
-    std::FILE *summary = summaryPath.empty() ? stdout : std::fopen(summaryPath.c_str(), "w");
-    if (summary == nullptr)
-    {
-        std::cerr << "monte_carlo: " << summaryPath << ": cannot write\n";
-        return 2;
-    }
-    std::fprintf(summary, "planner,time,runs,solved_fraction,median_best_trajectory_time,median_nodes\n");
-    for (int p = 0; p < 2; ++p)
-        for (std::size_t c = 0; c < times.size(); ++c)
-        {
-            std::vector<double> best, nodes;
-            std::size_t solved = 0;
-            for (std::size_t k = 0; k < mine.size(); ++k)
-            {
-                best.push_back(results[p][k][c].best);
-                nodes.push_back(static_cast<double>(results[p][k][c].nodes));
-                solved += std::isfinite(results[p][k][c].best);
-            }
-            const double m = median(best);
-            std::fprintf(summary, "%s,%.4g,%zu,%.4f,%s,%.1f\n", names[p], times[c], mine.size(),
-                         static_cast<double>(solved) / static_cast<double>(mine.size()),
-                         std::isfinite(m) ? std::to_string(m).c_str() : "", median(nodes));
-        }
-    if (summary != stdout)
-        std::fclose(summary);
     return 0;
 }
