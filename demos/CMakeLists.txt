@@ -31,7 +31,7 @@ if(CIRRT_BUILD_TESTS)
             "fmin|--fmin|31|maximum thrust must be at least the minimum thrust 31"
             "from|--from|1,2,3|--from: expected 9 comma-separated numbers, got '1,2,3'"
             "to|--to|1,2,3,4,5,6,7,8,x|--to: 'x' in '1,2,3,4,5,6,7,8,x' is not a finite number"
-            "bogus|--bogus|1|unknown option '--bogus'"
+            "bogus|--bogus|1|--bogus: unknown option"
             "step|--step|0|--step: must be positive"
             "missing_value|--duration|--duration: missing value")
         string(REPLACE "|" ";" fields "${case}")

@@ -111,7 +111,7 @@ int main(int argc, char **argv)
             else if (option == "--csv")
                 csv = value;
             else
-                throw BadInput{"unknown option '" + option + "'"};
+                throw BadInput{option + ": unknown option"};
         }
         if (!(step > 0.0) || !std::isfinite(step))
             throw BadInput{"--step: must be positive, got " + std::to_string(step)};

@@ -69,6 +69,18 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --exit 2 --remove ${out}/scaling3.csv --absent ${out}/scaling3.csv
                 --output "--index: expected on, off or default, got 'maybe'"
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling3.csv --index maybe)
+    foreach(case "seed|--seed|1.5|--seed: expected a non-negative integer, got '1.5'"
+                 "option|--bogus|--bogus: unknown option"
+                 "second_file|${configs}/gap.cfg|gap.cfg: only one problem file is accepted")
+        string(REPLACE "|" ";" fields "${case}")
+        list(GET fields 0 name)
+        list(GET fields -1 message)
+        list(REMOVE_AT fields 0 -1)
+        add_test(NAME CirrtScaling.BadInputExits2_${name}
+            COMMAND ${run_and_check} --exit 2 --remove ${out}/scaling4.csv --absent ${out}/scaling4.csv
+                    --output "${message}"
+                    -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling4.csv ${fields})
+    endforeach()
     # exit status 1: not solved in time (at any speed: the goal is unreachable); the plan file is still written
     add_test(NAME CirrtPlan.UnreachableGoalExits1
         COMMAND ${run_and_check} --exit 1 --remove ${out}/unreachable.json --output "not_solved planner="

@@ -53,7 +53,7 @@ int main(int argc, char **argv)
             else if (arg == "--time")
                 time = args.number(0.01, 3600);
             else if (arg == "--seed")
-                seed = static_cast<unsigned long>(args.number(0, 4294967295.0));
+                seed = args.integer(18);  // as cirrt_plan reads it
             else if (arg == "--index")
             {
                 index = args.value();
@@ -61,11 +61,11 @@ int main(int argc, char **argv)
                     throw BadInput("--index: expected on, off or default, got '" + index + "'");
             }
             else if (args.isOption())
-                throw BadInput("unknown option " + arg);
+                throw args.unknownOption();
             else if (problemPath.empty())
                 problemPath = arg;
             else
-                throw BadInput("more than one problem file: " + arg);
+                throw BadInput(arg + ": only one problem file is accepted");
         }
         if (problemPath.empty() || csvPath.empty())
             throw BadInput("a problem file and --csv are required");
