@@ -15,6 +15,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -473,6 +474,41 @@ TEST(CIRRTstar, TheProblemDefinitionHoldsOnlyTheBestSolution)
     // the reported costs decrease strictly (each report is an improvement)
     for (std::size_t k = 1; k < improvements.size(); ++k)
         EXPECT_LT(improvements[k].second, improvements[k - 1].second);
+}
+
+TEST(CIRRTstar, AnotherPlannersSolutionStaysInASharedProblemDefinition)
+{
+    // A problem definition shared with another planner: CIRRTstar replaces its own solution at each improvement
+    // and leaves the other planner's where it is.
+    const Tunnel t;
+    auto other = std::make_shared<ompl::geometric::PathGeometric>(t.si, t.pdef->getStartState(0));
+    ompl::base::PlannerSolution theirs(other);
+    theirs.setPlannerName("Other");
+    theirs.setApproximate(1.0);
+    t.pdef->addSolutionPath(theirs);
+    const auto p = planner(t, true, 2);
+    Improvements improvements;
+    recordImprovements(t, p, improvements);
+    p->solve(iterations(p, 3000));
+    ASSERT_GE(improvements.size(), 2u);
+    const auto solutions = t.pdef->getSolutions();
+    ASSERT_EQ(solutions.size(), 2u);
+    int ours = 0, others = 0;
+    for (const auto &solution : solutions)
+    {
+        if (solution.plannerName_ == "Other")
+        {
+            ++others;
+            EXPECT_EQ(solution.path_, other);
+        }
+        else
+        {
+            ++ours;
+            EXPECT_NEAR(solution.cost_.value(), p->getBestTime(), 1e-9);
+        }
+    }
+    EXPECT_EQ(ours, 1);
+    EXPECT_EQ(others, 1);
 }
 
 TEST(CIRRTstar, WithoutAnObjectiveItMinimisesTheTrajectoryDuration)

@@ -690,7 +690,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     {
         // a new goal: the goal nodes are those in the new region
         best_ = nullptr;
-        published_ = nullptr;
+        withdrawSolution();  // our trajectory to the old goal solves nothing now
         for (Node &n : nodes_)
         {
             // (never the root: a trajectory has a positive duration, as in the first solve())
@@ -700,8 +700,6 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
         if (best_ != nullptr)
             reportBest();
-        else
-            pdef_->clearSolutionPaths();  // our trajectory to the old goal solves nothing now
     }
     previousGoal_ = goal_;
     haveGoal_ = true;
@@ -780,13 +778,13 @@ void cirrt::CIRRTstar::reportBest()
 {
     tEnd_ = best_->time - nodes_.front().time;
     // reported at once, so that a termination condition on the solution (or a user watching the problem
-    // definition) sees it; in place of the earlier ones (addSolutionPath() appends: the problem definition would
+    // definition) sees it; in place of our earlier one (addSolutionPath() appends: the problem definition would
     // otherwise hold every improvement)
+    withdrawSolution();
     published_ = getBestTrajectory();
     ompl::base::PlannerSolution solution(published_);
     solution.setPlannerName(getName());
     solution.setOptimized(opt_, ompl::base::Cost(getBestTime()), objectiveSatisfied());
-    pdef_->clearSolutionPaths();
     pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {
@@ -796,6 +794,21 @@ void cirrt::CIRRTstar::reportBest()
         std::reverse(states.begin(), states.end());
         callback(this, states, ompl::base::Cost(getBestTime()));
     }
+}
+
+void cirrt::CIRRTstar::withdrawSolution()
+{
+    if (published_ == nullptr)
+        return;
+    // the problem definition can only clear all its solutions: the others (another planner's) go back
+    std::vector<ompl::base::PlannerSolution> others;
+    for (const ompl::base::PlannerSolution &s : pdef_->getSolutions())
+        if (s.path_ != published_)
+            others.push_back(s);
+    pdef_->clearSolutionPaths();
+    for (const ompl::base::PlannerSolution &s : others)
+        pdef_->addSolutionPath(s);
+    published_ = nullptr;
 }
 
 double cirrt::CIRRTstar::getBestTime() const

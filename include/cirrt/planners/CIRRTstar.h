@@ -343,9 +343,13 @@ namespace cirrt
         double probability(const char *parameter, double value) const;
 
         /** \brief best_ is a new best goal node: lower t*_end to its time and report its trajectory to the
-            problem definition, in place of every solution there (ProblemDefinition::clearSolutionPaths(): also
-            those of another planner sharing the problem definition), and to its intermediate solution callback. */
+            problem definition, in place of our earlier one (withdrawSolution()), and to its intermediate solution
+            callback. */
         void reportBest();
+
+        /** \brief Remove our solution (published_) from the problem definition; another planner's sharing it
+            stay. */
+        void withdrawSolution();
 
         /** \brief opt_ becomes the problem definition's objective, a TrajectoryDurationObjective (set on the problem
             definition when it has none). \throws ompl::Exception for any other type of objective: the planner
