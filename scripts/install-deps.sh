@@ -15,6 +15,8 @@ packages=(
     libfcl-dev libyaml-cpp-dev libqhull-dev
     # trajectory files (JSON) and problem files (INI)
     nlohmann-json3-dev libboost-program-options-dev
+    # executing plans in a physics engine (the cirrt::sim library, MuJoCo 2.2.2)
+    libmujoco-dev
     # tests and micro benchmarks
     libgtest-dev libbenchmark-dev
     # benchmarks: ompl_benchmark_statistics (OMPL's log -> Planner Arena database); a virtual environment for
