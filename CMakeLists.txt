@@ -15,6 +15,7 @@ option(CIRRT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CIRRT_BUILD_BENCHMARKS "Build the Google Benchmark micro benchmarks" ON)
 option(CIRRT_BUILD_DEMOS "Build the demos" ON)
 option(BUILD_SHARED_LIBS "Build cirrt as a shared library" ON)
+option(CIRRT_BUILD_SIM "Build cirrt::sim, plans flown in MuJoCo (needs libmujoco-dev)" ON)
 option(CIRRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
@@ -84,6 +85,32 @@ set_target_properties(cirrt PROPERTIES
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
     POSITION_INDEPENDENT_CODE ON
     EXPORT_NAME cirrt)
+
+# cirrt::sim, the top layer: plans flown in MuJoCo (Debian's libmujoco-dev, 2.2.2), in a library of its own so
+# that planning never needs MuJoCo. MuJoCo's CMake config (mujoco::mujoco) calls find_dependency(OpenGL) for its
+# renderer, which cirrt does not use, so the header and library are found directly.
+if(CIRRT_BUILD_SIM)
+    find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+    find_library(MUJOCO_LIBRARY mujoco)
+    if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
+        message(FATAL_ERROR "cirrt::sim needs MuJoCo: run scripts/install-deps.sh (libmujoco-dev), "
+                            "or configure with -DCIRRT_BUILD_SIM=OFF")
+    endif()
+    add_library(cirrt_sim
+        src/sim/VehicleParameters.cpp
+        src/sim/ContactParameters.cpp
+        src/sim/SimulationModel.cpp
+    )
+    add_library(cirrt::sim ALIAS cirrt_sim)
+    target_include_directories(cirrt_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
+    target_link_libraries(cirrt_sim PUBLIC cirrt ${MUJOCO_LIBRARY})
+    target_compile_options(cirrt_sim PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
+    set_target_properties(cirrt_sim PROPERTIES
+        VERSION ${PROJECT_VERSION}
+        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+        POSITION_INDEPENDENT_CODE ON
+        EXPORT_NAME sim)
+endif()
 
 if(CIRRT_BUILD_TESTS)
     enable_testing()
