@@ -100,6 +100,7 @@ if(CIRRT_BUILD_SIM)
         src/sim/VehicleParameters.cpp
         src/sim/ContactParameters.cpp
         src/sim/SimulationModel.cpp
+        src/sim/ContactCalibration.cpp
     )
     add_library(cirrt::sim ALIAS cirrt_sim)
     target_include_directories(cirrt_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
