@@ -11,7 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
-#include <utility>
+#include <tuple>
 
 namespace
 {
@@ -46,15 +46,14 @@ namespace
         return {before, before};
     }
 
-    /** calibrateContact() for the vehicle without thrust, once per (e, time step) for the whole suite */
-    const cirrt::ContactCalibration &calibrated(double e, double dt = 1e-3)
+    /** calibrateContact() for the vehicle without thrust, once per (e, kappa, time step) in a process */
+    const cirrt::ContactCalibration &calibrated(double e, double kappa = kKappa, double dt = 1e-3)
     {
-        static std::map<std::pair<double, double>, cirrt::ContactCalibration> cache;
-        auto found = cache.find({e, dt});
+        static std::map<std::tuple<double, double, double>, cirrt::ContactCalibration> cache;
+        const auto key = std::make_tuple(e, kappa, dt);
+        auto found = cache.find(key);
         if (found == cache.end())
-            found = cache.emplace(std::make_pair(e, dt), cirrt::calibrateContact(e, kKappa, unpoweredVehicle(), {},
-                                                                                   3.0, dt))
-                        .first;
+            found = cache.emplace(key, cirrt::calibrateContact(e, kappa, unpoweredVehicle(), {}, 3.0, dt)).first;
         return found->second;
     }
 
@@ -77,8 +76,18 @@ TEST_P(CalibratedRestitution, CalibrationMatchesTheModelAtItsOwnImpact)
     EXPECT_NEAR(calibration.restitution, e, 1e-3);
     EXPECT_NEAR(calibration.restitutionResidual, calibration.restitution - e, 1e-12);
     ASSERT_EQ(calibration.angles.size(), 5u);
-    // the friction was fitted at 45 degrees (the third angle)
-    EXPECT_NEAR(calibration.tangentialEngine[2], kKappa * (1.0 + e) * M_PI / 4.0, 0.01);
+    // the law, computed here, and the engine's changes within the reported residual
+    double worst = 0.0;
+    for (std::size_t i = 0; i < calibration.angles.size(); ++i)
+    {
+        EXPECT_NEAR(calibration.tangentialModel[i], kKappa * (1.0 + e) * calibration.angles[i], 1e-12);
+        worst = std::max(worst, std::abs(calibration.tangentialEngine[i] - calibration.tangentialModel[i]));
+    }
+    EXPECT_NEAR(calibration.tangentialResidual, worst, 1e-12);
+    // better than no friction at all, whose error is the law's largest change (at 75 degrees)
+    EXPECT_LT(calibration.tangentialResidual, 0.8 * calibration.tangentialModel.back());
+    EXPECT_GE(calibration.parameters.friction, 0.0);
+    EXPECT_LE(calibration.parameters.friction, 1.0);
     EXPECT_GT(calibration.parameters.damping, 0.0);
 }
 
@@ -90,10 +99,11 @@ TEST_P(CalibratedRestitution, NormalDropOnAFloorGivesTheConfiguredRestitution)
 
     // rotors off, dropped from 1 m: 4.4 m/s at the floor. Gravity acts through the 20 ms contact too and takes
     // up to 0.02 off e (at 2.4 m/s, a drop from 0.3 m, 0.05; in flight the rotors carry the weight, below), so
-    // this drop runs at 0.25 ms, where where in a step the contact begins moves e by +-0.005 only.
+    // this drop runs at 0.25 ms, where where in a step the contact begins moves e by +-0.005 only. A normal
+    // impact has no tangential motion: calibrated without friction (kappa = 0), which is faster.
     {
         const double dt = 2.5e-4, height = 1.0;
-        const auto &calibration = calibrated(e, dt);
+        const auto &calibration = calibrated(e, 0.0, dt);
         cirrt::SimulationModel sim(world, unpoweredVehicle(), calibration.parameters, kG, dt);
         sim.setVehicleState({0, 0, sim.getVehicle().cageRadius + height}, Eigen::Vector3d::Zero());
         const auto [before, after] = firstImpact(sim);
@@ -136,20 +146,29 @@ TEST_P(CalibratedRestitution, ThrowAtAWallGivesTheConfiguredRestitution)
         std::cout << "e = " << e << ": throw at a wall at " << speed << " m/s: measured " << measured << "\n";
         EXPECT_NEAR(measured, e, 0.03) << "throw at " << speed << " m/s";
     }
+    // at 45 degrees the tangential change is the one the calibration reports (its mean over where in a step the
+    // contact begins; gravity is along the wall, not across the motion here)
+    sim.reset();
+    sim.setVehicleState({0, 1.0 - r - 0.05, 0}, {2.0, 2.0, 0});
+    const auto [before, after] = firstImpact(sim);
+    const double change = (before.x() - after.x()) / before.y();
+    std::cout << "e = " << e << ": throw at 45 deg: |dv_t|/|v_n| " << change << ", calibration "
+              << calibration.tangentialEngine[2] << ", kappa law " << calibration.tangentialModel[2] << "\n";
+    EXPECT_NEAR(change, calibration.tangentialEngine[2], 0.03);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sim, CalibratedRestitution, ::testing::Values(0.3, 0.43, 0.6));
 
 TEST(SimContactCalibration, DampingFallsAsRestitutionGrows)
 {
-    const auto &low = calibrated(0.3);
-    const auto &high = calibrated(0.6);
+    const auto &low = calibrated(0.3, 0.0);
+    const auto &high = calibrated(0.6, 0.0);
     EXPECT_GT(low.parameters.damping, high.parameters.damping);
 }
 
 TEST(SimContactCalibration, NoKappaNoFriction)
 {
-    const auto calibration = cirrt::calibrateContact(0.43, 0.0, unpoweredVehicle());
+    const auto &calibration = calibrated(0.43, 0.0);
     EXPECT_EQ(calibration.parameters.friction, 0.0);
     // MuJoCo keeps a floor of 1e-5 on friction coefficients: a trace of tangential change remains
     for (double change : calibration.tangentialEngine)

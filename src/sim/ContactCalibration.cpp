@@ -14,6 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -62,7 +65,8 @@ namespace
         the phase of a real impact is arbitrary). */
     Impact averageImpact(cirrt::SimulationModel &sim, double speed, double angle)
     {
-        constexpr int kPhases = 8;
+        // the restitution is linear in the phase, so the mean over the midpoints of four quarters is exact
+        constexpr int kPhases = 4;
         Impact mean{0.0, 0.0};
         for (int i = 0; i < kPhases; ++i)
         {
@@ -73,15 +77,37 @@ namespace
         return mean;
     }
 
+    /** The root of f, continuous and falling on [lo, hi] with f(lo) >= 0 >= f(hi), by the Illinois variant of
+        regula falsi (superlinear; the restitution is smooth in the damping), to |f| < tolerance. */
     template <typename F>
-    double bisect(double lo, double hi, F increasing)
+    double fallingRoot(F f, double lo, double hi, double flo, double fhi, double tolerance)
     {
-        for (int i = 0; i < 50 && hi - lo > 1e-7 * (1.0 + hi); ++i)
+        double x = lo;
+        int side = 0;
+        for (int i = 0; i < 100; ++i)
         {
-            const double mid = 0.5 * (lo + hi);
-            (increasing(mid) ? hi : lo) = mid;
+            x = (lo * fhi - hi * flo) / (fhi - flo);
+            const double fx = f(x);
+            if (std::abs(fx) < tolerance)
+                break;
+            if (fx > 0.0)
+            {
+                lo = x;
+                flo = fx;
+                if (side == -1)
+                    fhi /= 2.0;
+                side = -1;
+            }
+            else
+            {
+                hi = x;
+                fhi = fx;
+                if (side == 1)
+                    flo /= 2.0;
+                side = 1;
+            }
         }
-        return 0.5 * (lo + hi);
+        return x;
     }
 }  // namespace
 
@@ -116,36 +142,78 @@ cirrt::ContactCalibration cirrt::calibrateContact(double e, double kappa, const 
     };
     // beyond damping ~ 1 / (2 dt) the explicit step overshoots and the restitution grows again: search below it
     const double dampingMax = std::min(20.0 * std::sqrt(base.stiffness), 0.5 / timestep);
-    if (restitutionAt(0.0) < e || restitutionAt(dampingMax) > e)
+    const double elastic = restitutionAt(0.0), dampest = restitutionAt(dampingMax);
+    if (elastic < e || dampest > e)
         throw ompl::Exception("calibrateContact: no damping in [0, " + formatNumber(dampingMax) +
                               "] gives the restitution " + formatNumber(e) + " at stiffness " +
                               formatNumber(base.stiffness));
-    contact.damping = bisect(0.0, dampingMax, [&](double b) { return restitutionAt(b) < e; });
+    contact.damping = fallingRoot([&](double b) { return restitutionAt(b) - e; }, 0.0, dampingMax, elastic - e,
+                                  dampest - e, 1e-6);
 
     ContactCalibration result;
     result.restitution = restitutionAt(contact.damping);
     result.restitutionResidual = result.restitution - e;
 
     const double pi = boost::math::constants::pi<double>();
-    const double reference = pi / 4.0;
-    const auto tangentialAt = [&](double friction, double angle)
+    for (double degrees : {15.0, 30.0, 45.0, 60.0, 75.0})
+    {
+        result.angles.push_back(degrees * pi / 180.0);
+        result.tangentialModel.push_back(kappaLaw(e, kappa, result.angles.back()));
+    }
+    const auto tangentialAt = [&](double friction)
     {
         contact.friction = friction;
         sim.setContact(contact);
-        return averageImpact(sim, impactSpeed, angle).tangential;
+        std::vector<double> changes;
+        double worst = 0.0;
+        for (std::size_t i = 0; i < result.angles.size(); ++i)
+        {
+            changes.push_back(averageImpact(sim, impactSpeed, result.angles[i]).tangential);
+            worst = std::max(worst, std::abs(changes.back() - result.tangentialModel[i]));
+        }
+        return std::make_pair(worst, changes);
     };
-    const double target = kappaLaw(e, kappa, reference);
-    contact.friction =
-        kappa == 0.0 ? 0.0 : bisect(0.0, 2.0, [&](double mu) { return tangentialAt(mu, reference) > target; });
-    for (double degrees : {15.0, 30.0, 45.0, 60.0, 75.0})
+    const auto worstAt = [&](double friction) { return tangentialAt(friction).first; };
+    // Coulomb friction cannot follow a law linear in the angle (it slides, then the cage rolls), so the friction
+    // is the one with the smallest largest error over the angles: a scan of [0, 1] in steps of 0.2, then a
+    // golden-section search around the best (beyond 1 friction only adds the soft tangential constraint's
+    // spring-back).
+    double best = 0.0;
+    if (kappa > 0.0)
     {
-        const double angle = degrees * pi / 180.0;
-        result.angles.push_back(angle);
-        result.tangentialEngine.push_back(tangentialAt(contact.friction, angle));
-        result.tangentialModel.push_back(kappaLaw(e, kappa, angle));
-        const double error = std::abs(result.tangentialEngine.back() - result.tangentialModel.back());
-        result.tangentialResidual = std::max(result.tangentialResidual, error);
+        double bestError = worstAt(0.0);
+        for (int i = 1; i <= 5; ++i)
+        {
+            const double error = worstAt(0.2 * i);
+            if (error < bestError)
+                std::tie(best, bestError) = std::make_pair(0.2 * i, error);
+        }
+        const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+        double lo = std::max(0.0, best - 0.2), hi = std::min(1.0, best + 0.2);
+        double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+        double f1 = worstAt(x1), f2 = worstAt(x2);
+        for (int i = 0; i < 10; ++i)
+        {
+            if (f1 < f2)
+            {
+                hi = x2;
+                std::tie(x2, f2) = std::make_pair(x1, f1);
+                x1 = hi - ratio * (hi - lo);
+                f1 = worstAt(x1);
+            }
+            else
+            {
+                lo = x1;
+                std::tie(x1, f1) = std::make_pair(x2, f2);
+                x2 = lo + ratio * (hi - lo);
+                f2 = worstAt(x2);
+            }
+        }
+        const double refined = 0.5 * (lo + hi);
+        if (worstAt(refined) < bestError)
+            best = refined;
     }
+    std::tie(result.tangentialResidual, result.tangentialEngine) = tangentialAt(best);
     result.parameters = contact;
     return result;
 }

@@ -30,18 +30,19 @@ namespace cirrt
     };
 
     /** \brief Find the contact damping for which a normal impact of the cage on a wall gives the restitution
-        \e e of the collision model, and the friction coefficient for which the tangential velocity change at
-        an incidence angle of 45 degrees follows the kappa law x_t+ = x_t - kappa (1 + e) theta |x_n|
-        (seed paper, Sec. V-A; friction cannot follow the law at every angle: the residual over 15-75 degrees
-        is reported).
+        \e e of the collision model, and the friction coefficient in [0, 1] for which the tangential velocity
+        change follows the kappa law x_t+ = x_t - kappa (1 + e) theta |x_n| (seed paper, Sec. V-A) most
+        closely: the smallest largest error over incidence angles of 15, 30, 45, 60 and 75 degrees (Coulomb
+        friction cannot follow a law linear in the angle: it slides, then the cage rolls; the residual is
+        reported). kappa = 0 gives no friction.
 
         Each trial throws the vehicle's cage, without gravity or thrust, at a wall at the normal speed
         \e impactSpeed in a SimulationModel with \e base's stiffness and impedance and the given time step, and
         reads the velocity of the body before and after the contact; the velocity changes are averaged over
         eight starting distances spread over one step's travel, because the engine's restitution depends on
         where in a step the contact begins (linearly: +-0.02 about the mean at 1 ms, +-0.005 at 0.25 ms; it does
-        not depend on the speed). Damping and friction are found by bisection (restitution falls as damping
-        grows, the tangential change grows with friction).
+        not depend on the speed). The damping is found by regula falsi (restitution falls as damping grows),
+        the friction by a scan and a golden-section search.
         \throws ompl::Exception for e outside (0, 1), negative kappa, bad vehicle or base parameters, a
         non-positive speed or time step, or when no damping in [0, min(20 sqrt(stiffness), 0.5 / timestep)]
         gives e (above that the explicit step overshoots and the restitution is no longer monotonic). */
