@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -84,8 +85,8 @@ TEST_P(CalibratedRestitution, CalibrationMatchesTheModelAtItsOwnImpact)
         worst = std::max(worst, std::abs(calibration.tangentialEngine[i] - calibration.tangentialModel[i]));
     }
     EXPECT_NEAR(calibration.tangentialResidual, worst, 1e-12);
-    // better than no friction at all, whose error is the law's largest change (at 75 degrees)
-    EXPECT_LT(calibration.tangentialResidual, 0.8 * calibration.tangentialModel.back());
+    // within a quarter of the law's largest change (at 75 degrees), which is the error of no friction at all
+    EXPECT_LT(calibration.tangentialResidual, 0.25 * calibration.tangentialModel.back());
     EXPECT_GE(calibration.parameters.friction, 0.0);
     EXPECT_LE(calibration.parameters.friction, 1.0);
     EXPECT_GT(calibration.parameters.damping, 0.0);
