@@ -36,7 +36,7 @@ if(CIRRT_SANITIZE)
 endif()
 
 add_library(cirrt
-    src/util/Format.cpp
+    src/primitive/Format.cpp
     src/primitive/MinimumJerkPrimitive.cpp
     src/primitive/InputFeasibilityChecker.cpp
     src/primitive/PolynomialRoots.cpp

@@ -8,9 +8,9 @@
 #include "cirrt/benchmark/PathFigures.h"
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 #include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/primitive/Format.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
-#include "cirrt/util/Format.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>

@@ -5,8 +5,8 @@
 
 #include "cirrt/collision/MulticopterStateValidityChecker.h"
 
+#include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
-#include "cirrt/util/Format.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Exception.h>

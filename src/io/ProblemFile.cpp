@@ -7,7 +7,7 @@
 
 #include "ProblemFileSyntax.h"
 
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <filesystem>
 #include <fstream>

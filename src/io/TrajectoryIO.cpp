@@ -5,8 +5,8 @@
 
 #include "cirrt/io/TrajectoryIO.h"
 
+#include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
-#include "cirrt/util/Format.h"
 
 #include <ompl/util/Exception.h>
 

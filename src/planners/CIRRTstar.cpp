@@ -5,10 +5,10 @@
 
 #include "cirrt/planners/CIRRTstar.h"
 
+#include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 #include "cirrt/spaces/TrajectoryDurationObjective.h"
-#include "cirrt/util/Format.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>

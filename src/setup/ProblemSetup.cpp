@@ -6,7 +6,7 @@
 #include "cirrt/setup/ProblemSetup.h"
 
 #include "cirrt/collision/RestitutionCollisionModel.h"
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>

@@ -6,8 +6,8 @@
 #include "cirrt/sim/ContactCalibration.h"
 
 #include "cirrt/collision/World.h"
+#include "cirrt/primitive/Format.h"
 #include "cirrt/sim/SimulationModel.h"
-#include "cirrt/util/Format.h"
 
 #include <boost/math/constants/constants.hpp>
 #include <ompl/util/Exception.h>

@@ -5,7 +5,7 @@
 
 #include "cirrt/sim/ContactParameters.h"
 
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <ompl/util/Exception.h>
 

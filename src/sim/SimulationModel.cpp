@@ -5,7 +5,7 @@
 
 #include "cirrt/sim/SimulationModel.h"
 
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <mujoco/mujoco.h>
 #include <ompl/util/Exception.h>

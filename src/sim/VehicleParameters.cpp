@@ -6,7 +6,7 @@
 #include "cirrt/sim/VehicleParameters.h"
 
 #include "cirrt/io/ProblemFile.h"
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <ompl/util/Exception.h>
 

@@ -12,7 +12,7 @@ import sys
 import tempfile
 
 # lowest first: a layer may include itself and the layers before it
-LAYERS = ["util", "primitive", "spaces", "collision", "planners", "io", "setup", "benchmark", "sim"]
+LAYERS = ["primitive", "spaces", "collision", "planners", "io", "setup", "benchmark", "sim"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]cirrt/([A-Za-z_]+)/[^">]+[">]', re.M)
 LOCAL = re.compile(r'^\s*#\s*include\s*"([^"/]+)"', re.M)
 # a quoted include that climbs out of its folder would bypass the layers

@@ -3,8 +3,8 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#ifndef CIRRT_UTIL_FORMAT_
-#define CIRRT_UTIL_FORMAT_
+#ifndef CIRRT_PRIMITIVE_FORMAT_
+#define CIRRT_PRIMITIVE_FORMAT_
 
 #include <Eigen/Core>
 

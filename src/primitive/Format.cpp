@@ -3,7 +3,7 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#include "cirrt/util/Format.h"
+#include "cirrt/primitive/Format.h"
 
 #include <cmath>
 #include <locale>
