@@ -9,6 +9,7 @@ e.g. one per shard), computes the medians over all their runs and can write the 
 Exit status 2 on bad input (the message names the file and what is wrong)."""
 import csv
 import math
+import statistics
 import sys
 
 import matplotlib
@@ -21,11 +22,9 @@ RUN_COLUMNS = ["planner", "run", "seed", "time", "best_trajectory_time", "nodes"
 
 
 def median(values):
-    v = sorted(values)
-    n = len(v)
-    if n == 0:
-        return math.nan
-    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+    """The median (Python's statistics.median), NaN of nothing."""
+    values = list(values)
+    return statistics.median(values) if values else math.nan
 
 
 def summarise(paths):

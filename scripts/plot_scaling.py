@@ -7,6 +7,7 @@ Usage: plot_scaling.py SCALING.csv OUT.png
 Exit status 2 on bad input (the message names the file and what is wrong)."""
 import csv
 import math
+import statistics
 import sys
 
 import matplotlib
@@ -25,11 +26,9 @@ def fail(message):
 
 
 def median(values):
-    v = sorted(values)
-    n = len(v)
-    if n == 0:
-        return math.nan
-    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+    """The median (Python's statistics.median), NaN of nothing."""
+    values = list(values)
+    return statistics.median(values) if values else math.nan
 
 
 def read(path):
