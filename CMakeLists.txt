@@ -140,7 +140,8 @@ install(TARGETS cirrt EXPORT cirrtTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# cirrt::sim is not installed yet (issue 13 is under way): neither are its headers
+install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN sim EXCLUDE)
 set(CIRRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cirrt)
 install(EXPORT cirrtTargets NAMESPACE cirrt:: DESTINATION ${CIRRT_CMAKE_DIR})
 configure_package_config_file(cmake/cirrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cirrtConfig.cmake

@@ -141,7 +141,9 @@ TEST_P(CalibratedRestitution, ThrowAtAWallGivesTheConfiguredRestitution)
     for (double speed : {1.5, 5.0})
     {
         sim.reset();
-        sim.setVehicleState({0, 1.0 - r - 0.05, 0}, {0, speed, 0});
+        // 0.05 m at 5 m/s is 10 steps exactly: the contact would begin on a step boundary, at one end of the
+        // engine's +-0.02 spread over where in a step it begins; half a step's travel more puts it mid-step
+        sim.setVehicleState({0, 1.0 - r - 0.05 - 0.5e-3 * speed, 0}, {0, speed, 0});
         const auto [before, after] = firstImpact(sim);
         const double measured = -after.y() / before.y();
         std::cout << "e = " << e << ": throw at a wall at " << speed << " m/s: measured " << measured << "\n";

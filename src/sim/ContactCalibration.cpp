@@ -5,6 +5,7 @@
 
 #include "cirrt/sim/ContactCalibration.h"
 
+#include "cirrt/collision/RestitutionCollisionModel.h"
 #include "cirrt/collision/World.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/sim/SimulationModel.h"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -53,10 +55,15 @@ namespace
         throw ompl::Exception("calibrateContact: the cage did not leave the wall within 1 s (stiffness too low?)");
     }
 
+    /** The collision model's tangential velocity change over the normal speed, |dv_t| / |v_n|, at incidence
+        \e angle (seed paper Sec. V-A, Eq. 4): from RestitutionCollisionModel itself, the one place of the law. */
     double kappaLaw(double e, double kappa, double angle)
     {
-        // seed paper Sec. V-A, |dv_t| / |v_n|, stopped at v_t+ = 0
-        return std::min(kappa * (1.0 + e) * angle, std::tan(angle));
+        const cirrt::RestitutionCollisionModel model(e, kappa, std::numeric_limits<double>::max());
+        cirrt::KinematicState pre;
+        pre.velocity = Eigen::Vector3d(std::sin(angle), -std::cos(angle), 0.0);  // into a wall of normal +y
+        const auto post = model.postCollisionState(pre, Eigen::Vector3d::UnitY());
+        return std::abs(pre.velocity.x() - post->velocity.x()) / std::cos(angle);
     }
 
     /** The impact averaged over where in a time step the contact begins: the engine detects a contact at the

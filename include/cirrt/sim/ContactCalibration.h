@@ -39,7 +39,7 @@ namespace cirrt
         Each trial throws the vehicle's cage, without gravity or thrust, at a wall at the normal speed
         \e impactSpeed in a SimulationModel with \e base's stiffness and impedance and the given time step, and
         reads the velocity of the body before and after the contact; the velocity changes are averaged over
-        eight starting distances spread over one step's travel, because the engine's restitution depends on
+        four starting distances spread over one step's travel, because the engine's restitution depends on
         where in a step the contact begins (linearly: +-0.02 about the mean at 1 ms, +-0.005 at 0.25 ms; it does
         not depend on the speed). The damping is found by regula falsi (restitution falls as damping grows),
         the friction by a scan and a golden-section search.

@@ -12,9 +12,11 @@ namespace cirrt
         (so that MuJoCo's mixing of the two geoms' values leaves them unchanged).
 
         The contact is a spring-damper in MuJoCo's "direct" form, <tt>solref="-stiffness -damping"</tt>: the
-        constraint's reference acceleration is -damping v - stiffness r (per unit effective mass, so the
-        rebound does not depend on the vehicle's mass), blended with the unconstrained acceleration by a
-        constant impedance, <tt>solimp="impedance impedance ..."</tt>. The damping sets the coefficient of
+        constraint's reference acceleration is -(damping / d) v - (stiffness / d^2) d r with the impedance d
+        (MuJoCo scales both by the impedance; per unit effective mass, so the rebound does not depend on the
+        vehicle's mass), blended with the unconstrained acceleration by that constant impedance,
+        <tt>solimp="impedance impedance ..."</tt>: with impedance 0.9 the effective stiffness is about 1.2 times
+        the given one. calibrateContact() measures the engine's rebound rather than assuming this form. The damping sets the coefficient of
         restitution of the seed paper's collision model (Sec. V-A), the sliding friction its tangential
         impulse; calibrateContact() finds both. */
     struct ContactParameters

@@ -85,7 +85,8 @@ namespace cirrt
             \throws ompl::Exception for bad parameters. */
         void setContact(const ContactParameters &contact);
 
-        /** \brief MuJoCo's reset: time 0, the vehicle at the origin at rest, rotors off. */
+        /** \brief MuJoCo's reset: time 0, the vehicle at the origin at rest, rotor commands 0 (clamped by the
+            engine to the rotors' minimum thrust: off only when vehicle.thrust.min = 0). */
         void reset();
 
         /** \brief Time step (s). */

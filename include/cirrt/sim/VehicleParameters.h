@@ -45,8 +45,8 @@ namespace cirrt
         /** \brief Yaw moment per unit thrust of a rotor (N m / N). */
         double yawMomentRatio{0.01};
 
-        /** \brief The cage a point vehicle (vehicle.radius = 0) is given: 0.1 m, about the arm length, so
-            that the rotors sit inside it. */
+        /** \brief The cage a point vehicle (vehicle.radius = 0) is given: 0.1 m, the arm length (the rotor
+            centres are on the cage; nothing checks a problem's vehicle.radius against the arm). */
         static constexpr double kDefaultCageRadius = 0.1;
 
         /** \brief The largest and smallest thrust of one rotor (N). */
