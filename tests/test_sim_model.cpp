@@ -8,6 +8,7 @@
 #include <mujoco/mujoco.h>
 #include <ompl/util/Exception.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -156,6 +157,45 @@ TEST(SimModel, ThrustEqualToWeightHoldsAHover)
     for (int i = 0; i < 500; ++i)
         sim.step();
     EXPECT_NEAR(sim.getPosition().z(), start.z() - 0.5 * 0.1 * kG * 0.25, 2e-3);
+}
+
+TEST(SimModel, DifferentialThrustGivesTheMomentsOfItsLeverArms)
+{
+    // From a hover, extra thrust dT on one rotor at (x, y) = (+-a, +-a), a = arm / sqrt(2), gives the body the
+    // moment r x F = (y dT, -x dT, 0) plus a yaw moment of +-k dT (alternating between neighbouring rotors), and
+    // the angular acceleration I^-1 tau (Euler's equations at rest: no gyroscopic term); the extra thrust lifts the
+    // body with dT / m. Measured after 20 steps of 1 ms from rest: omega = alpha t to within the small rotation.
+    cirrt::World world;
+    const cirrt::VehicleParameters vehicle;
+    const double a = vehicle.armLength / std::sqrt(2.0), k = vehicle.yawMomentRatio, dT = 0.05;
+    const double quarter = vehicle.mass * kG / 4.0, t = 0.02;
+    const double x[4] = {a, -a, -a, a}, y[4] = {a, a, -a, -a};
+    double yaw[4];
+    for (int i = 0; i < 4; ++i)
+    {
+        cirrt::SimulationModel sim(world, vehicle, {}, kG);
+        sim.setVehicleState({0, 0, 1}, Eigen::Vector3d::Zero());
+        std::array<double, 4> thrusts{quarter, quarter, quarter, quarter};
+        thrusts[i] += dT;
+        sim.setRotorThrusts(thrusts);
+        sim.setRotorCommands(thrusts);
+        for (int n = 0; n < 20; ++n)
+            sim.step();
+        const Eigen::Vector3d rates = sim.getBodyRates();
+        EXPECT_NEAR(rates.x(), y[i] * dT / vehicle.inertia.x() * t, 0.02 * a * dT / vehicle.inertia.x() * t)
+            << "rotor " << i;
+        EXPECT_NEAR(rates.y(), -x[i] * dT / vehicle.inertia.y() * t, 0.02 * a * dT / vehicle.inertia.y() * t)
+            << "rotor " << i;
+        EXPECT_NEAR(std::abs(rates.z()), k * dT / vehicle.inertia.z() * t, 0.02 * k * dT / vehicle.inertia.z() * t)
+            << "rotor " << i;
+        yaw[i] = rates.z();
+        EXPECT_NEAR(sim.getVelocity().z(), dT / vehicle.mass * t, 0.02 * dT / vehicle.mass * t) << "rotor " << i;
+    }
+    // neighbours turn the body the opposite ways, diagonal rotors the same way: with equal thrusts, no yaw
+    EXPECT_LT(yaw[0] * yaw[1], 0.0);
+    EXPECT_GT(yaw[0] * yaw[2], 0.0);
+    EXPECT_LT(yaw[1] * yaw[2], 0.0);
+    EXPECT_GT(yaw[1] * yaw[3], 0.0);
 }
 
 TEST(SimModel, MjcfIsTextTheModelWasLoadedFrom)
