@@ -115,6 +115,7 @@ endif()
 
 if(CIRRT_BUILD_TESTS)
     enable_testing()
+    include(cmake/CirrtTesting.cmake)  # run_and_check and cirrt_bad_input_tests() for the command-line tests
     add_subdirectory(tests)
 endif()
 

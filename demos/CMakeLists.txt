@@ -14,7 +14,6 @@ target_compile_options(ci_vs_ce PRIVATE ${CIRRT_WARNINGS})
 
 if(CIRRT_BUILD_TESTS)
     # Through tests/cli/run_and_check.py, as the tools' tests: the exit status, the message, every file written.
-    set(run_and_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/run_and_check.py)
     set(out ${CMAKE_CURRENT_BINARY_DIR})
     set(configs ${PROJECT_SOURCE_DIR}/benchmark_configs)
     # the default primitive (1.5 s, sampled every 5 ms): its verdict, and 301 rows of 13 numbers after the header
@@ -25,7 +24,9 @@ if(CIRRT_BUILD_TESTS)
                 --rows "${out}/primitive_demo_test.csv,[-0-9.e+]+(,[-0-9.e+]+){12},301"
                 -- $<TARGET_FILE:primitive_demo> --csv ${out}/primitive_demo_test.csv)
     # Bad input: exit status 2, a message naming the option and the value, no file written.
-    foreach(case
+    cirrt_bad_input_tests(PREFIX PrimitiveDemo FILES ${out}/bad_@NAME@.csv
+        COMMAND $<TARGET_FILE:primitive_demo> --csv ${out}/bad_@NAME@.csv
+        CASES
             "duration|--duration|-1|duration must be positive and finite, got -1"
             "duration_nan|--duration|nan|--duration: 'nan' is not a number"
             "fmin|--fmin|31|maximum thrust must be at least the minimum thrust 31"
@@ -34,15 +35,6 @@ if(CIRRT_BUILD_TESTS)
             "bogus|--bogus|1|--bogus: unknown option"
             "step|--step|0|--step: must be positive"
             "missing_value|--duration|--duration: missing value")
-        string(REPLACE "|" ";" fields "${case}")
-        list(GET fields 0 name)
-        list(GET fields -1 message)
-        list(REMOVE_AT fields 0 -1)
-        add_test(NAME PrimitiveDemo.BadInputExits2_${name}
-            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${out}/bad_${name}.csv
-                    --absent ${out}/bad_${name}.csv
-                    -- $<TARGET_FILE:primitive_demo> --csv ${out}/bad_${name}.csv ${fields})
-    endforeach()
 endif()
 
 if(CIRRT_BUILD_TESTS)
@@ -73,7 +65,9 @@ if(CIRRT_BUILD_TESTS)
                 -- /usr/bin/python3 ${PROJECT_SOURCE_DIR}/demos/plot_monte_carlo.py --runs ${mc_dir}/a.csv
                    ${mc_dir}/a.csv ${mc_dir}-twice.png)
     set_tests_properties(MonteCarlo.PlotRefusesAShardTwice PROPERTIES DEPENDS MonteCarlo.ShardsPartitionTheRuns)
-    foreach(case
+    cirrt_bad_input_tests(PREFIX MonteCarlo FILES ${out}/bad_mc_@NAME@.csv
+        COMMAND $<TARGET_FILE:monte_carlo> ${configs}/tunnel.cfg --csv ${out}/bad_mc_@NAME@.csv
+        CASES
             "runs|--runs|x|--runs: expected an integer >= 1, got 'x'"
             "no_runs|--runs|0|--runs: expected an integer >= 1, got '0'"
             "jobs|--jobs|257|--jobs: expected an integer in \\[1, 256\\], got '257'"
@@ -81,13 +75,4 @@ if(CIRRT_BUILD_TESTS)
             "shard|--shard|2/2|--shard: expected 0 <= I < N, got '2/2'"
             "bogus|--bogus|--bogus: unknown option"
             "second_file|/nonexistent.cfg|/nonexistent.cfg: only one problem file is accepted")
-        string(REPLACE "|" ";" fields "${case}")
-        list(GET fields 0 name)
-        list(GET fields -1 message)
-        list(REMOVE_AT fields 0 -1)
-        add_test(NAME MonteCarlo.BadInputExits2_${name}
-            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${out}/bad_mc_${name}.csv
-                    --absent ${out}/bad_mc_${name}.csv
-                    -- $<TARGET_FILE:monte_carlo> ${configs}/tunnel.cfg --csv ${out}/bad_mc_${name}.csv ${fields})
-    endforeach()
 endif()

@@ -18,7 +18,6 @@ if(CIRRT_BUILD_TESTS)
     # the command writes (exists and parses). A test that needs CIRRTstar's solution runs on an iteration budget
     # (--iterations, with a --time far above what it takes, even sanitized on a busy machine): the tunnel's first
     # solution comes within 600 iterations.
-    set(run_and_check /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/run_and_check.py)
     set(csv_header "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision")
     # exit status 0: solved, with every output written
     add_test(NAME CirrtPlan.SolvesTheTunnel
@@ -65,29 +64,22 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --remove ${out}/scaling2.csv --output "checked valid"
                 --csv "${out}/scaling2.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,20"
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 1 --csv ${out}/scaling2.csv)
-    add_test(NAME CirrtScaling.BadIndexExits2
-        COMMAND ${run_and_check} --exit 2 --remove ${out}/scaling3.csv --absent ${out}/scaling3.csv
-                --output "--index: expected on, off or default, got 'maybe'"
-                -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling3.csv --index maybe)
-    foreach(case "seed|--seed|1.5|--seed: expected a non-negative integer, got '1.5'"
-                 "option|--bogus|--bogus: unknown option"
-                 "second_file|${configs}/gap.cfg|gap.cfg: only one problem file is accepted")
-        string(REPLACE "|" ";" fields "${case}")
-        list(GET fields 0 name)
-        list(GET fields -1 message)
-        list(REMOVE_AT fields 0 -1)
-        add_test(NAME CirrtScaling.BadInputExits2_${name}
-            COMMAND ${run_and_check} --exit 2 --remove ${out}/scaling4.csv --absent ${out}/scaling4.csv
-                    --output "${message}"
-                    -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling4.csv ${fields})
-    endforeach()
+    cirrt_bad_input_tests(PREFIX CirrtScaling FILES ${out}/scaling4.csv
+        COMMAND $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling4.csv
+        CASES
+            "index|--index|maybe|--index: expected on, off or default, got 'maybe'"
+            "seed|--seed|1.5|--seed: expected a non-negative integer, got '1.5'"
+            "option|--bogus|--bogus: unknown option"
+            "second_file|${configs}/gap.cfg|gap.cfg: only one problem file is accepted")
     # exit status 1: not solved in time (at any speed: the goal is unreachable); the plan file is still written
     add_test(NAME CirrtPlan.UnreachableGoalExits1
         COMMAND ${run_and_check} --exit 1 --remove ${out}/unreachable.json --output "not_solved planner="
                 --json ${out}/unreachable.json
                 -- $<TARGET_FILE:cirrt_plan> ${data}/unreachable.cfg --time 0.2 --json ${out}/unreachable.json)
     # exit status 2, a message naming the option, key or file, and no file written
-    foreach(case
+    cirrt_bad_input_tests(PREFIX CirrtPlan FILES ${out}/bad_input.json ${out}/bad_input.csv
+        COMMAND $<TARGET_FILE:cirrt_plan>
+        CASES
             "missing_file|--planner|cirrtstar|/nonexistent.cfg|nonexistent.cfg"
             "unknown_planner|${configs}/tunnel.cfg|--planner|rrtconnect|unknown planner 'rrtconnect'"
             "ambiguous_planner|${configs}/tunnel.cfg|--planner|rrt|ambiguous planner name 'rrt': one of geometric_rrt, control_rrt"
@@ -103,16 +95,6 @@ if(CIRRT_BUILD_TESTS)
             "bad_real_parameter|${data}/bad_goal_bias.cfg|line 14: planner 'cirrtstar': parameter 'goal_bias' = 'abc'"
             "bad_bool_parameter|${data}/bad_bool.cfg|line 14: .*'prescreen' = 'maybe': expected 0 or 1"
             "directory|${data}|is a directory")
-        string(REPLACE "|" ";" fields "${case}")
-        list(GET fields 0 name)
-        list(GET fields -1 message)
-        list(REMOVE_AT fields 0 -1)
-        add_test(NAME CirrtPlan.BadInputExits2_${name}
-            COMMAND ${run_and_check} --exit 2 --output "${message}"
-                    --remove ${out}/bad_input.json --remove ${out}/bad_input.csv
-                    --absent ${out}/bad_input.json --absent ${out}/bad_input.csv
-                    -- $<TARGET_FILE:cirrt_plan> ${fields})
-    endforeach()
     # the tests above share bad_input.*: one at a time
     set_property(TEST CirrtPlan.BadInputExits2_control_planner_json CirrtPlan.BadInputExits2_tiny_csv_step
         PROPERTY RESOURCE_LOCK cirrt_plan_bad_input)
@@ -196,7 +178,9 @@ if(CIRRT_BUILD_TESTS)
                       ${data}/ci_only_benchmark.cfg --output ${bench_dir}/scratch
                 --and /bin/sh -c "test -z \"$(ls -A \"$0\")\"" ${bench_dir}/tmp)
     # bad configs and options: exit status 2, the message naming the file, line and key
-    foreach(case
+    cirrt_bad_input_tests(PREFIX CirrtBenchmark FILES ${bench_dir}/bad/tiny.log
+        COMMAND $<TARGET_FILE:cirrt_benchmark> --output ${bench_dir}/bad
+        CASES
             "section|${data}/bad_bench_section.cfg|line 9: unknown section"
             "planner|${data}/bad_bench_planner.cfg|line 10: planner 'rrtconnect': unknown planner"
             "ambiguous|${data}/bad_bench_ambiguous.cfg|line 10: planner 'rrt': ambiguous planner name 'rrt': one of geometric_rrt, control_rrt"
@@ -210,12 +194,4 @@ if(CIRRT_BUILD_TESTS)
             "duplicate_names|${data}/bad_bench_duplicate.cfg|lines 10 and 11: two planners named 'CIRRTstar'"
             "two_configs_one_name|${data}/tiny_benchmark.cfg|${data}/ci_only_benchmark.cfg|both are problem 'tiny'"
             "unwritable_output|${data}/ci_only_benchmark.cfg|--output|/proc/cirrt|cannot create or write")
-        string(REPLACE "|" ";" fields "${case}")
-        list(GET fields 0 name)
-        list(GET fields -1 message)
-        list(REMOVE_AT fields 0 -1)
-        add_test(NAME CirrtBenchmark.BadInputExits2_${name}
-            COMMAND ${run_and_check} --exit 2 --output "${message}" --remove ${bench_dir}/bad --absent ${bench_dir}/bad/tiny.log
-                    -- $<TARGET_FILE:cirrt_benchmark> --output ${bench_dir}/bad ${fields})
-    endforeach()
 endif()
