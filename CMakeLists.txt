@@ -101,6 +101,12 @@ if(CIRRT_BUILD_SIM)
         src/sim/ContactParameters.cpp
         src/sim/SimulationModel.cpp
         src/sim/ContactCalibration.cpp
+        src/sim/FlatOutputs.cpp
+        src/sim/TrackingController.cpp
+        src/sim/PlanReference.cpp
+        src/sim/ImpactSensor.cpp
+        src/sim/Replanner.cpp
+        src/sim/TrajectorySimulator.cpp
     )
     add_library(cirrt::sim ALIAS cirrt_sim)
     target_include_directories(cirrt_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})

@@ -32,7 +32,7 @@ gtest_discover_tests(cirrt_tests DISCOVERY_TIMEOUT 60)
 
 # cirrt::sim's tests (MuJoCo), only when the library is built
 if(TARGET cirrt_sim)
-    add_executable(cirrt_sim_tests test_sim_model.cpp test_sim_contact.cpp main.cpp)
+    add_executable(cirrt_sim_tests test_sim_model.cpp test_sim_contact.cpp test_sim_tracking.cpp main.cpp)
     target_link_libraries(cirrt_sim_tests PRIVATE cirrt::sim GTest::gtest Threads::Threads)
     target_compile_options(cirrt_sim_tests PRIVATE ${CIRRT_WARNINGS})
     gtest_discover_tests(cirrt_sim_tests DISCOVERY_TIMEOUT 60)

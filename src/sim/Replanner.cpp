@@ -1,0 +1,79 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/sim/Replanner.h"
+
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/primitive/Format.h"
+#include "cirrt/setup/PlannerRegistry.h"
+#include "cirrt/setup/PlannerSetup.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+
+cirrt::Replanner::Replanner(const Problem &problem, const std::string &planner, double budget,
+                            std::optional<std::uint64_t> iterations)
+  : problem_(problem), budget_(budget), iterations_(iterations)
+{
+    if (!std::isfinite(budget) || budget <= 0.0)
+        throw ompl::Exception("Replanner: the budget must be positive, got " + formatNumber(budget));
+    // the problem file's entry of that name or type, else the planner's defaults
+    bool found = false;
+    for (const PlannerEntry &e : problem.planners)
+        if (!found && (e.name == planner || e.type == planner))
+        {
+            entry_ = e;
+            found = true;
+        }
+    if (!found)
+        entry_.type = planner;
+    const std::string type = resolvePlannerName(entry_.type);
+    if (type != "cirrtstar" && type != "cerrtstar")
+        throw ompl::Exception("Replanner: replanning uses CIRRTstar (cirrtstar or cerrtstar), not '" + planner + "'");
+}
+
+cirrt::ReplanResult cirrt::Replanner::plan(const KinematicState &start, std::uint_fast32_t seed) const
+{
+    ReplanResult result;
+    Problem problem = problem_;
+    problem.start = start;
+    if (problem.dimension == 2)
+    {
+        problem.start.position.z() = 0.0;
+        problem.start.velocity.z() = 0.0;
+        problem.start.acceleration.z() = 0.0;
+    }
+    std::shared_ptr<PlannerSetup> setup;
+    try
+    {
+        setup = std::make_shared<PlannerSetup>(makePlannerSetup(problem, entry_));
+    }
+    catch (const ompl::Exception &e)
+    {
+        result.reason = e.what();
+        return result;
+    }
+    auto *planner = dynamic_cast<CIRRTstar *>(setup->planner.get());
+    planner->setSeed(seed);
+    ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(budget_);
+    if (iterations_)
+    {
+        const std::uint64_t last = *iterations_;
+        ptc = ompl::base::plannerOrTerminationCondition(
+            ptc, ompl::base::PlannerTerminationCondition([planner, last] { return planner->getIterationCount() >= last; }));
+    }
+    planner->solve(ptc);
+    result.iterations = planner->getIterationCount();
+    MulticopterTrajectoryPtr best = planner->getBestTrajectory();
+    if (!best || best->getSegments().empty())
+    {
+        result.reason = "no solution within the budget";
+        return result;
+    }
+    result.trajectory = best;  // it holds its space information
+    return result;
+}
