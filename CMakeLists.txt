@@ -107,6 +107,7 @@ if(CIRRT_BUILD_SIM)
         src/sim/ImpactSensor.cpp
         src/sim/Replanner.cpp
         src/sim/TrajectorySimulator.cpp
+        src/sim/SimulationOutput.cpp
     )
     add_library(cirrt::sim ALIAS cirrt_sim)
     target_include_directories(cirrt_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
