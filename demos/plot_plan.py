@@ -87,6 +87,13 @@ def _read_collisions(doc):
     return points
 
 
+def _read_contact_times(doc):
+    """The collisions' times "t", None where one is not a number (read after _read_collisions checked the entries;
+    this script draws no times, plot_simulation.py marks them)."""
+    times = [c.get("t") for c in doc["collisions"]]
+    return [float(t) if isinstance(t, (int, float)) and not isinstance(t, bool) else None for t in times]
+
+
 def _read_world(doc):
     if doc.get("world") is None:
         return None
@@ -197,6 +204,7 @@ def load_plan(path):
             "duration": _number(_member(doc, "duration", ""), "duration"),
             "segments": _read_segments(doc),
             "contacts": _read_collisions(doc),
+            "contact_times": _read_contact_times(doc),
             "world": _read_world(doc),
             "tree": _read_tree(doc),
             "problem": _read_problem(doc),
