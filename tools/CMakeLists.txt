@@ -5,6 +5,15 @@ target_compile_options(cirrt_plan PRIVATE ${CIRRT_WARNINGS})
 target_compile_definitions(cirrt_plan PRIVATE CIRRT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/demos/plot_plan.py")
 install(TARGETS cirrt_plan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Plans flown in MuJoCo (cirrt::sim), when the library is built.
+if(TARGET cirrt_sim)
+    add_executable(cirrt_simulate cirrt_simulate.cpp)
+    target_link_libraries(cirrt_simulate PRIVATE cirrt::sim)
+    target_compile_options(cirrt_simulate PRIVATE ${CIRRT_WARNINGS})
+    target_compile_definitions(cirrt_simulate PRIVATE
+        CIRRT_SIM_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/demos/plot_simulation.py")
+endif()
+
 # The scaling benchmark's runner (make bench-scaling).
 add_executable(cirrt_scaling cirrt_scaling.cpp)
 target_link_libraries(cirrt_scaling PRIVATE cirrt::cirrt)

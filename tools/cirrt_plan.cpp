@@ -10,6 +10,7 @@
 // input (the message names the option, key or file).
 
 #include "CommandLine.h"
+#include "PlannerChoice.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
@@ -62,33 +63,6 @@ namespace
         "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
         "approximately, 2 bad input\n";
 
-    std::string lower(std::string s)
-    {
-        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-        return s;
-    }
-
-    /** \e time seconds, or \e iterations iterations when given: CIRRTstar counts its own, OMPL's planners evaluate
-        the condition once per iteration. */
-    ompl::base::PlannerTerminationCondition terminationCondition(const ompl::base::Planner &planner, double time,
-                                                                 std::optional<unsigned long> iterations)
-    {
-        const ompl::base::PlannerTerminationCondition timed = ompl::base::timedPlannerTerminationCondition(time);
-        if (!iterations)
-            return timed;
-        if (const auto *ours = dynamic_cast<const cirrt::CIRRTstar *>(&planner))
-        {
-            const std::uint64_t last = ours->getIterationCount() + *iterations;
-            return ompl::base::plannerOrTerminationCondition(
-                timed, ompl::base::PlannerTerminationCondition([ours, last]
-                                                               { return ours->getIterationCount() >= last; }));
-        }
-        auto evaluations = std::make_shared<unsigned long>(0);
-        const unsigned long n = *iterations;
-        return ompl::base::plannerOrTerminationCondition(
-            timed, ompl::base::PlannerTerminationCondition([evaluations, n] { return ++*evaluations > n; }));
-    }
-
     /** The plot script: installed beside the tools (bin/../share/cirrt/plot_plan.py), else the source tree's. */
     std::string plotScript()
     {
@@ -125,7 +99,7 @@ int main(int argc, char **argv)
                 return 0;
             }
             if (arg == "--planner")
-                plannerName = lower(args.value());
+                plannerName = cirrt_tools::lower(args.value());
             else if (arg == "--time")
                 time = args.number(1e-3, 1e6, "number of seconds");
             else if (arg == "--iterations")
@@ -159,38 +133,9 @@ int main(int argc, char **argv)
         ompl::msg::setLogLevel(quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
 
         problem = cirrt::loadProblem(problemPath);
-        // The problem file's entry of this planner (its parameters and name): the entry whose name (`type.name`)
-        // is --planner, else the first entry of that type, else the planner's defaults.
-        cirrt::PlannerEntry entry;
-        bool found = false;
-        for (const auto &e : problem.planners)
-            if (!found && !e.name.empty() && lower(e.name) == plannerName)
-            {
-                entry = e;
-                found = true;
-            }
-        const std::string type = cirrt::resolvePlannerName(found ? entry.type : plannerName);
-        for (const auto &e : problem.planners)
-        {
-            if (found)
-                break;
-            std::string t;
-            try
-            {
-                t = cirrt::resolvePlannerName(e.type);
-            }
-            catch (const ompl::Exception &)
-            {
-                continue;  // another planner's problem; not ours to judge here
-            }
-            if (t == type)
-            {
-                entry = e;
-                found = true;
-            }
-        }
-        if (!found)
-            entry.type = type;
+        // the problem file's entry of this planner (its parameters and name), or the planner's defaults
+        const cirrt::PlannerEntry entry = cirrt_tools::plannerEntry(problem, plannerName);
+        const std::string type = cirrt::resolvePlannerName(entry.type);
         if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
             throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
                            "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");
@@ -213,7 +158,7 @@ int main(int argc, char **argv)
     ompl::base::PlannerStatus status;
     try
     {
-        status = planner->solve(terminationCondition(*planner, time, iterations));
+        status = planner->solve(cirrt_tools::terminationCondition(*planner, time, iterations));
     }
     catch (const std::exception &e)  // values the checks let through but the planner cannot work with
     {

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Geometry>
 #include <string>
 
 namespace
@@ -125,8 +126,13 @@ cirrt::ControlOutput cirrt::TrackingController::compute(const TrackingReference 
     const double boost = boosted ? gains_.boostFactor : 1.0;
     const Eigen::Vector3d inertia = vehicle_.inertia;
     const Eigen::Vector3d angular = -boost * (gains_.attitude * out.attitudeError + gains_.rate * ew);
-    const Eigen::Vector3d moment = inertia.cwiseProduct(angular) + w.cross(inertia.cwiseProduct(w));
-
+    Eigen::Vector3d moment = inertia.cwiseProduct(angular) + w.cross(inertia.cwiseProduct(w));
+    // spin compensation: while the vehicle yaws at w_z, a roll and pitch moment fixed in the world turns at -w_z
+    // in the body frame, and the rotors' first-order lag delays it by atan(w_z tau) and shrinks it by
+    // 1 / sqrt(1 + (w_z tau)^2): command it turned back by that phase and scaled up by that gain (at most 2)
+    const double spinLag = w.z() * vehicle_.motorTimeConstant;
+    const Eigen::Vector2d rollPitch = moment.head<2>();
+    moment.head<2>() = std::min(std::hypot(1.0, spinLag), 2.0) * (Eigen::Rotation2Dd(-std::atan(spinLag)) * rollPitch);
     out.rotorThrusts = allocate(vehicle_.mass * out.thrust, moment);
     return out;
 }

@@ -78,6 +78,12 @@ namespace cirrt
           rotors' drag has too little authority to turn it back quickly);
         - e_R = vee(R_d^T R - R^T R_d) / 2, e_w = w - R^T R_d w_r with w_r the reference's flat body rates;
         - moment tau = J (-k_R e_R - k_w e_w) + w x J w, with k_R, k_w multiplied by boostFactor when boosted;
+        - spin compensation of the roll and pitch moment: a contact's friction can spin the caged vehicle about
+          its z axis at 10-30 rad/s, and then a moment fixed in the world turns at -w_z in the body frame, where
+          the rotors' first-order lag (time constant tau) delays it by atan(w_z tau) and shrinks it by
+          1 / sqrt(1 + (w_z tau)^2); the command is turned back by that phase and scaled by that gain (at most
+          2). Without it the attitude loop loses the tilt at spins above about 8 rad/s (test
+          SimTracking.SpinningHoverKeepsItsTilt);
         - rotor thrusts from (m c, tau) by the inverse of the X mixer (arm a / sqrt(2), yaw moment ratio), with
           the thrust first, roll and pitch next and yaw last when the rotors saturate (allocate(): the spin a
           contact's friction gives would otherwise ask for more yaw moment than the drag can give, and the
