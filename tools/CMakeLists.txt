@@ -115,6 +115,47 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --remove ${out}/tunnel.png --remove ${out}/tunnel.png.json
                 --png ${out}/tunnel.png --json ${out}/tunnel.png.json
                 -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 1500 --plot ${out}/tunnel.png --seed 2)
+    if(TARGET cirrt_simulate)
+        set(sim_header "run,t,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,plan_x,plan_y,plan_z,tracking_error,roll,pitch,yaw,wx,wy,wz,thrust,contact,boost")
+        # the tunnel's collision-inclusive plan (fixed seed and iterations) flown twice: both reach the goal, the
+        # first contact matched to the plan's; JSON, CSV and the picture written
+        add_test(NAME CirrtSimulate.FliesTheTunnelPlan
+            COMMAND ${run_and_check} --remove ${out}/sim-plan.json --remove ${out}/sim.json --remove ${out}/sim.csv
+                    --remove ${out}/sim.png
+                    --output "runs=2 success=2 success_rate=1.000" --output "run seed=1 success reached_goal=1 .*matched=[1-9]"
+                    --json ${out}/sim.json --rows "${out}/sim.json, *\"reached_goal\": true,,=2"
+                    --rows "${out}/sim.json, *\"format\": \"cirrt.simulation.v1\",,=1"
+                    --rows "${out}/sim.json, *\"planned_time\": [0-9.]+,,2"
+                    --csv "${out}/sim.csv,${sim_header},4000" --png ${out}/sim.png
+                    -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 3000 --seed 1
+                    --json ${out}/sim-plan.json --quiet
+                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg ${out}/sim-plan.json --runs 2
+                    --json ${out}/sim.json --csv ${out}/sim.csv --plot ${out}/sim.png --quiet)
+        # no plan file: plan the gap first, then fly it perturbed with replanning on an iteration budget
+        add_test(NAME CirrtSimulate.PlansFirstAndReplans
+            COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1
+                    --output "gap: runs=3 " --output "replans=[1-9]"
+                    --json ${out}/sim-replan.json --rows "${out}/sim-replan.json, *\"solved\": (true|false),,1"
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3
+                    --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-replan.json --quiet)
+        set_tests_properties(CirrtSimulate.PlansFirstAndReplans PROPERTIES TIMEOUT 300)
+        cirrt_bad_input_tests(PREFIX CirrtSimulate FILES ${out}/sim_bad.json
+            COMMAND $<TARGET_FILE:cirrt_simulate> --json ${out}/sim_bad.json
+            CASES
+                "plan_for_another_problem|${configs}/tunnel.cfg|${data}/gap_plan_stub.json|problem.name': the plan is for problem \"gap\", not 'tunnel'"
+                "not_a_trajectory|${configs}/tunnel.cfg|${data}/not_a_plan.json|not_a_plan.json: key 'format': expected \"cirrt.trajectory.v1\", got \"cirrt.simulation.v1\""
+                "not_json|${configs}/tunnel.cfg|${configs}/tunnel.cfg|tunnel.cfg: not JSON"
+                "missing_plan|${configs}/tunnel.cfg|/nonexistent.json|/nonexistent.json: cannot read the plan file"
+                "negative_runs|${configs}/tunnel.cfg|--runs|-1|--runs: expected an integer >= 1, got '-1'"
+                "zero_runs|${configs}/tunnel.cfg|--runs|0|--runs: expected an integer >= 1, got '0'"
+                "replan_time|${configs}/tunnel.cfg|--replan-time|0|--replan-time"
+                "stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrtstar|plans with cirrtstar or cerrtstar"
+                "option|${configs}/tunnel.cfg|--bogus|--bogus: unknown option"
+                "missing_problem|/nonexistent.cfg|nonexistent.cfg")
+        add_test(NAME PlotSimulation.DrawsAndRefusesBadInput
+            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/test_plot_simulation.py
+                    ${PROJECT_SOURCE_DIR}/demos/plot_simulation.py $<TARGET_FILE:cirrt_plan> ${configs})
+    endif()
     add_test(NAME PlotPlan.BadInputExits2
         COMMAND ${run_and_check} --exit 2 --remove ${out}/never.png --absent ${out}/never.png
                 --output "nonexistent.json"
