@@ -137,6 +137,13 @@ add_subdirectory(tools)
 install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
 file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
 target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
+if(TARGET cirrt_simulate)
+    # cirrt_simulate --plot runs demos/plot_simulation.py, which imports plot_plan.py from its own folder
+    install(FILES demos/plot_simulation.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+    install(TARGETS cirrt_simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    target_compile_definitions(cirrt_simulate PRIVATE
+        CIRRT_INSTALLED_SIM_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_simulation.py")
+endif()
 
 if(CIRRT_BUILD_DEMOS)
     add_subdirectory(demos)
@@ -148,10 +155,20 @@ install(TARGETS cirrt EXPORT cirrtTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# cirrt::sim is not installed yet (issue 13 is under way): neither are its headers
-install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN sim EXCLUDE)
 set(CIRRT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/cirrt)
 install(EXPORT cirrtTargets NAMESPACE cirrt:: DESTINATION ${CIRRT_CMAKE_DIR})
+# cirrt::sim in an export set of its own: find_package(cirrt COMPONENTS sim) needs it (and MuJoCo), plain
+# find_package(cirrt) does not
+if(TARGET cirrt_sim)
+    install(TARGETS cirrt_sim EXPORT cirrtSimTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    install(EXPORT cirrtSimTargets NAMESPACE cirrt:: DESTINATION ${CIRRT_CMAKE_DIR})
+    install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+else()
+    install(DIRECTORY include/cirrt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN sim EXCLUDE)
+endif()
 configure_package_config_file(cmake/cirrtConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cirrtConfig.cmake
     INSTALL_DESTINATION ${CIRRT_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cirrtConfigVersion.cmake

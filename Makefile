@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build test demo primitive-demo monte-carlo asan bench bench-scaling clean
+.PHONY: all deps build test demo primitive-demo monte-carlo sim-demo asan bench bench-scaling bench-sim clean
 
 all: build
 
@@ -51,6 +51,30 @@ monte-carlo: build
 		--csv build/monte_carlo_runs.csv --summary build/monte_carlo.csv
 	$(PYTHON) demos/plot_monte_carlo.py build/monte_carlo.csv build/monte_carlo.png
 	@echo "wrote build/monte_carlo.png, build/monte_carlo.csv and build/monte_carlo_runs.csv"
+
+# The gap's collision-inclusive and collision-exclusive plans flown in MuJoCo (the seed paper's Fig. 9 in
+# software): planned against executed paths with the contacts, and the tracking error.
+sim-demo: build
+	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/gap.cfg --seed 1 --time 1 --json build/sim_gap-ci.plan.json --quiet
+	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/gap.cfg --planner cerrtstar --seed 1 --time 1 \
+		--json build/sim_gap-ce.plan.json --quiet
+	$(BUILD_DIR)/tools/cirrt_simulate benchmark_configs/gap.cfg build/sim_gap-ci.plan.json \
+		--json build/sim_gap-ci.json --csv build/sim_gap-ci.csv --quiet
+	$(BUILD_DIR)/tools/cirrt_simulate benchmark_configs/gap.cfg build/sim_gap-ce.plan.json --planner cerrtstar \
+		--json build/sim_gap-ce.json --csv build/sim_gap-ce.csv --quiet
+	$(PYTHON) demos/plot_simulation.py build/sim_gap.png \
+		--case "gap, collision-inclusive (CI-RRT*)" build/sim_gap-ci.plan.json build/sim_gap-ci.json build/sim_gap-ci.csv \
+		--case "gap, collision-exclusive (CE-RRT*)" build/sim_gap-ce.plan.json build/sim_gap-ce.json build/sim_gap-ce.csv
+	@echo "wrote build/sim_gap.png"
+
+# The flight benchmark of issue 13: tunnel and gap, CI and CE, SIM_SEEDS plans flown nominally, the first
+# SIM_PERTURBED_SEEDS of them SIM_RUNS times perturbed without and with replanning (about 3 minutes a plan).
+SIM_SEEDS ?= 5
+SIM_RUNS ?= 100
+SIM_PERTURBED_SEEDS ?= 1
+bench-sim: build
+	$(PYTHON) scripts/bench_sim.py $(BUILD_DIR) build/bench_sim --seeds $(SIM_SEEDS) --runs $(SIM_RUNS) \
+		--perturbed-seeds $(SIM_PERTURBED_SEEDS)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of every test.
 asan:

@@ -5,7 +5,7 @@ Usage: plot_simulation.py OUT.png --case LABEL PLAN.json SIM.json SIM.csv [--cas
 
 PLAN.json is the plan the simulator flew (the format "cirrt.trajectory.v1" of plot_plan.py); SIM.json the
 simulator's summary in the format "cirrt.simulation.v1": "runs" (per run "reached_goal", "max_tracking_error",
-"rms_tracking_error" and "contacts", each with its "time" and "point") and, with more than one run,
+"rms_tracking_error" and "contacts", each with its "time" and "position", the vehicle's centre at the contact, as the plan's collisions) and, with more than one run,
 "summary.success_rate"; SIM.csv one row per controller step of each run, with at least the columns
 run,t,x,y,z,tracking_error (run is the index into the runs, t the time in s, x..z the executed position).
 
@@ -68,7 +68,7 @@ def _read_run(run, key):
     for j, c in enumerate(plot_plan._array(member(run, "contacts", key), key + ".contacts")):
         ckey = f"{key}.contacts[{j}]"
         contacts.append((plot_plan._number(member(c, "time", ckey), ckey + ".time"),
-                         plot_plan._vector(member(c, "point", ckey), ckey + ".point")))
+                         plot_plan._vector(member(c, "position", ckey), ckey + ".position")))
     return {"reached_goal": _boolean(member(run, "reached_goal", key), key + ".reached_goal"),
             "max_tracking_error": plot_plan._number(member(run, "max_tracking_error", key),
                                                     key + ".max_tracking_error"),

@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """The flight benchmark of issue 13 (make bench-sim): plans of tunnel.cfg and gap.cfg flown in MuJoCo.
 
-Usage: bench_sim.py BUILD_DIR OUT_DIR [--seeds N] [--runs N] [--plan-time SEC]
+Usage: bench_sim.py BUILD_DIR OUT_DIR [--seeds N] [--runs N] [--plan-time SEC] [--perturbed-seeds K]
 
 For each problem and planner (cirrtstar, cerrtstar) and each seed 1..N: cirrt_plan for --plan-time seconds, then
 cirrt_simulate nominally (does it reach the goal; is the first executed contact within 30 ms and 5 cm of the
-planned one), then --runs perturbed flights without and with replanning. Prints a Markdown table and writes
+planned one), then --runs perturbed flights without and with replanning (for the first K seeds' plans). Prints a Markdown table and writes
 OUT_DIR/bench_sim.json with every figure. Exit status 0 (the figures are the result; targets are reported, not
 enforced), 2 on bad usage."""
 import argparse
@@ -36,6 +36,10 @@ def first_contact_match(sim, plan):
     return abs(c["time"] - p["t"]), distance
 
 
+def percent(row, key):
+    return f"{row[key] * 100:.0f} %" if key in row else "-"
+
+
 def main(argv):
     parser = argparse.ArgumentParser(prog="bench_sim.py")
     parser.add_argument("build")
@@ -43,6 +47,8 @@ def main(argv):
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--runs", type=int, default=100)
     parser.add_argument("--plan-time", type=float, default=1.0)
+    parser.add_argument("--perturbed-seeds", type=int, default=None,
+                        help="fly the perturbed runs for the plans of the first K seeds only (default: all)")
     args = parser.parse_args(argv)
     if args.seeds < 1 or args.runs < 1:
         parser.error("--seeds and --runs must be at least 1")
@@ -71,7 +77,7 @@ def main(argv):
                 row["nominal_rms"] = r0["rms_tracking_error"]
                 row["nominal_max"] = r0["max_tracking_error"]
                 row["first_contact"] = first_contact_match(nominal, plan)
-                for replan in (False, True):
+                for replan in (False, True) if seed <= (args.perturbed_seeds or args.seeds) else ():
                     name = "replan" if replan else "perturbed"
                     extra = ["--replan"] if replan else []
                     out = run(simulate + ["--runs", str(args.runs), "--perturb", "--seed", str(1000 * seed),
@@ -93,7 +99,7 @@ def main(argv):
         fc_text = f"{fc[0] * 1e3:.1f}, {fc[1] * 1e2:.1f}" if fc else "-"
         print(f"| {r['problem']} | {r['planner']} | {r['seed']} | {r['plan_duration']:.2f} | {r['planned_contacts']}"
               f" | {'yes' if r['nominal_reached_goal'] else 'no'} | {fc_text} | {r['nominal_rms'] * 100:.1f}"
-              f" | {r['perturbed'] * 100:.0f} % | {r['replan'] * 100:.0f} % | {r['perturbed_speed']} |")
+              f" | {percent(r, 'perturbed')} | {percent(r, 'replan')} | {r.get('perturbed_speed', '-')} |")
     return 0
 
 

@@ -30,6 +30,7 @@ namespace
     nlohmann::json contactToJson(const cirrt::SimulatedContact &c)
     {
         return {{"time", c.time},
+                {"position", vector(c.position)},
                 {"point", vector(c.point)},
                 {"normal", vector(c.normal)},
                 {"normal_speed", c.normalSpeed},

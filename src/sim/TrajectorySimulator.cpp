@@ -358,7 +358,7 @@ namespace
         /** One engine step: the contacts it began with, and the checks that stop a flight. */
         void step()
         {
-            const Eigen::Vector3d velocityBefore = model_->getVelocity();
+            const Eigen::Vector3d velocityBefore = model_->getVelocity(), positionBefore = model_->getPosition();
             const double t = time();
             const int warnings = model_->getData()->warning[mjWARN_BADQACC].number;
             model_->step();
@@ -370,6 +370,7 @@ namespace
                 {
                     cirrt::SimulatedContact contact;
                     contact.time = t;
+                    contact.position = positionBefore;
                     contact.point = c.point;
                     contact.normal = c.normal;
                     contact.normalSpeed = std::max(0.0, -velocityBefore.dot(c.normal));

@@ -49,7 +49,8 @@ def synthetic_simulation(plan, plan_path):
             p = ref + wobble
             errors.append(float(np.linalg.norm(wobble)))
             rows.append([k, round(t, 6), *p, 0, 0, 0, *ref, *ref, errors[-1], 0, 0, 0, 0, 0, 0, 9.81, 0, 0])
-        contacts = [{"time": c["t"] + 0.004 * (k + 1), "point": list(np.array(c["point"]) + [offset, 0, 0]),
+        contacts = [{"time": c["t"] + 0.004 * (k + 1), "position": list(np.array(c["position"]) + [offset, 0, 0]),
+                     "point": c["point"],
                      "normal": c["normal"], "normal_speed": 2.0, "planned_time": c["t"], "survivable": True,
                      "sensed_time": c["t"] + 0.006} for c in plan["collisions"]]
         rms = float(np.sqrt(np.mean(np.square(errors))))
@@ -173,7 +174,7 @@ def main(argv):
 
         wrong_format = bad_sim("wrong_format", lambda doc: doc.update(format="cirrt.simulation.v0"))
         no_contacts = bad_sim("no_contacts", lambda doc: doc["runs"][0].pop("contacts"))
-        no_point = bad_sim("no_point", lambda doc: doc["runs"][0]["contacts"][0].pop("point"))
+        no_point = bad_sim("no_position", lambda doc: doc["runs"][0]["contacts"][0].pop("position"))
         no_summary = bad_sim("no_summary", lambda doc: doc.pop("summary"))
         no_column = write_csv(os.path.join(d, "no_column.csv"), HEADER[:14] + HEADER[15:],
                               [r[:14] + r[15:] for r in rows[:50]])
@@ -188,8 +189,8 @@ def main(argv):
                 ("wrong_format", ["--case", "gap", plan_path, wrong_format, csv_path], "wrong_format.json': format"),
                 ("missing_key", ["--case", "gap", plan_path, no_contacts, csv_path],
                  "no_contacts.json': runs[0].contacts: missing"),
-                ("missing_point", ["--case", "gap", plan_path, no_point, csv_path],
-                 "no_point.json': runs[0].contacts[0].point: missing"),
+                ("missing_position", ["--case", "gap", plan_path, no_point, csv_path],
+                 "no_position.json': runs[0].contacts[0].position: missing"),
                 ("missing_summary", ["--case", "gap", plan_path, no_summary, csv_path, "--runs", "2"],
                  "no_summary.json': summary: missing"),
                 ("missing_column", ["--case", "gap", plan_path, sim_path, no_column],

@@ -41,7 +41,7 @@ namespace cirrt
                    "final_position_error": 0.01, "final_speed": 0.02, "duration": 4.5, "goal_time": 3.6,
                    "max_tracking_error": 0.04, "rms_tracking_error": 0.014, "restitution": 0.43, "kappa": 0.2,
                    "damping": 84.3, "friction": 0.2,
-                   "contacts": [{"time": 1.588, "point": [..], "normal": [..], "normal_speed": 1.02,
+                   "contacts": [{"time": 1.588, "position": [..], "point": [..], "normal": [..], "normal_speed": 1.02,
                                  "planned_time": 1.586, "sensed_time": 1.59, "survivable": true}],
                    "sensed_impacts": [1.59],
                    "replans": [{"time": 1.62, "solved": true, "duration": 1.9, "reason": null}]}],

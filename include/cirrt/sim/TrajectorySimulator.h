@@ -81,8 +81,10 @@ namespace cirrt
     {
         /** \brief Time of the first step in contact (s). */
         double time{0.0};
-        /** \brief MuJoCo's contact point and the obstacle's outward normal. */
-        Eigen::Vector3d point{Eigen::Vector3d::Zero()}, normal{Eigen::Vector3d::UnitZ()};
+        /** \brief The vehicle's centre then (as a plan's collision "position"), MuJoCo's contact point (on the
+            obstacle's surface, as a plan's collision "point") and the obstacle's outward normal. */
+        Eigen::Vector3d position{Eigen::Vector3d::Zero()}, point{Eigen::Vector3d::Zero()};
+        Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
         /** \brief Speed toward the obstacle just before the contact (m/s). */
         double normalSpeed{0.0};
         /** \brief Time of the planned contact it is matched to (within contactWindow and matchDistance). */
