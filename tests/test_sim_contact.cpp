@@ -22,7 +22,7 @@ namespace
     cirrt::VehicleParameters unpoweredVehicle()
     {
         cirrt::VehicleParameters vehicle;
-        vehicle.thrustMin = 0.0;  // rotors off: commands of 0 give no thrust
+        vehicle.thrustMin = 0.0;  // the collective may be 0 as well: nothing but the contact pushes
         return vehicle;
     }
 

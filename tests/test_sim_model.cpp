@@ -87,7 +87,7 @@ TEST(SimModel, VehicleHasItsMassInertiaAndRotorRanges)
     EXPECT_NEAR(m->geom_size[3 * sim.getCageGeom()], vehicle.cageRadius, 1e-12);
     for (int i = 0; i < 4; ++i)
     {
-        EXPECT_NEAR(m->actuator_ctrlrange[2 * i], 0.3 * 2.0 / 4.0, 1e-12);
+        EXPECT_EQ(m->actuator_ctrlrange[2 * i], 0.0);  // idle
         EXPECT_NEAR(m->actuator_ctrlrange[2 * i + 1], 0.3 * 24.0 / 4.0, 1e-12);
         // rotor sites at the arm length in the body's x-y plane
         const int site = m->actuator_trnid[2 * i];

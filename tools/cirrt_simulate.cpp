@@ -50,7 +50,8 @@ namespace
     const char *usage =
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
-        "                      [--iterations N] [--json OUT] [--csv OUT] [--plot OUT] [--quiet]\n"
+        "                      [--iterations N] [--boost F] [--boost-time SEC] [--json OUT] [--csv OUT]\n"
+        "                      [--plot OUT] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -60,6 +61,8 @@ namespace
         "  --replan             after each sensed impact, plan again from the measured state with CIRRTstar\n"
         "  --replan-time SEC    planner time per replan, counted in simulated time (default 0.05)\n"
         "  --replan-iterations N  at most N iterations per replan as well (runs then repeat on any machine)\n"
+        "  --boost F            attitude and rate gains times F after a sensed impact (default 2; 1: no boost)\n"
+        "  --boost-time SEC     for SEC seconds (default 0.3, the seed paper's)\n"
         "  --planner NAME       cirrtstar (default) or cerrtstar, to plan (without PLAN.json) and to replan\n"
         "  --time SEC           planning time without PLAN.json (default 1); --iterations N as in cirrt_plan\n"
         "  --json OUT           the results (cirrt.simulation.v1)\n"
@@ -100,6 +103,10 @@ namespace
                 o.settings.replanBudget = args.number(1e-4, 10.0, "number of seconds");
             else if (arg == "--replan-iterations")
                 o.settings.replanIterations = args.count();
+            else if (arg == "--boost")
+                o.settings.gains.boostFactor = args.number(1.0, 10.0, "factor");
+            else if (arg == "--boost-time")
+                o.settings.gains.boostDuration = args.number(0.0, 10.0, "number of seconds");
             else if (arg == "--planner")
                 o.planner = cirrt_tools::lower(args.value());
             else if (arg == "--time")

@@ -136,10 +136,8 @@ cirrt::ContactCalibration cirrt::calibrateContact(double e, double kappa, const 
     wall.addObstacle(ConvexObstacle::box("wall", Eigen::Vector3d(1.0, 0.0, 0.0), Eigen::Vector3d(2.0, 20.0, 20.0)));
     ContactParameters contact = base;
     contact.friction = 0.0;
-    // rotors off: the thrust range starts at 0, so that no force but the contact's acts on the cage
-    VehicleParameters unpowered = vehicle;
-    unpowered.thrustMin = 0.0;
-    SimulationModel sim(wall, unpowered, contact, 0.0, timestep);
+    // no gravity and idle rotors (reset's commands of 0): no force but the contact's acts on the cage
+    SimulationModel sim(wall, vehicle, contact, 0.0, timestep);
 
     const auto restitutionAt = [&](double damping)
     {

@@ -33,7 +33,7 @@ namespace cirrt
           cage geom (the only geom of the vehicle that collides), and four rotor sites at the arm length in an
           X configuration, each driven by an actuator whose force along the body z axis follows its command
           through a first-order filter (time constant VehicleParameters::motorTimeConstant) and whose command
-          is clamped to [rotorThrustMin(), rotorThrustMax()]; the rotors' drag gives alternating yaw moments;
+          is clamped to [rotorThrustMin(), rotorThrustMax()] (idle to a quarter of the largest collective); the rotors' drag gives alternating yaw moments;
         - gravity along -z and a fixed time step (Euler integration).
 
         The contact between the cage and the obstacles uses ContactParameters on both geoms. The model and its
@@ -85,8 +85,8 @@ namespace cirrt
             \throws ompl::Exception for bad parameters. */
         void setContact(const ContactParameters &contact);
 
-        /** \brief MuJoCo's reset: time 0, the vehicle at the origin at rest, rotor commands 0 (clamped by the
-            engine to the rotors' minimum thrust: off only when vehicle.thrust.min = 0). */
+        /** \brief MuJoCo's reset: time 0, the vehicle at the origin at rest, rotor commands 0 (the rotors
+            idle). */
         void reset();
 
         /** \brief Time step (s). */

@@ -27,7 +27,7 @@ namespace cirrt
         - rotor drag torque 0.01 N m per N of thrust (a typical yaw moment coefficient of small propellers).
 
         Thrust limits are mass-normalised, as in cirrt::Problem (m/s^2 of total thrust over mass); each rotor
-        gets a quarter of the total. */
+        reaches a quarter of the largest total and goes down to idle (rotorThrustMin()). */
     struct VehicleParameters
     {
         /** \brief Mass (kg). */
@@ -38,7 +38,7 @@ namespace cirrt
         double armLength{0.1};
         /** \brief Radius of the spherical cage (m): the problem's vehicle.radius. */
         double cageRadius{kDefaultCageRadius};
-        /** \brief Smallest and largest total thrust over mass (m/s^2): the problem's vehicle.thrust.min/max. */
+        /** \brief Smallest and largest collective thrust over mass (m/s^2): the problem's vehicle.thrust.min/max. */
         double thrustMin{5.0}, thrustMax{30.0};
         /** \brief Time constant of each rotor's first-order thrust response (s). */
         double motorTimeConstant{0.03};
@@ -49,10 +49,14 @@ namespace cirrt
             centres are on the cage; nothing checks a problem's vehicle.radius against the arm). */
         static constexpr double kDefaultCageRadius = 0.1;
 
-        /** \brief The largest and smallest thrust of one rotor (N). */
+        /** \brief The range of one rotor's thrust (N): from idle, 0, to a quarter of mass * thrustMax. The
+            collective stays within [thrustMin, thrustMax] (TrackingController clamps it: the problem's
+            vehicle.thrust.min is the margin the planner leaves for attitude control), but one rotor may go down
+            to idle to turn the vehicle (at the problem's lower bound per rotor the attitude loop loses a spun-up
+            vehicle above about 12 rad/s of yaw, with idle rotors above about 25 rad/s). */
         double rotorThrustMin() const
         {
-            return mass * thrustMin / 4.0;
+            return 0.0;
         }
         double rotorThrustMax() const
         {
