@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the cirrt build tree into a scratch prefix and runs the installed tools from there, with no
-# LD_LIBRARY_PATH: cirrt_plan must find the installed libcirrt through its run path ($ORIGIN/../lib) and the
-# installed plot script, and write every file it is asked for. Arguments: build directory, scratch directory,
+# LD_LIBRARY_PATH: cirrt_plan (and cirrt_simulate) must find the installed libraries through their run path
+# ($ORIGIN/../lib) and the installed plot scripts, and write every file they are asked for. Arguments: build directory, scratch directory,
 # benchmark_configs directory.
 set -euo pipefail
 build="$1"
@@ -41,4 +41,18 @@ assert len(rows) > 10 and rows[0][0] == "t", rows[:1]
 assert open(f"{d}/tunnel.png", "rb").read(8) == b"\x89PNG\r\n\x1a\n", "tunnel.png is no PNG"
 PY
 "$bin/cirrt_benchmark" --help >/dev/null || fail "installed cirrt_benchmark --help exited with $?"
+
+# cirrt_simulate, when cirrt::sim was built: the plan flown, its picture by the installed plot_simulation.py
+if [ -x "$bin/cirrt_simulate" ]; then
+    lib=$(ldd "$bin/cirrt_simulate" | awk '/libcirrt_sim\.so/ {print $3}')
+    case "$(readlink -f "${lib:-none}")" in
+        "$(readlink -f "$scratch/prefix")"/*) ;;
+        *) fail "cirrt_simulate loads '${lib}', not the installed libcirrt_sim under $scratch/prefix" ;;
+    esac
+    [ -f "$scratch/prefix/share/cirrt/plot_simulation.py" ] || fail "plot_simulation.py is not installed"
+    "$bin/cirrt_simulate" "$configs/tunnel.cfg" "$scratch/tunnel.json" --plot "$scratch/sim.png" --quiet \
+        >"$scratch/sim.out" 2>&1 || { cat "$scratch/sim.out"; fail "installed cirrt_simulate exited with $?"; }
+    grep -q 'runs=1 success=1' "$scratch/sim.out" || fail "cirrt_simulate: $(cat "$scratch/sim.out")"
+    [ "$(head -c 8 "$scratch/sim.png" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ] || fail "sim.png is no PNG"
+fi
 echo "installed tools ran from $scratch/prefix"
