@@ -61,8 +61,11 @@ def main(argv):
         for planner in PLANNERS:
             for seed in range(1, args.seeds + 1):
                 stem = os.path.join(args.out, f"{problem}-{planner}-{seed}")
-                run([os.path.join(tools, "cirrt_plan"), cfg, "--planner", planner, "--time", str(args.plan_time),
-                     "--seed", str(seed), "--json", stem + ".plan.json", "--quiet"])
+                planned = run([os.path.join(tools, "cirrt_plan"), cfg, "--planner", planner, "--time",
+                               str(args.plan_time), "--seed", str(seed), "--json", stem + ".plan.json", "--quiet"])
+                if planned.returncode != 0:
+                    print(f"bench_sim.py: {problem} {planner} seed {seed}: not solved, skipped", file=sys.stderr)
+                    continue
                 with open(stem + ".plan.json") as f:
                     plan = json.load(f)
                 row = {"problem": problem, "planner": planner, "seed": seed, "plan_duration": plan["duration"],

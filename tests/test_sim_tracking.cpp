@@ -8,6 +8,8 @@
 #include "cirrt/sim/FlatOutputs.h"
 #include "cirrt/sim/ImpactSensor.h"
 #include "cirrt/sim/PlanReference.h"
+#include "cirrt/sim/Replanner.h"
+#include "cirrt/sim/SimulationOutput.h"
 #include "cirrt/sim/SimulationModel.h"
 #include "cirrt/sim/TrackingController.h"
 #include "cirrt/sim/TrajectorySimulator.h"
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <thread>
 
 namespace
 {
@@ -94,7 +97,21 @@ TEST(SimTracking, CollisionFreePrimitiveIsTrackedWithinTwoCentimetresRms)
     const cirrt::TrajectorySimulator sim(problem, plan, nominal());
     const cirrt::SimulationRun run = sim.run(1);
     ASSERT_TRUE(run.failure.empty()) << run.failure;
-    EXPECT_LT(run.rmsTrackingError, 0.02);
+    // the error recomputed from the executed positions against the primitive itself
+    double sum = 0.0, worst = 0.0;
+    std::size_t n = 0;
+    for (const auto &sample : run.samples)
+        if (sample.time <= 2.0)
+        {
+            const double e = (sample.position - primitive.position(sample.time)).norm();
+            sum += e * e;
+            worst = std::max(worst, e);
+            ++n;
+        }
+    ASSERT_GT(n, 900u);
+    EXPECT_LT(std::sqrt(sum / n), 0.02);
+    EXPECT_NEAR(std::sqrt(sum / n), run.rmsTrackingError, 1e-9);
+    EXPECT_NEAR(worst, run.maxTrackingError, 1e-9);
     EXPECT_TRUE(run.sensedImpacts.empty());
 }
 
@@ -320,4 +337,82 @@ TEST(SimTracking, BadSettingsThrow)
     EXPECT_THROW(cirrt::TrajectorySimulator(problem, plan, s), ompl::Exception);
     EXPECT_THROW(cirrt::TrajectorySimulator(problem, nullptr, cirrt::SimulationSettings{}), ompl::Exception);
     EXPECT_THROW(cirrt::ImpactSensor(0.0), ompl::Exception);
+}
+
+TEST(SimTracking, PercentilesInterpolateBetweenOrderStatistics)
+{
+    // NumPy's default (linear): for 1..10 the median is 5.5 and the 95th percentile 9 + 0.55 = 9.55
+    const cirrt::Percentiles p = cirrt::percentiles({7, 3, 10, 1, 5, 9, 2, 8, 6, 4});
+    EXPECT_DOUBLE_EQ(p.median, 5.5);
+    EXPECT_NEAR(p.p95, 9.55, 1e-12);
+    EXPECT_DOUBLE_EQ(cirrt::percentiles({2.0}).p95, 2.0);
+    EXPECT_DOUBLE_EQ(cirrt::percentiles({}).median, 0.0);
+}
+
+TEST(SimTracking, ReplannerPlansFromAStateOrSaysWhyNot)
+{
+    const cirrt::Problem problem = cirrt::loadProblem(config("tunnel.cfg"));
+    const cirrt::Replanner replanner(problem, "cirrtstar", 10.0, 2000);
+    cirrt::KinematicState start;
+    start.position = {3.0, 2.0, 0.0};
+    start.velocity = {1.0, 0.5, 0.0};
+    const cirrt::ReplanResult result = replanner.plan(start, 7);
+    ASSERT_TRUE(result.trajectory) << result.reason;
+    EXPECT_EQ(result.iterations, 2000u);
+    EXPECT_LT((result.trajectory->stateAt(0.0).position - start.position).norm(), 1e-9);
+    EXPECT_LT((result.trajectory->stateAt(0.0).velocity - start.velocity).norm(), 1e-9);
+    EXPECT_LT((result.trajectory->stateAt(result.trajectory->getEndTime()).position - problem.goal.position).norm(),
+              1e-6);
+    // the same seed and iterations: the same plan
+    EXPECT_EQ(replanner.plan(start, 7).trajectory->getDuration(), result.trajectory->getDuration());
+    // inside the back wall: no plan, and the reason names the start
+    start.position = {0.25, 2.0, 0.0};
+    const cirrt::ReplanResult inside = replanner.plan(start, 7);
+    EXPECT_FALSE(inside.trajectory);
+    EXPECT_NE(inside.reason.find("start"), std::string::npos) << inside.reason;
+}
+
+TEST(SimTracking, RunsDependOnlyOnTheSeedAndMayRunInParallel)
+{
+    const cirrt::Problem problem = cirrt::loadProblem(config("gap.cfg"));
+    const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+    const Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    const auto plan = onePrimitive(setup, cirrt::MinimumJerkPrimitive({1, 1, 0}, z, z, {3, 1.2, 0}, z, z, 2.0));
+    cirrt::SimulationSettings settings = nominal();
+    settings.perturb = true;
+    const cirrt::TrajectorySimulator sim(problem, plan, settings);
+    cirrt::SimulationRun a, b;
+    std::thread first([&] { a = sim.run(11); });
+    std::thread second([&] { b = sim.run(12); });
+    first.join();
+    second.join();
+    const cirrt::SimulationRun again = sim.run(11);
+    EXPECT_EQ(a.rmsTrackingError, again.rmsTrackingError);
+    EXPECT_EQ(a.restitution, again.restitution);
+    EXPECT_EQ(a.samples.back().position, again.samples.back().position);
+    EXPECT_NE(a.restitution, b.restitution);  // another seed, other draws
+}
+
+TEST(SimTracking, AContactThatCannotBeCalibratedFailsTheRunNotTheProgram)
+{
+    cirrt::Problem problem = cirrt::loadProblem(config("gap.cfg"));
+    const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+    const Eigen::Vector3d z = Eigen::Vector3d::Zero();
+    const auto plan = onePrimitive(setup, cirrt::MinimumJerkPrimitive({1, 1, 0}, z, z, {1.5, 1, 0}, z, z, 1.0));
+    problem.restitution = 0.048;  // calibrated; perturbed below about 0.042 it no longer can be
+    cirrt::SimulationSettings settings = nominal();
+    settings.perturb = true;
+    const cirrt::TrajectorySimulator sim(problem, plan, settings);
+    std::size_t failed = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed)
+    {
+        const cirrt::SimulationRun run = sim.run(seed);
+        if (!run.failure.empty())
+        {
+            ++failed;
+            EXPECT_NE(run.failure.find("restitution"), std::string::npos) << run.failure;
+            EXPECT_FALSE(run.success());
+        }
+    }
+    EXPECT_GT(failed, 0u);
 }

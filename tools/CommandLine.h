@@ -17,6 +17,15 @@
 
 namespace cirrt_tools
 {
+    /** \brief \e text as one word for /bin/sh: in single quotes, each ' written as '\\'' . */
+    inline std::string shellQuote(const std::string &text)
+    {
+        std::string quoted = "'";
+        for (char c : text)
+            quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+        return quoted + "'";
+    }
+
     /** \brief A bad command-line argument; the message names the option and the value. */
     struct BadInput : std::runtime_error
     {

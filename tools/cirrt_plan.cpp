@@ -134,7 +134,7 @@ int main(int argc, char **argv)
 
         problem = cirrt::loadProblem(problemPath);
         // the problem file's entry of this planner (its parameters and name), or the planner's defaults
-        const cirrt::PlannerEntry entry = cirrt_tools::plannerEntry(problem, plannerName);
+        const cirrt::PlannerEntry entry = cirrt::findPlannerEntry(problem, plannerName);
         const std::string type = cirrt::resolvePlannerName(entry.type);
         if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
             throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
@@ -208,8 +208,8 @@ int main(int argc, char **argv)
         }
         if (!plotPath.empty())
         {
-            const std::string command =
-                "/usr/bin/python3 '" + plotScript() + "' '" + plotPath + "' '" + planPath + "'";
+            const std::string command = "/usr/bin/python3 " + cirrt_tools::shellQuote(plotScript()) + " " +
+                                        cirrt_tools::shellQuote(plotPath) + " " + cirrt_tools::shellQuote(planPath);
             if (std::system(command.c_str()) != 0)
                 throw ompl::Exception("the plot script failed: " + command);
         }

@@ -7,7 +7,8 @@
 //                [--plot OUT] ...
 //
 // Flies a plan (cirrt_plan --json) in MuJoCo (cirrt::sim), or plans first when no plan is given, and prints one
-// line per run and a summary. Exit status: 0 every run reached the goal, 1 some did not, 2 bad input.
+// line per run (up to 20 runs) and a summary. Exit status: 0 every run reached the goal and survived its contacts,
+// 1 some did not, 2 bad input.
 
 #include "CommandLine.h"
 #include "PlannerChoice.h"
@@ -15,6 +16,7 @@
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/primitive/Format.h"
+#include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/ProblemSetup.h"
 #include "cirrt/sim/SimulationOutput.h"
@@ -207,7 +209,7 @@ namespace
     std::shared_ptr<const cirrt::MulticopterTrajectory> planFirst(const Options &o, const cirrt::Problem &problem,
                                                                   const std::string &planOut)
     {
-        const cirrt::PlannerEntry entry = cirrt_tools::plannerEntry(problem, o.planner);
+        const cirrt::PlannerEntry entry = cirrt::findPlannerEntry(problem, o.planner);
         const std::string type = cirrt::resolvePlannerName(entry.type);
         if (type != "cirrtstar" && type != "cerrtstar")
             throw BadInput("--planner: cirrt_simulate plans with cirrtstar or cerrtstar, got '" + o.planner + "'");
@@ -300,6 +302,31 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    // the CSV is written a run at a time (the samples of many runs do not fit in memory); the JSON at the end
+    std::string jsonPath = o.jsonPath, csvPath = o.csvPath;
+    if (!o.plotPath.empty())
+    {
+        if (jsonPath.empty())
+            jsonPath = o.plotPath + ".json";
+        if (csvPath.empty())
+            csvPath = o.plotPath + ".csv";
+    }
+    if (!jsonPath.empty() && !std::ofstream(jsonPath, std::ios::app))
+    {
+        std::cerr << "cirrt_simulate: " << jsonPath << ": cannot write the JSON file\n";
+        return 2;
+    }
+    std::ofstream csv;
+    if (!csvPath.empty())
+    {
+        csv.open(csvPath);
+        if (!csv)
+        {
+            std::cerr << "cirrt_simulate: " << csvPath << ": cannot write the CSV file\n";
+            return 2;
+        }
+        cirrt::writeSimulationCsvHeader(csv);
+    }
     std::vector<cirrt::SimulationRun> runs;
     const auto started = std::chrono::steady_clock::now();
     double simulated = 0.0;
@@ -309,6 +336,19 @@ int main(int argc, char **argv)
         simulated += runs.back().duration;
         if (o.runs <= 20)
             printRun(runs.back());
+        if (csv.is_open())
+            cirrt::writeSimulationCsvRows(runs.back(), i, csv);
+        runs.back().samples.clear();
+        runs.back().samples.shrink_to_fit();
+    }
+    if (csv.is_open())
+    {
+        csv.close();
+        if (!csv)
+        {
+            std::cerr << "cirrt_simulate: " << csvPath << ": writing the CSV file failed\n";
+            return 2;
+        }
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     std::size_t successes = 0;
@@ -323,31 +363,16 @@ int main(int argc, char **argv)
     {
         const std::optional<std::string> planPath =
             o.planPath.empty() ? std::nullopt : std::optional<std::string>(o.planPath);
-        std::string jsonPath = o.jsonPath, csvPath = o.csvPath;
-        if (!o.plotPath.empty())
-        {
-            if (jsonPath.empty())
-                jsonPath = o.plotPath + ".json";
-            if (csvPath.empty())
-                csvPath = o.plotPath + ".csv";
-        }
         if (!jsonPath.empty())
             cirrt::writeJsonFile(cirrt::simulationToJson(o.problemPath, problem.name, planPath, *simulator, runs),
                                  jsonPath);
-        if (!csvPath.empty())
-        {
-            std::ofstream out(csvPath);
-            if (!out)
-                throw ompl::Exception(csvPath + ": cannot write the CSV file");
-            cirrt::writeSimulationCsv(runs, out);
-            if (!out)
-                throw ompl::Exception(csvPath + ": writing the CSV file failed");
-        }
         if (!o.plotPath.empty())
         {
             const std::string label = problem.name + " " + o.planner;
-            const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.plotPath + "' --case '" +
-                                        label + "' '" + planForPlot + "' '" + jsonPath + "' '" + csvPath + "'";
+            using cirrt_tools::shellQuote;
+            const std::string command = "/usr/bin/python3 " + shellQuote(plotScript()) + " " + shellQuote(o.plotPath) +
+                                        " --case " + shellQuote(label) + " " + shellQuote(planForPlot) + " " +
+                                        shellQuote(jsonPath) + " " + shellQuote(csvPath);
             if (std::system(command.c_str()) != 0)
                 throw ompl::Exception("the plot script failed: " + command);
         }

@@ -13,6 +13,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <cctype>
 #include <mutex>
 #include <string>
 
@@ -137,4 +138,35 @@ std::vector<std::string> cirrt::checkPlannerEntries(const Problem &problem)
     for (const auto &entry : problem.planners)
         names.push_back(makePlannerSetup(problem, entry).logName);
     return names;
+}
+
+cirrt::PlannerEntry cirrt::findPlannerEntry(const Problem &problem, const std::string &name)
+{
+    const auto lower = [](std::string text)
+    {
+        std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+        return text;
+    };
+    const std::string wanted = lower(name);
+    for (const PlannerEntry &e : problem.planners)
+        if (!e.name.empty() && lower(e.name) == wanted)
+            return e;
+    const std::string type = resolvePlannerName(wanted);
+    for (const PlannerEntry &e : problem.planners)
+    {
+        std::string t;
+        try
+        {
+            t = resolvePlannerName(e.type);
+        }
+        catch (const ompl::Exception &)
+        {
+            continue;  // another planner's problem; not ours to judge here
+        }
+        if (t == type)
+            return e;
+    }
+    PlannerEntry entry;
+    entry.type = type;
+    return entry;
 }

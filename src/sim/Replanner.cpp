@@ -21,19 +21,11 @@ cirrt::Replanner::Replanner(const Problem &problem, const std::string &planner, 
 {
     if (!std::isfinite(budget) || budget <= 0.0)
         throw ompl::Exception("Replanner: the budget must be positive, got " + formatNumber(budget));
-    // the problem file's entry of that name or type, else the planner's defaults
-    bool found = false;
-    for (const PlannerEntry &e : problem.planners)
-        if (!found && (e.name == planner || e.type == planner))
-        {
-            entry_ = e;
-            found = true;
-        }
-    if (!found)
-        entry_.type = planner;
+    entry_ = findPlannerEntry(problem, planner);
     const std::string type = resolvePlannerName(entry_.type);
     if (type != "cirrtstar" && type != "cerrtstar")
         throw ompl::Exception("Replanner: replanning uses CIRRTstar (cirrtstar or cerrtstar), not '" + planner + "'");
+    makePlannerSetup(problem, entry_);  // the entry's parameters are checked now, not at the first replan
 }
 
 cirrt::ReplanResult cirrt::Replanner::plan(const KinematicState &start, std::uint_fast32_t seed) const
@@ -59,13 +51,13 @@ cirrt::ReplanResult cirrt::Replanner::plan(const KinematicState &start, std::uin
     }
     auto *planner = dynamic_cast<CIRRTstar *>(setup->planner.get());
     planner->setSeed(seed);
-    ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(budget_);
-    if (iterations_)
-    {
-        const std::uint64_t last = *iterations_;
-        ptc = ompl::base::plannerOrTerminationCondition(
-            ptc, ompl::base::PlannerTerminationCondition([planner, last] { return planner->getIterationCount() >= last; }));
-    }
+    // an iteration budget alone makes the replans the same on any machine (the simulated time still advances by
+    // the budget); else the planner time
+    const std::uint64_t last = iterations_.value_or(0);
+    const ompl::base::PlannerTerminationCondition ptc =
+        iterations_ ? ompl::base::PlannerTerminationCondition([planner, last]
+                                                              { return planner->getIterationCount() >= last; })
+                    : ompl::base::timedPlannerTerminationCondition(budget_);
     planner->solve(ptc);
     result.iterations = planner->getIterationCount();
     MulticopterTrajectoryPtr best = planner->getBestTrajectory();

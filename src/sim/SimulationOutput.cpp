@@ -46,7 +46,8 @@ namespace
             contacts.push_back(contactToJson(c));
         for (const auto &e : r.replans)
             replans.push_back(
-                {{"time", e.time}, {"solved", e.solved}, {"duration", e.duration}, {"reason", text(e.reason)}});
+                {{"time", e.time}, {"solved", e.solved}, {"duration", e.duration}, {"reason", text(e.reason)},
+                 {"iterations", e.iterations}});
         return {{"seed", r.seed},
                 {"reached_goal", r.reachedGoal},
                 {"survived", r.survived},
@@ -162,10 +163,14 @@ nlohmann::json cirrt::simulationToJson(const std::string &problemPath, const std
               {"rms_tracking_error", percentilesToJson(percentiles(rms))}}}};
 }
 
-void cirrt::writeSimulationCsv(const std::vector<SimulationRun> &runs, std::ostream &out)
+void cirrt::writeSimulationCsvHeader(std::ostream &out)
 {
     out << "run,t,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,plan_x,plan_y,plan_z,tracking_error,roll,pitch,yaw,wx,wy,wz,"
            "thrust,contact,boost\n";
+}
+
+void cirrt::writeSimulationCsvRows(const SimulationRun &run, std::size_t index, std::ostream &out)
+{
     char line[64];
     const auto put = [&](double v)
     {
@@ -178,23 +183,29 @@ void cirrt::writeSimulationCsv(const std::vector<SimulationRun> &runs, std::ostr
         put(v.y());
         put(v.z());
     };
+    for (const SimulationSample &s : run.samples)
+    {
+        out << index;
+        put(s.time);
+        put3(s.position);
+        put3(s.velocity);
+        put3(s.reference);
+        put3(s.planned);
+        put(s.trackingError);
+        // Z-Y-X Euler angles of the attitude (roll about x, pitch about y, yaw about z)
+        const Eigen::Matrix3d r = s.attitude.normalized().toRotationMatrix();
+        put(std::atan2(r(2, 1), r(2, 2)));
+        put(std::asin(std::clamp(-r(2, 0), -1.0, 1.0)));
+        put(std::atan2(r(1, 0), r(0, 0)));
+        put3(s.bodyRates);
+        put(s.thrust);
+        out << ',' << s.contacts << ',' << (s.boosted ? 1 : 0) << '\n';
+    }
+}
+
+void cirrt::writeSimulationCsv(const std::vector<SimulationRun> &runs, std::ostream &out)
+{
+    writeSimulationCsvHeader(out);
     for (std::size_t i = 0; i < runs.size(); ++i)
-        for (const SimulationSample &s : runs[i].samples)
-        {
-            out << i;
-            put(s.time);
-            put3(s.position);
-            put3(s.velocity);
-            put3(s.reference);
-            put3(s.planned);
-            put(s.trackingError);
-            // Z-Y-X Euler angles of the attitude (roll about x, pitch about y, yaw about z)
-            const Eigen::Matrix3d r = s.attitude.normalized().toRotationMatrix();
-            put(std::atan2(r(2, 1), r(2, 2)));
-            put(std::asin(std::clamp(-r(2, 0), -1.0, 1.0)));
-            put(std::atan2(r(1, 0), r(0, 0)));
-            put3(s.bodyRates);
-            put(s.thrust);
-            out << ',' << s.contacts << ',' << (s.boosted ? 1 : 0) << '\n';
-        }
+        writeSimulationCsvRows(runs[i], i, out);
 }

@@ -91,11 +91,6 @@ std::array<double, 4> cirrt::TrackingController::allocate(double thrust, const E
     return {f[0], f[1], f[2], f[3]};
 }
 
-std::array<double, 4> cirrt::TrackingController::mix(double thrust, const Eigen::Vector3d &moment) const
-{
-    const Eigen::Vector4d f = unmix_ * Eigen::Vector4d(thrust, moment.x(), moment.y(), moment.z());
-    return {f[0], f[1], f[2], f[3]};
-}
 
 cirrt::ControlOutput cirrt::TrackingController::compute(const TrackingReference &reference,
                                                         const VehicleEstimate &estimate, bool boosted) const
@@ -122,7 +117,7 @@ cirrt::ControlOutput cirrt::TrackingController::compute(const TrackingReference 
     const Eigen::Matrix3d &rd = out.attitude;
     out.attitudeError = 0.5 * vee(rd.transpose() * r - r.transpose() * rd);
     const Eigen::Vector3d &w = estimate.bodyRates;
-    const Eigen::Vector3d ew = w - r.transpose() * rd * flat.bodyRates;
+    const Eigen::Vector3d ew = w - r.transpose() * flat.attitude * flat.bodyRates;  // the reference frame's rates
     const double boost = boosted ? gains_.boostFactor : 1.0;
     const Eigen::Vector3d inertia = vehicle_.inertia;
     const Eigen::Vector3d angular = -boost * (gains_.attitude * out.attitudeError + gains_.rate * ew);

@@ -173,7 +173,8 @@ namespace
 
         cirrt::SimulationRun fly()
         {
-            const int stepsPerControl = static_cast<int>(std::lround(1.0 / (settings_.controlRate * settings_.timestep)));
+            const auto stepsPerControl =
+                static_cast<int>(std::lround(1.0 / (settings_.controlRate * settings_.timestep)));
             const double period = stepsPerControl * settings_.timestep;
             const double motorGain = 1.0 - std::exp(-period / vehicle_.motorTimeConstant);
             const double cap = 2.0 * plan_->getDuration() + settings_.settleTime + 5.0;
@@ -249,8 +250,8 @@ namespace
         void placeAtStart()
         {
             const cirrt::KinematicState start = plan_->stateAt(plan_->getStartTime());
-            const cirrt::FlatOutputs flat = cirrt::flatOutputs(start.acceleration, plan_->jerkAt(plan_->getStartTime()),
-                                                               gravity_);
+            const cirrt::FlatOutputs flat =
+                cirrt::flatOutputs(start.acceleration, plan_->jerkAt(plan_->getStartTime()), gravity_);
             Eigen::Vector3d position = start.position;
             Eigen::Quaterniond attitude(flat.attitude);
             if (settings_.perturb)
@@ -322,6 +323,7 @@ namespace
             event.solved = result.trajectory != nullptr;
             event.duration = result.trajectory ? result.trajectory->getDuration() : 0.0;
             event.reason = result.reason;
+            event.iterations = result.iterations;
             run_.replans.push_back(event);
             if (result.trajectory)
             {
@@ -347,7 +349,7 @@ namespace
             s.attitude = model_->getAttitude();
             s.bodyRates = model_->getBodyRates();
             s.reference = reference.position;
-            s.planned = plan_->stateAt(std::min(t, plan_->getEndTime())).position;
+            s.planned = plan_->stateAt(std::min(t + plan_->getStartTime(), plan_->getEndTime())).position;
             s.trackingError = error;
             s.thrust = thrust;
             s.contacts = model_->getCageContactCount();
@@ -360,7 +362,7 @@ namespace
         {
             const Eigen::Vector3d velocityBefore = model_->getVelocity(), positionBefore = model_->getPosition();
             const double t = time();
-            const int warnings = model_->getData()->warning[mjWARN_BADQACC].number;
+            const int warnings = engineWarnings();
             model_->step();
             // mj_step's collision detection ran on the state at t
             const CageContact c = cageContact(model_->getData(), model_->getCageGeom());
@@ -382,13 +384,22 @@ namespace
             }
             const Eigen::Vector3d p = model_->getPosition();
             const Eigen::Matrix3d r = model_->getAttitude().normalized().toRotationMatrix();
-            if (!p.allFinite() || !model_->getVelocity().allFinite() ||
-                model_->getData()->warning[mjWARN_BADQACC].number > warnings)
+            // MuJoCo resets the data (time 0, the origin) when a position, velocity or acceleration is bad
+            if (!p.allFinite() || !model_->getVelocity().allFinite() || engineWarnings() > warnings || time() < t)
                 run_.failure = "the engine diverged at t = " + cirrt::formatNumber(t);
             else if (r(2, 2) < 0.0)
                 run_.failure = "flipped over at t = " + cirrt::formatNumber(t);
             else if (outsideVolume(p, 1.0))
                 run_.failure = "left the workspace at t = " + cirrt::formatNumber(t);
+            else if (problem_.dimension == 2 && std::abs(p.z()) > 1.0)
+                run_.failure = "left the plane (|z| > 1 m) at t = " + cirrt::formatNumber(t);
+        }
+
+        int engineWarnings() const
+        {
+            const mjData *d = model_->getData();
+            return d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
+                   d->warning[mjWARN_BADQACC].number;
         }
 
         bool outsideVolume(const Eigen::Vector3d &p, double margin) const
@@ -425,11 +436,10 @@ namespace
             for (cirrt::SimulatedContact &c : run_.contacts)
             {
                 for (std::size_t k = next; k < planned.size(); ++k)
-                    if (std::abs(planned[k].time - c.time) <= settings_.contactWindow &&
+                    if (std::abs(planned[k].time - plan_->getStartTime() - c.time) <= settings_.contactWindow &&
                         (planned[k].point - c.point).norm() <= settings_.matchDistance)
                     {
                         c.plannedTime = planned[k].time;
-                        c.plannedIndex = k;
                         next = k + 1;
                         break;
                     }
@@ -466,6 +476,16 @@ namespace
 
 cirrt::SimulationRun cirrt::TrajectorySimulator::run(std::uint64_t seed) const
 {
-    Flight flight(problem_, plan_, settings_, vehicle_, calibration_, seed);
-    return flight.fly();
+    try
+    {
+        Flight flight(problem_, plan_, settings_, vehicle_, calibration_, seed);
+        return flight.fly();
+    }
+    catch (const ompl::Exception &e)  // a perturbed contact that cannot be calibrated, a replan that failed
+    {
+        SimulationRun run;
+        run.seed = seed;
+        run.failure = e.what();
+        return run;
+    }
 }

@@ -43,6 +43,12 @@ namespace cirrt
         printed). */
     PlannerSetup makePlannerSetup(const Problem &problem, const PlannerEntry &entry);
 
+    /** \brief The entry of \e problem's [planner] section a tool's <tt>--planner NAME</tt> means (case-insensitive):
+        the entry whose name (<tt>type.name</tt>) is \e name, else the first entry of the planner \e name resolves
+        to (resolvePlannerName()), else an entry of just that type (the planner's defaults).
+        \throws ompl::Exception for an unknown or ambiguous planner name. */
+    PlannerEntry findPlannerEntry(const Problem &problem, const std::string &name);
+
     /** \brief Check the planner entries of \e problem (names and parameters) without running them; returns the
         name each gets in the log. \throws ompl::Exception naming the file and line of the first bad entry. */
     std::vector<std::string> checkPlannerEntries(const Problem &problem);

@@ -43,12 +43,6 @@ namespace cirrt
             the mass-normalised thrust the rotors are believed to give. */
         Reading update(double t, const Eigen::Vector3d &specificForce, double modelThrust);
 
-        /** \brief Time of the last spike (-inf before the first). */
-        double getLastSpikeTime() const
-        {
-            return lastSpike_;
-        }
-
         double getThreshold() const
         {
             return threshold_;

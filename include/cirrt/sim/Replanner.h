@@ -34,9 +34,10 @@ namespace cirrt
     class Replanner
     {
     public:
-        /** \brief Replan \e problem with \e planner ("cirrtstar" or "cerrtstar", or a name of its [planner]
-            section that is one of them) for \e budget seconds of planner time, and at most \e iterations
-            iterations when given. \throws ompl::Exception for another planner or a non-positive budget. */
+        /** \brief Replan \e problem with \e planner (findPlannerEntry(): "cirrtstar", "cerrtstar", or a name of its
+            [planner] section that is one of them) for \e budget seconds of planner time, or for \e iterations
+            iterations when given (then only: the replans are the same on any machine).
+            \throws ompl::Exception for another planner, a bad parameter of its entry, or a non-positive budget. */
         Replanner(const Problem &problem, const std::string &planner, double budget,
                   std::optional<std::uint64_t> iterations = std::nullopt);
 

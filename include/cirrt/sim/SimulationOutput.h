@@ -33,10 +33,11 @@ namespace cirrt
         {"format": "cirrt.simulation.v1", "problem": "benchmark_configs/tunnel.cfg", "problem_name": "tunnel",
          "plan": "plan.json",   (null when the plan was made by the simulating tool)
          "settings": {"timestep": 0.001, "control_rate": 500, "settle_time": 1, "perturb": false,
-                      "replan": false, "replan_budget": 0.05, "replan_iterations": null, "impact_threshold": 20,
+                      "replan": false, "replan_planner": "cirrtstar", "replan_budget": 0.05,
+                      "replan_iterations": null, "impact_threshold": 20,
                       "gains": {..}, "perturbation": {..},
-                      "calibration": {"damping": .., "friction": .., "restitution": .., "restitution_residual": ..,
-                                      "tangential_residual": ..}},
+                      "calibration": {"damping": .., "friction": .., "stiffness": .., "restitution": ..,
+                                      "restitution_residual": .., "tangential_residual": ..}},
          "runs": [{"seed": 1, "reached_goal": true, "survived": true, "success": true, "failure": null,
                    "final_position_error": 0.01, "final_speed": 0.02, "duration": 4.5, "goal_time": 3.6,
                    "max_tracking_error": 0.04, "rms_tracking_error": 0.014, "restitution": 0.43, "kappa": 0.2,
@@ -44,7 +45,8 @@ namespace cirrt
                    "contacts": [{"time": 1.588, "position": [..], "point": [..], "normal": [..], "normal_speed": 1.02,
                                  "planned_time": 1.586, "sensed_time": 1.59, "survivable": true}],
                    "sensed_impacts": [1.59],
-                   "replans": [{"time": 1.62, "solved": true, "duration": 1.9, "reason": null}]}],
+                   "replans": [{"time": 1.62, "solved": true, "duration": 1.9, "reason": null,
+                                "iterations": 1200}]}],
          "summary": {"runs": 1, "success_rate": 1, "reached_goal_rate": 1,
                      "max_tracking_error": {"median": .., "p95": ..},
                      "rms_tracking_error": {"median": .., "p95": ..}}}
@@ -66,6 +68,11 @@ namespace cirrt
         the commanded mass-normalised thrust, the engine's cage contacts, 1 while the gains are boosted. Numbers
         with 10 significant digits. */
     void writeSimulationCsv(const std::vector<SimulationRun> &runs, std::ostream &out);
+
+    /** \brief The CSV of writeSimulationCsv() a run at a time, for runs too many to keep: the header line, then
+        the rows of each run with its index. */
+    void writeSimulationCsvHeader(std::ostream &out);
+    void writeSimulationCsvRows(const SimulationRun &run, std::size_t index, std::ostream &out);
 }  // namespace cirrt
 
 #endif

@@ -76,7 +76,8 @@ namespace cirrt
           plans have no yaw and the caged vehicle no heading to keep, so the yaw angle is left free and only
           the yaw rate is damped (a contact's friction spins the vehicle about z, seed paper Sec. V-B, and the
           rotors' drag has too little authority to turn it back quickly);
-        - e_R = vee(R_d^T R - R^T R_d) / 2, e_w = w - R^T R_d w_r with w_r the reference's flat body rates;
+        - e_R = vee(R_d^T R - R^T R_d) / 2, e_w = w - R^T R_r w_r with R_r, w_r the reference's flat attitude and body rates (at the present
+          heading);
         - moment tau = J (-k_R e_R - k_w e_w) + w x J w, with k_R, k_w multiplied by boostFactor when boosted;
         - spin compensation of the roll and pitch moment: a contact's friction can spin the caged vehicle about
           its z axis at 10-30 rad/s, and then a moment fixed in the world turns at -w_z in the body frame, where
@@ -100,12 +101,9 @@ namespace cirrt
         ControlOutput compute(const TrackingReference &reference, const VehicleEstimate &estimate,
                               bool boosted) const;
 
-        /** \brief Rotor thrusts (N) that give total thrust \e thrust (N) and body moment \e moment (N m), unclamped. */
-        std::array<double, 4> mix(double thrust, const Eigen::Vector3d &moment) const;
-
         /** \brief Rotor thrusts within the rotors' range that give \e thrust and \e moment with priorities: the
             thrust (clamped to the range), then the roll and pitch moment (scaled down until it fits), then the
-            yaw moment (scaled likewise). Without saturation it is mix(). */
+            yaw moment (scaled likewise). Without saturation: exactly \e thrust and \e moment. */
         std::array<double, 4> allocate(double thrust, const Eigen::Vector3d &moment) const;
 
         const TrackingGains &getGains() const

@@ -13,6 +13,7 @@
 #include "cirrt/sim/VehicleParameters.h"
 
 #include <Eigen/Geometry>
+#include <boost/math/constants/constants.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -28,12 +29,13 @@ namespace cirrt
         Sec. V) and a MEMS IMU filtered at the control rate. */
     struct PerturbationSettings
     {
-        /** \brief The engine's restitution is the model's times a factor in [1 - s, 1 + s]; kappa likewise. */
+        /** \brief The engine's restitution is the model's times a factor in [1 - s, 1 + s] (then kept in
+            [0.01, 0.99]); kappa likewise. A run whose restitution cannot be calibrated fails with the reason. */
         double restitutionSpread{0.2}, kappaSpread{0.5};
         /** \brief Initial position error (m) and attitude error (rad, about a random axis). */
-        double positionError{0.02}, attitudeError{2.0 * M_PI / 180.0};
+        double positionError{0.02}, attitudeError{2.0 * boost::math::constants::degree<double>()};
         /** \brief Noise of the position (m), velocity (m/s) and attitude (rad, a small rotation) estimates. */
-        double positionNoise{0.002}, velocityNoise{0.02}, attitudeNoise{0.5 * M_PI / 180.0};
+        double positionNoise{0.002}, velocityNoise{0.02}, attitudeNoise{0.5 * boost::math::constants::degree<double>()};
         /** \brief Noise of the gyroscope (rad/s) and the accelerometer (m/s^2). */
         double gyroNoise{0.02}, accelerometerNoise{0.3};
 
@@ -81,16 +83,15 @@ namespace cirrt
     {
         /** \brief Time of the first step in contact (s). */
         double time{0.0};
-        /** \brief The vehicle's centre then (as a plan's collision "position"), MuJoCo's contact point (on the
-            obstacle's surface, as a plan's collision "point") and the obstacle's outward normal. */
+        /** \brief The vehicle's centre then (as a plan's collision "position"), MuJoCo's contact point (the middle
+            of the penetration, within a millimetre of the obstacle's surface: a plan's collision "point") and the
+            obstacle's outward normal, of the deepest contact of the step. */
         Eigen::Vector3d position{Eigen::Vector3d::Zero()}, point{Eigen::Vector3d::Zero()};
         Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
         /** \brief Speed toward the obstacle just before the contact (m/s). */
         double normalSpeed{0.0};
         /** \brief Time of the planned contact it is matched to (within contactWindow and matchDistance). */
         std::optional<double> plannedTime;
-        /** \brief Index of that planned contact in the plan's getCollisions(). */
-        std::optional<std::size_t> plannedIndex;
         /** \brief When the IMU sensed it (the first impact that started within contactWindow after it). */
         std::optional<double> sensedTime;
         /** \brief normalSpeed is within the collision model's collision.max_normal_speed. */
@@ -105,6 +106,8 @@ namespace cirrt
         bool solved{false};
         double duration{0.0};
         std::string reason;
+        /** \brief Iterations the planner ran. */
+        std::uint64_t iterations{0};
     };
 
     /** \brief The state at one control step. */
@@ -161,7 +164,10 @@ namespace cirrt
 
         The vehicle starts at the plan's start state, its attitude and rotor thrusts those of the flat outputs
         of the start acceleration; it flies until settleTime after the plan's (re-timed, or replanned) end, or
-        until stopped: attitude upside down, 1 m outside the volume, or non-finite state (the engine diverged).
+        until stopped: attitude upside down, 1 m outside the volume (or the plane of a planar problem), or the
+        engine diverged (non-finite state, or MuJoCo's warning of a bad position, velocity or acceleration, after
+        which it resets its data). Exceptions in a run (a perturbed contact that cannot be calibrated) end that
+        run with the reason as its failure.
         run() builds its own model: it is const and thread-safe; runs depend only on the seed (replanning with
         an iteration budget; with a time budget the new plans depend on the machine's speed). */
     class TrajectorySimulator
