@@ -435,10 +435,15 @@ def main(argv):
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
     fig = plot_overlay(plans, args.title) if args.overlay else plot_panels(plans, args.title)
+    return save_figure(fig, args.output, 120, PROG)
+
+
+def save_figure(fig, path, dpi, prog):
+    """Writes the figure; 0, or 1 with the reason on stderr when it cannot be written."""
     try:
-        fig.savefig(args.output, dpi=120)
+        fig.savefig(path, dpi=dpi)
     except (OSError, ValueError) as e:
-        print(f"{PROG}: cannot write '{args.output}': {e}", file=sys.stderr)
+        print(f"{prog}: cannot write '{path}': {e}", file=sys.stderr)
         return 1
     return 0
 

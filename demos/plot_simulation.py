@@ -273,13 +273,7 @@ def main(argv):
     except plot_plan.PlanError as e:
         print(f"{PROG}: {e}", file=sys.stderr)
         return 2
-    fig = plot_cases(cases, args.title)
-    try:
-        fig.savefig(args.output, dpi=150)
-    except (OSError, ValueError) as e:
-        print(f"{PROG}: cannot write '{args.output}': {e}", file=sys.stderr)
-        return 1
-    return 0
+    return plot_plan.save_figure(plot_cases(cases, args.title), args.output, 150, PROG)
 
 
 if __name__ == "__main__":

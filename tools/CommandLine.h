@@ -11,12 +11,28 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 namespace cirrt_tools
 {
+    /** \brief A data file of the tools (a plot script): \e installed, relative to the running executable
+        (bin/../share/cirrt/...), when it is there, else \e source (the source tree's). */
+    inline std::string toolDataFile(const std::string &installed, const std::string &source)
+    {
+        std::error_code error;
+        const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+        if (!error)
+        {
+            const std::filesystem::path path = exe.parent_path() / installed;
+            if (std::filesystem::is_regular_file(path, error))
+                return path.lexically_normal().string();
+        }
+        return source;
+    }
+
     /** \brief \e text as one word for /bin/sh: in single quotes, each ' written as '\\'' . */
     inline std::string shellQuote(const std::string &text)
     {

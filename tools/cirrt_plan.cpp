@@ -63,18 +63,10 @@ namespace
         "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
         "approximately, 2 bad input\n";
 
-    /** The plot script: installed beside the tools (bin/../share/cirrt/plot_plan.py), else the source tree's. */
+    /** The plot script: installed beside the tools (bin/../share/cirrt/), else the source tree's. */
     std::string plotScript()
     {
-        std::error_code error;
-        const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-        if (!error)
-        {
-            const std::filesystem::path installed = exe.parent_path() / CIRRT_INSTALLED_PLOT_SCRIPT;
-            if (std::filesystem::is_regular_file(installed, error))
-                return installed.lexically_normal().string();
-        }
-        return CIRRT_PLOT_SCRIPT;
+        return cirrt_tools::toolDataFile(CIRRT_INSTALLED_PLOT_SCRIPT, CIRRT_PLOT_SCRIPT);
     }
 }  // namespace
 

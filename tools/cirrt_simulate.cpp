@@ -229,17 +229,10 @@ namespace
         return best;
     }
 
+    /** The plot script: installed beside the tools (bin/../share/cirrt/), else the source tree's. */
     std::string plotScript()
     {
-        std::error_code error;
-        const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-        if (!error)
-        {
-            const std::filesystem::path installed = exe.parent_path() / CIRRT_INSTALLED_SIM_PLOT_SCRIPT;
-            if (std::filesystem::is_regular_file(installed, error))
-                return installed.lexically_normal().string();
-        }
-        return CIRRT_SIM_PLOT_SCRIPT;
+        return cirrt_tools::toolDataFile(CIRRT_INSTALLED_SIM_PLOT_SCRIPT, CIRRT_SIM_PLOT_SCRIPT);
     }
 
     void printRun(const cirrt::SimulationRun &r)
