@@ -68,7 +68,7 @@ sim-demo: build
 	@echo "wrote build/sim_gap.png"
 
 # The flight benchmark of issue 13: tunnel and gap, CI and CE, SIM_SEEDS plans flown nominally, the first
-# SIM_PERTURBED_SEEDS of them SIM_RUNS times perturbed without and with replanning (about 3 minutes a plan).
+# SIM_PERTURBED_SEEDS of them SIM_RUNS times perturbed without and with replanning (about 30 s a plan).
 SIM_SEEDS ?= 5
 SIM_RUNS ?= 100
 SIM_PERTURBED_SEEDS ?= 1
