@@ -24,6 +24,8 @@ include(GNUInstallDirs)
 find_package(ompl REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
+# OctoMap worlds (.bt/.ot): Debian's liboctomap-dev, which FCL's package pulls in as well
+find_package(octomap REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -49,6 +51,7 @@ add_library(cirrt
     src/collision/RestitutionCollisionModel.cpp
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp
+    src/collision/OctomapObstacles.cpp
     src/collision/RapidCollisionDetector.cpp
     src/collision/MulticopterMotionValidator.cpp
     src/collision/MulticopterStateValidityChecker.cpp
@@ -76,6 +79,8 @@ target_include_directories(cirrt
 )
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_include_directories(cirrt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(cirrt PRIVATE ${OCTOMAP_LIBRARIES})
 target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_json::nlohmann_json
                             PRIVATE yaml-cpp Qhull::qhull_r Boost::program_options)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.

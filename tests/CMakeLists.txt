@@ -8,6 +8,7 @@ set(CIRRT_TEST_SOURCES
     test_multicopter_state_space.cpp
     test_restitution_collision_model.cpp
     test_world.cpp
+    test_octomap.cpp
     test_rapid_collision_detector.cpp
     test_validators.cpp
     test_trajectory.cpp
@@ -21,7 +22,8 @@ set(CIRRT_TEST_SOURCES
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})
 find_package(Threads REQUIRED)
-target_link_libraries(cirrt_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Threads)
+target_link_libraries(cirrt_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Threads ${OCTOMAP_LIBRARIES})
+target_include_directories(cirrt_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_options(cirrt_tests PRIVATE ${CIRRT_WARNINGS})
 if(CIRRT_SANITIZE)
     # Sanitizer builds check memory and undefined behaviour, not statistics: the 10^5-case sampling test runs

@@ -5,12 +5,15 @@
 
 #include "cirrt/collision/World.h"
 
+#include "cirrt/collision/OctomapObstacles.h"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <ompl/util/Exception.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -241,6 +244,68 @@ namespace
             where.fail("?", std::string("malformed entry: ") + e.what());
         }
     }
+
+    /** The merged boxes of an OctoMap as obstacles named <prefix>_<k>. */
+    void addOctomapBoxes(cirrt::World &world, const cirrt::OctomapObstacles &map, const std::string &prefix)
+    {
+        for (std::size_t k = 0; k < map.boxes.size(); ++k)
+            world.addObstacle(cirrt::ConvexObstacle::box(prefix + "_" + std::to_string(k), map.boxes[k].center(),
+                                                         map.boxes[k].sizes()));
+    }
+
+    /** An obstacle entry {octomap: {file: map.bt, unknown: free|occupied, bounds: {min, max}}, name: ..}: the
+        map's boxes, the file relative to the world file's folder. */
+    void addOctomapEntry(cirrt::World &world, const YAML::Node &item, std::size_t index, const std::string &source)
+    {
+        Where where{source + ": obstacle " + std::to_string(index)};
+        onlyKeys(item, {"name", "octomap"}, where, "");
+        std::string name = "octomap_" + std::to_string(index);
+        if (item["name"].IsDefined())
+        {
+            if (!item["name"].IsScalar())
+                where.fail("name", "expected a string, got " + describe(item["name"]));
+            name = item["name"].Scalar();
+        }
+        where.text += " (" + name + ")";
+        const YAML::Node map = requireMap(item["octomap"], where, "octomap");
+        onlyKeys(map, {"file", "unknown", "bounds"}, where, "octomap.");
+        const YAML::Node file = required(map, "file", where, "octomap.");
+        if (!file.IsScalar() || file.Scalar().empty())
+            where.fail("octomap.file", "expected a file name, got " + describe(file));
+        std::filesystem::path path(file.Scalar());
+        if (path.is_relative())
+            path = std::filesystem::path(source).parent_path() / path;
+        cirrt::OctomapSettings settings;
+        if (map["unknown"].IsDefined())
+        {
+            const std::string unknown = map["unknown"].IsScalar() ? map["unknown"].Scalar() : "";
+            if (unknown != "free" && unknown != "occupied")
+                where.fail("octomap.unknown", "expected free or occupied, got " + describe(map["unknown"]));
+            settings.unknownOccupied = unknown == "occupied";
+        }
+        if (map["bounds"].IsDefined())
+        {
+            const YAML::Node bounds = requireMap(map["bounds"], where, "octomap.bounds");
+            onlyKeys(bounds, {"min", "max"}, where, "octomap.bounds.");
+            const Eigen::Vector3d lo =
+                vector3(required(bounds, "min", where, "octomap.bounds."), where, "octomap.bounds.min");
+            const Eigen::Vector3d hi =
+                vector3(required(bounds, "max", where, "octomap.bounds."), where, "octomap.bounds.max");
+            if (!(lo.array() < hi.array()).all())
+                where.fail("octomap.bounds", "min must be below max on every axis");
+            settings.bounds = Eigen::AlignedBox3d(lo, hi);
+        }
+        else if (settings.unknownOccupied)
+            where.fail("octomap.bounds", "missing: unknown: occupied needs the bounds to fill");
+        try
+        {
+            addOctomapBoxes(world, cirrt::readOctomap(path.lexically_normal().string(), settings), name);
+        }
+        catch (const ompl::Exception &e)
+        {
+            where.fail("octomap.file", e.what());
+        }
+    }
 }  // namespace
 
 std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const std::string &source)
@@ -278,7 +343,10 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
         if (!obstacles.IsSequence())
             top.fail("obstacles", "expected a list, got " + describe(obstacles));
         for (std::size_t i = 0; i < obstacles.size(); ++i)
-            world->addObstacle(parseObstacle(obstacles[i], i, source));
+            if (obstacles[i].IsMap() && obstacles[i]["octomap"].IsDefined())
+                addOctomapEntry(*world, obstacles[i], i, source);
+            else
+                world->addObstacle(parseObstacle(obstacles[i], i, source));
     }
     world->fcl_->manager.setup();
     return world;
@@ -286,6 +354,14 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
 
 std::shared_ptr<cirrt::World> cirrt::World::load(const std::string &path)
 {
+    const std::string extension = std::filesystem::path(path).extension().string();
+    if (extension == ".bt" || extension == ".ot")
+    {
+        auto world = std::make_shared<World>();
+        addOctomapBoxes(*world, readOctomap(path), std::filesystem::path(path).stem().string());
+        world->fcl_->manager.setup();
+        return world;
+    }
     std::ifstream in(path);
     if (!in)
         throw ompl::Exception(path + ": cannot open the world file");

@@ -32,7 +32,13 @@ namespace cirrt
             box: {center: [0.25, 2.0, 0.0], size: [0.5, 2.0, 2.0], rpy: [0, 0, 0]}
           - sphere: {center: [3, 4, 0], radius: 0.5}
           - convex: {vertices: [[0,0,0], [1,0,0], [0,1,0], [0,0,1]]}
+          - name: room                                 # an OctoMap's occupied space, as merged boxes
+            octomap: {file: room.bt, unknown: free, bounds: {min: [..], max: [..]}}
         \endcode
+        An octomap entry's file is relative to the world file's folder; its occupied leaves become axis-aligned
+        boxes merged greedily (readOctomap()), named <name>_<k>; unknown space is free unless
+        <tt>unknown: occupied</tt> (which needs bounds); bounds clip the map. A world file may also be an
+        OctoMap itself (load() of a .bt or .ot file: the map's boxes, unknown free, no workspace box).
         Bad files are rejected with an ompl::Exception naming the file, the obstacle index and the key.
 
         A world is built once and then only queried: the queries are const and thread-safe. It is not
@@ -45,7 +51,8 @@ namespace cirrt
         World(const World &) = delete;
         World &operator=(const World &) = delete;
 
-        /** \brief Read a world file. \throws ompl::Exception naming the file, obstacle index and key. */
+        /** \brief Read a world file: YAML, or an OctoMap (.bt or .ot). \throws ompl::Exception naming the file,
+            obstacle index and key. */
         static std::shared_ptr<World> load(const std::string &path);
 
         /** \brief Read a world from YAML text; \e source names it in error messages. */

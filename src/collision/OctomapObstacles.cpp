@@ -1,0 +1,295 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/collision/OctomapObstacles.h"
+
+#include "cirrt/primitive/Format.h"
+
+#include <octomap/OcTree.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace
+{
+    /** Cells ordered by z, then y, then x: the order mergeCells() grows boxes in. */
+    bool zyxLess(const Eigen::Vector3i &a, const Eigen::Vector3i &b)
+    {
+        if (a.z() != b.z())
+            return a.z() < b.z();
+        if (a.y() != b.y())
+            return a.y() < b.y();
+        return a.x() < b.x();
+    }
+
+    /** The sorted cells and which are covered by a box already. */
+    class CellSet
+    {
+    public:
+        explicit CellSet(std::vector<Eigen::Vector3i> cells) : cells_(std::move(cells))
+        {
+            std::sort(cells_.begin(), cells_.end(), zyxLess);
+            cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
+            taken_.assign(cells_.size(), 0);
+        }
+
+        std::size_t size() const
+        {
+            return cells_.size();
+        }
+
+        const Eigen::Vector3i &at(std::size_t i) const
+        {
+            return cells_[i];
+        }
+
+        bool taken(std::size_t i) const
+        {
+            return taken_[i] != 0;
+        }
+
+        /** The cell is one of the set and not covered yet. */
+        bool free(const Eigen::Vector3i &c) const
+        {
+            const auto it = std::lower_bound(cells_.begin(), cells_.end(), c, zyxLess);
+            return it != cells_.end() && *it == c && taken_[static_cast<std::size_t>(it - cells_.begin())] == 0;
+        }
+
+        bool freeBox(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi) const
+        {
+            for (int z = lo.z(); z <= hi.z(); ++z)
+                for (int y = lo.y(); y <= hi.y(); ++y)
+                    for (int x = lo.x(); x <= hi.x(); ++x)
+                        if (!free({x, y, z}))
+                            return false;
+            return true;
+        }
+
+        void take(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi)
+        {
+            for (int z = lo.z(); z <= hi.z(); ++z)
+                for (int y = lo.y(); y <= hi.y(); ++y)
+                {
+                    auto it = std::lower_bound(cells_.begin(), cells_.end(), Eigen::Vector3i(lo.x(), y, z), zyxLess);
+                    for (int x = lo.x(); x <= hi.x(); ++x, ++it)
+                        taken_[static_cast<std::size_t>(it - cells_.begin())] = 1;
+                }
+        }
+
+    private:
+        std::vector<Eigen::Vector3i> cells_;
+        std::vector<char> taken_;
+    };
+
+    [[noreturn]] void fail(const std::string &path, const std::string &what)
+    {
+        throw ompl::Exception(path + ": " + what);
+    }
+
+    struct Header
+    {
+        bool binary{true};
+        std::string id;
+        double resolution{0.0};
+        std::size_t size{0};
+    };
+
+    /** The header of a .bt or .ot file, checked before octomap reads a byte of the data. */
+    Header readHeader(std::istream &in, const std::string &path, const cirrt::OctomapSettings &settings)
+    {
+        Header h;
+        std::string line;
+        if (!std::getline(in, line))
+            fail(path, "empty file: not an OctoMap file");
+        if (line.rfind("# Octomap OcTree binary file", 0) == 0)
+            h.binary = true;
+        else if (line.rfind("# Octomap OcTree file", 0) == 0)
+            h.binary = false;
+        else
+            fail(path, "not an OctoMap file (its first line is not '# Octomap OcTree binary file' or "
+                       "'# Octomap OcTree file')");
+        bool haveSize = false, haveRes = false, data = false;
+        while (std::getline(in, line))
+        {
+            if (line.empty() || line[0] == '#')
+                continue;
+            std::istringstream words(line);
+            std::string key, value;
+            words >> key >> value;
+            if (key == "data")
+            {
+                data = true;
+                break;
+            }
+            if (key == "id")
+                h.id = value;
+            else if (key == "size")
+            {
+                char *end = nullptr;
+                const double n = std::strtod(value.c_str(), &end);
+                if (value.empty() || *end != '\0' || !(n >= 0.0) || n != std::floor(n))
+                    fail(path, "header key 'size': expected a node count, got '" + value + "'");
+                if (n > static_cast<double>(settings.maxNodes))
+                    fail(path, "header key 'size': " + value + " nodes, more than the limit of " +
+                                   std::to_string(settings.maxNodes) + " (OctomapSettings::maxNodes)");
+                h.size = static_cast<std::size_t>(n);
+                haveSize = true;
+            }
+            else if (key == "res")
+            {
+                char *end = nullptr;
+                h.resolution = std::strtod(value.c_str(), &end);
+                if (value.empty() || *end != '\0' || !std::isfinite(h.resolution) || h.resolution <= 0.0)
+                    fail(path, "header key 'res': the resolution must be a positive number, got '" + value + "'");
+                haveRes = true;
+            }
+        }
+        if (!data || !haveSize || !haveRes)
+            fail(path, std::string("truncated header: no '") + (!haveRes ? "res" : !haveSize ? "size" : "data") +
+                           "' line");
+        if (h.id != "OcTree")
+            fail(path, "header key 'id': only occupancy maps of type OcTree are read, got '" + h.id + "'");
+        return h;
+    }
+
+    std::unique_ptr<octomap::OcTree> readTree(const std::string &path, const cirrt::OctomapSettings &settings,
+                                              std::size_t &nodes)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            fail(path, "cannot open the OctoMap file");
+        const Header h = readHeader(in, path, settings);
+        std::unique_ptr<octomap::OcTree> tree;
+        if (h.binary)
+        {
+            tree = std::make_unique<octomap::OcTree>(h.resolution);
+            if (h.size > 0)
+                tree->readBinaryData(in);
+        }
+        else
+        {
+            in.close();
+            std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(path));
+            auto *ocTree = dynamic_cast<octomap::OcTree *>(any.get());
+            if (ocTree == nullptr)
+                fail(path, "octomap could not read the tree");
+            any.release();
+            tree.reset(ocTree);
+        }
+        nodes = tree->size();
+        if (nodes != h.size)
+            fail(path, "truncated or corrupt data: " + std::to_string(nodes) + " nodes read, the header says " +
+                           std::to_string(h.size));
+        return tree;
+    }
+}  // namespace
+
+std::vector<cirrt::CellBox> cirrt::mergeCells(std::vector<Eigen::Vector3i> cells)
+{
+    CellSet set(std::move(cells));
+    std::vector<CellBox> boxes;
+    for (std::size_t i = 0; i < set.size(); ++i)
+    {
+        if (set.taken(i))
+            continue;
+        Eigen::Vector3i lo = set.at(i), hi = lo;
+        while (set.free({hi.x() + 1, lo.y(), lo.z()}))
+            ++hi.x();
+        while (set.freeBox({lo.x(), hi.y() + 1, lo.z()}, {hi.x(), hi.y() + 1, lo.z()}))
+            ++hi.y();
+        while (set.freeBox({lo.x(), lo.y(), hi.z() + 1}, {hi.x(), hi.y(), hi.z() + 1}))
+            ++hi.z();
+        set.take(lo, hi);
+        boxes.push_back({lo, hi});
+    }
+    return boxes;
+}
+
+cirrt::OctomapObstacles cirrt::readOctomap(const std::string &path, const OctomapSettings &settings)
+{
+    if (settings.unknownOccupied && !settings.bounds)
+        fail(path, "unknown space can be taken as occupied only inside bounds: give the bounds");
+    OctomapObstacles out;
+    const std::unique_ptr<octomap::OcTree> tree = readTree(path, settings, out.nodes);
+    out.resolution = tree->getResolution();
+    const double res = out.resolution;
+
+    // the cells of the grid at the finest resolution, by octomap's keys (the key of a point is its cell)
+    std::optional<Eigen::AlignedBox3i> keyBounds;
+    if (settings.bounds)
+    {
+        octomap::OcTreeKey lo, hi;
+        const Eigen::Vector3d &a = settings.bounds->min(), &b = settings.bounds->max();
+        if (!tree->coordToKeyChecked(a.x(), a.y(), a.z(), lo) || !tree->coordToKeyChecked(b.x(), b.y(), b.z(), hi))
+            fail(path, "the bounds " + formatVector(a, 3) + " to " + formatVector(b, 3) +
+                           " reach beyond the map's key range (" + formatNumber(res * 32768) + " m from the origin)");
+        keyBounds = Eigen::AlignedBox3i(Eigen::Vector3i(lo[0], lo[1], lo[2]), Eigen::Vector3i(hi[0], hi[1], hi[2]));
+    }
+    const auto inside = [&](const Eigen::Vector3i &k) { return !keyBounds || keyBounds->contains(k); };
+
+    std::vector<Eigen::Vector3i> cells;
+    std::size_t total = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it)
+    {
+        if (!tree->isNodeOccupied(*it))
+            continue;
+        ++out.occupiedLeaves;
+        const double size = it.getSize();
+        const auto n = static_cast<int>(std::lround(size / res));
+        total += static_cast<std::size_t>(n) * n * n;
+        if (total > settings.maxCells)
+            fail(path, "the occupied space is more than " + std::to_string(settings.maxCells) +
+                           " cells at the resolution " + formatNumber(res) + " m (OctomapSettings::maxCells)");
+        const octomap::point3d c = it.getCoordinate();
+        const octomap::OcTreeKey k0 = tree->coordToKey(c.x() - size / 2 + res / 2, c.y() - size / 2 + res / 2,
+                                                       c.z() - size / 2 + res / 2);
+        for (int z = 0; z < n; ++z)
+            for (int y = 0; y < n; ++y)
+                for (int x = 0; x < n; ++x)
+                {
+                    const Eigen::Vector3i k(k0[0] + x, k0[1] + y, k0[2] + z);
+                    if (inside(k))
+                        cells.push_back(k);
+                }
+    }
+    if (settings.unknownOccupied)
+    {
+        const Eigen::Vector3i span = keyBounds->max() - keyBounds->min() + Eigen::Vector3i::Ones();
+        if (static_cast<double>(span.x()) * span.y() * span.z() > static_cast<double>(settings.maxCells))
+            fail(path, "the bounds hold more than " + std::to_string(settings.maxCells) +
+                           " cells to look for unknown space in (OctomapSettings::maxCells)");
+        for (int z = keyBounds->min().z(); z <= keyBounds->max().z(); ++z)
+            for (int y = keyBounds->min().y(); y <= keyBounds->max().y(); ++y)
+                for (int x = keyBounds->min().x(); x <= keyBounds->max().x(); ++x)
+                {
+                    const octomap::OcTreeKey key(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                                                 static_cast<octomap::key_type>(z));
+                    if (tree->search(key) == nullptr)
+                        cells.push_back({x, y, z});
+                }
+    }
+    out.cells = cells.size();
+
+    for (const CellBox &b : mergeCells(std::move(cells)))
+    {
+        const octomap::point3d lo = tree->keyToCoord(octomap::OcTreeKey(
+            static_cast<octomap::key_type>(b.min.x()), static_cast<octomap::key_type>(b.min.y()),
+            static_cast<octomap::key_type>(b.min.z())));
+        const octomap::point3d hi = tree->keyToCoord(octomap::OcTreeKey(
+            static_cast<octomap::key_type>(b.max.x()), static_cast<octomap::key_type>(b.max.y()),
+            static_cast<octomap::key_type>(b.max.z())));
+        Eigen::AlignedBox3d box(Eigen::Vector3d(lo.x(), lo.y(), lo.z()) - Eigen::Vector3d::Constant(res / 2),
+                                Eigen::Vector3d(hi.x(), hi.y(), hi.z()) + Eigen::Vector3d::Constant(res / 2));
+        if (settings.bounds)
+            box = box.intersection(*settings.bounds);
+        if (!box.isEmpty() && (box.sizes().array() > 0.0).all())
+            out.boxes.push_back(box);
+    }
+    return out;
+}

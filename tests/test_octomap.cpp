@@ -1,0 +1,236 @@
+// OctoMap worlds: greedy merging of grid cells (the union of the boxes is the set of cells, each covered once), a
+// map written by the test read back as the same occupied space (sampled points against the boxes it was made
+// from), unknown space and bounds, the YAML entry and the problem file, and bad files refused with a message.
+#include "cirrt/collision/OctomapObstacles.h"
+#include "cirrt/collision/World.h"
+#include "cirrt/io/ProblemFile.h"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+#include <ompl/util/Exception.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace
+{
+    constexpr double kRes = 0.05;
+
+    std::filesystem::path scratch()
+    {
+        const auto dir = std::filesystem::temp_directory_path() / ("cirrt_octomap_test_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        return dir;
+    }
+
+    /** The known occupied space: boxes with corners on the 5 cm grid (octomap's cell boundaries are the
+        multiples of the resolution). */
+    const std::vector<Eigen::AlignedBox3d> &truthBoxes()
+    {
+        static const std::vector<Eigen::AlignedBox3d> boxes = {
+            {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(2.0, 0.1, 1.0)},     // a wall
+            {Eigen::Vector3d(0.5, 0.5, 0.0), Eigen::Vector3d(0.7, 0.7, 1.0)},     // a pillar
+            {Eigen::Vector3d(-0.4, 0.3, 0.2), Eigen::Vector3d(-0.1, 0.9, 0.35)},  // a shelf
+            {Eigen::Vector3d(1.0, 0.1, 0.0), Eigen::Vector3d(1.1, 1.2, 0.5)},     // an arm: an L with the wall
+        };
+        return boxes;
+    }
+
+    bool inTruth(const Eigen::Vector3d &p)
+    {
+        for (const auto &b : truthBoxes())
+            if (b.contains(p))
+                return true;
+        return false;
+    }
+
+    /** An OcTree with every cell of the truth occupied and the cells around them observed free. */
+    std::unique_ptr<octomap::OcTree> truthTree()
+    {
+        auto tree = std::make_unique<octomap::OcTree>(kRes);
+        for (double x = -0.6 + kRes / 2; x < 2.2; x += kRes)
+            for (double y = -0.2 + kRes / 2; y < 1.4; y += kRes)
+                for (double z = 0.0 + kRes / 2; z < 1.2; z += kRes)
+                    tree->updateNode(octomap::point3d(float(x), float(y), float(z)), inTruth({x, y, z}));
+        return tree;
+    }
+
+    bool inWorld(const cirrt::World &w, const Eigen::Vector3d &p)
+    {
+        for (std::size_t i = 0; i < w.getObstacleCount(); ++i)
+            if (w.getObstacle(i).getBoundingBox().contains(p))
+                return true;
+        return false;
+    }
+
+    std::string writeText(const std::string &name, const std::string &text)
+    {
+        const std::string path = (scratch() / name).string();
+        std::ofstream(path, std::ios::binary) << text;
+        return path;
+    }
+
+    std::string errorOf(const std::function<void()> &f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const ompl::Exception &e)
+        {
+            return e.what();
+        }
+        return "(no error)";
+    }
+}  // namespace
+
+TEST(Octomap, MergedCellsCoverEachCellExactlyOnce)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<int> coordinate(0, 11);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        std::vector<Eigen::Vector3i> cells;
+        for (int i = 0; i < 800; ++i)
+            cells.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
+        // and a solid block, which must not stay 60 cells
+        for (int z = 20; z < 23; ++z)
+            for (int y = 0; y < 4; ++y)
+                for (int x = 0; x < 5; ++x)
+                    cells.push_back({x, y, z});
+        const std::set<std::tuple<int, int, int>> truth = [&]
+        {
+            std::set<std::tuple<int, int, int>> s;
+            for (const auto &c : cells)
+                s.insert({c.x(), c.y(), c.z()});
+            return s;
+        }();
+        std::map<std::tuple<int, int, int>, int> covered;
+        const std::vector<cirrt::CellBox> boxes = cirrt::mergeCells(cells);
+        for (const auto &b : boxes)
+            for (int z = b.min.z(); z <= b.max.z(); ++z)
+                for (int y = b.min.y(); y <= b.max.y(); ++y)
+                    for (int x = b.min.x(); x <= b.max.x(); ++x)
+                        ++covered[{x, y, z}];
+        EXPECT_EQ(covered.size(), truth.size());
+        for (const auto &[cell, count] : covered)
+        {
+            EXPECT_EQ(count, 1);
+            EXPECT_TRUE(truth.count(cell));
+        }
+        EXPECT_LT(boxes.size(), truth.size());
+    }
+    // one solid block is one box; an L is two
+    std::vector<Eigen::Vector3i> block, ell;
+    for (int z = 0; z < 4; ++z)
+        for (int y = 0; y < 6; ++y)
+            for (int x = 0; x < 10; ++x)
+            {
+                block.push_back({x, y, z});
+                if (x < 2 || y < 2)
+                    ell.push_back({x, y, z});
+            }
+    EXPECT_EQ(cirrt::mergeCells(block).size(), 1u);
+    EXPECT_EQ(cirrt::mergeCells(ell).size(), 2u);
+}
+
+TEST(Octomap, BinaryAndFullFilesReadBackAsTheOccupiedSpace)
+{
+    const auto tree = truthTree();
+    const std::string bt = (scratch() / "truth.bt").string(), ot = (scratch() / "truth.ot").string();
+    ASSERT_TRUE(tree->writeBinary(bt));
+    ASSERT_TRUE(tree->write(ot));
+    for (const std::string &path : {bt, ot})
+    {
+        const cirrt::OctomapObstacles map = cirrt::readOctomap(path);
+        EXPECT_DOUBLE_EQ(map.resolution, kRes);
+        const std::shared_ptr<cirrt::World> world = cirrt::World::load(path);
+        ASSERT_EQ(world->getObstacleCount(), map.boxes.size());
+        // the cells of the truth: wall 40 x 2 x 20, pillar 4 x 4 x 20, shelf 6 x 12 x 3, the L's arm 2 x 22 x 10
+        EXPECT_EQ(map.cells, 1600u + 320u + 216u + 440u);
+        EXPECT_LT(map.boxes.size(), 12u) << "greedy merging of " << map.cells << " cells";
+        std::mt19937_64 rng(9);
+        std::uniform_real_distribution<double> x(-0.6, 2.2), y(-0.2, 1.4), z(0.0, 1.2);
+        int inside = 0;
+        for (int i = 0; i < 20000; ++i)
+        {
+            const Eigen::Vector3d p(x(rng), y(rng), z(rng));
+            const bool truth = inTruth(p);
+            inside += truth;
+            ASSERT_EQ(inWorld(*world, p), truth) << path << ": " << p.transpose();
+        }
+        EXPECT_GT(inside, 1000);
+    }
+}
+
+TEST(Octomap, UnknownSpaceAndBoundsAndTheYamlEntry)
+{
+    const auto tree = truthTree();
+    const std::string bt = (scratch() / "entry.bt").string();
+    ASSERT_TRUE(tree->writeBinary(bt));
+    // bounds clip the wall at x = 1.5; unknown space (beyond x = 2.2, observed only up to there) is occupied
+    const std::string yaml = "obstacles:\n"
+                             "  - name: room\n"
+                             "    octomap: {file: entry.bt, unknown: occupied, bounds: {min: [0, -0.2, 0], max: [2.5, 1.4, 1.2]}}\n"
+                             "  - box: {center: [5, 5, 5], size: [1, 1, 1]}\n";
+    const std::string path = writeText("entry.yaml", yaml);
+    const std::shared_ptr<cirrt::World> world = cirrt::World::load(path);
+    EXPECT_EQ(world->getObstacle(0).getName(), "room_0");
+    EXPECT_TRUE(inWorld(*world, {5, 5, 5}));
+    EXPECT_TRUE(inWorld(*world, {1.0, 0.05, 0.5}));   // the wall
+    EXPECT_FALSE(inWorld(*world, {-0.2, 0.5, 0.3}));  // the shelf is outside the bounds
+    EXPECT_FALSE(inWorld(*world, {1.5, 0.5, 0.5}));   // observed free
+    EXPECT_TRUE(inWorld(*world, {2.35, 0.5, 0.5}));   // unknown, inside the bounds
+    EXPECT_FALSE(inWorld(*world, {2.6, 0.5, 0.5}));   // outside the bounds
+    // without unknown: occupied, unknown space is free
+    const std::string free = writeText("free.yaml", "obstacles:\n  - octomap: {file: entry.bt}\n");
+    EXPECT_FALSE(inWorld(*cirrt::World::load(free), {2.35, 0.5, 0.5}));
+    EXPECT_TRUE(inWorld(*cirrt::World::load(free), {-0.2, 0.5, 0.3}));
+}
+
+TEST(Octomap, ProblemFileWorldMayBeAMap)
+{
+    const auto tree = truthTree();
+    ASSERT_TRUE(tree->writeBinary((scratch() / "problem.bt").string()));
+    const std::string cfg = "[problem]\nworld = problem.bt\nstart.x = 1.5\nstart.y = 0.5\nstart.z = 0.5\n"
+                            "goal.x = 0.2\ngoal.y = 1.0\ngoal.z = 0.5\nvolume.min.x = -1\nvolume.min.y = -1\n"
+                            "volume.min.z = -1\nvolume.max.x = 3\nvolume.max.y = 2\nvolume.max.z = 2\n";
+    const cirrt::Problem p = cirrt::parseProblem(cfg, "map.cfg", scratch().string());
+    EXPECT_GT(p.world->getObstacleCount(), 3u);
+    EXPECT_TRUE(inWorld(*p.world, {1.0, 0.05, 0.5}));
+}
+
+TEST(Octomap, BadFilesAreRefusedWithTheReason)
+{
+    EXPECT_NE(errorOf([] { cirrt::readOctomap("/nonexistent.bt"); }).find("/nonexistent.bt: cannot open"),
+              std::string::npos);
+    const std::string text = writeText("text.bt", "obstacles: []\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(text); }).find("text.bt: not an OctoMap file"), std::string::npos);
+    // a good file cut in half
+    const auto tree = truthTree();
+    std::ostringstream whole;
+    tree->writeBinary(whole);
+    const std::string cut = writeText("cut.bt", whole.str().substr(0, whole.str().size() / 2));
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(cut); }).find("truncated or corrupt"), std::string::npos)
+        << errorOf([&] { cirrt::readOctomap(cut); });
+    const std::string header = "# Octomap OcTree binary file\nid OcTree\n";
+    const std::string zero = writeText("zero.bt", header + "size 10\nres 0\ndata\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(zero); }).find("header key 'res'"), std::string::npos);
+    const std::string huge = writeText("huge.bt", header + "size 100000000\nres 0.05\ndata\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(huge); }).find("100000000 nodes, more than the limit"),
+              std::string::npos);
+    const std::string color = writeText("color.bt", "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(color); }).find("only occupancy maps of type OcTree"),
+              std::string::npos);
+    cirrt::OctomapSettings unknown;
+    unknown.unknownOccupied = true;
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(cut, unknown); }).find("give the bounds"), std::string::npos);
+    // in a YAML world the message names the entry and the key
+    const std::string yaml = writeText("bad.yaml", "obstacles:\n  - octomap: {file: huge.bt}\n");
+    EXPECT_NE(errorOf([&] { cirrt::World::load(yaml); }).find("obstacle 0 (octomap_0): key 'octomap.file'"),
+              std::string::npos);
+}
