@@ -2,6 +2,7 @@
 // map written by the test read back as the same occupied space (sampled points against the boxes it was made
 // from), unknown space and bounds, the YAML entry and the problem file, and bad files refused with a message.
 #include "cirrt/collision/OctomapObstacles.h"
+#include "cirrt/collision/RapidCollisionDetector.h"
 #include "cirrt/collision/World.h"
 #include "cirrt/io/ProblemFile.h"
 
@@ -9,7 +10,10 @@
 #include <octomap/OcTree.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <random>
@@ -233,4 +237,100 @@ TEST(Octomap, BadFilesAreRefusedWithTheReason)
     const std::string yaml = writeText("bad.yaml", "obstacles:\n  - octomap: {file: huge.bt}\n");
     EXPECT_NE(errorOf([&] { cirrt::World::load(yaml); }).find("obstacle 0 (octomap_0): key 'octomap.file'"),
               std::string::npos);
+}
+
+namespace
+{
+    /** A map of the cells whose centres satisfy \e occupied in the box [lo, hi], written and read back. */
+    std::shared_ptr<cirrt::World> voxelWorld(const std::string &name, const Eigen::Vector3d &lo, const Eigen::Vector3d &hi,
+                                             const std::function<bool(const Eigen::Vector3d &)> &occupied)
+    {
+        octomap::OcTree tree(kRes);
+        for (double x = lo.x() + kRes / 2; x < hi.x(); x += kRes)
+            for (double y = lo.y() + kRes / 2; y < hi.y(); y += kRes)
+                for (double z = lo.z() + kRes / 2; z < hi.z(); z += kRes)
+                    if (occupied({x, y, z}))
+                        tree.updateNode(octomap::point3d(float(x), float(y), float(z)), true);
+        const std::string path = (scratch() / name).string();
+        EXPECT_TRUE(tree.writeBinary(path));
+        return cirrt::World::load(path);
+    }
+
+    /** Angles (deg) between the reported and the true normal of the first contacts of \e n random primitives
+        flown from x in [0, 0.5] towards +x into the wall. */
+    std::vector<double> wallNormalErrors(const std::shared_ptr<cirrt::World> &world, const Eigen::Vector3d &normal,
+                                         int n, std::size_t &boxes)
+    {
+        boxes = world->getObstacleCount();
+        const cirrt::RapidCollisionDetector detector(world, 0.1, 1e-4);
+        std::mt19937_64 rng(17);
+        std::uniform_real_distribution<double> u(-1, 1), x0(0.0, 0.5), duration(0.6, 2.0);
+        std::vector<double> angles;
+        const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+        for (int i = 0; i < n; ++i)
+        {
+            const Eigen::Vector3d p0(x0(rng), 0.6 * u(rng), 0.6 * u(rng));
+            const Eigen::Vector3d pf(2.0, 0.6 * u(rng), 0.6 * u(rng));
+            const Eigen::Vector3d v0(1.0 + u(rng), 0.5 * u(rng), 0.5 * u(rng));
+            const cirrt::MinimumJerkPrimitive primitive(p0, v0, zero, pf, v0, zero, duration(rng));
+            const cirrt::CollisionResult r = detector.firstContact(primitive);
+            if (r.status != cirrt::CollisionStatus::Contact || r.contact.time <= 0.0)
+                continue;
+            const double c = std::clamp(r.contact.normal.dot(normal), -1.0, 1.0);
+            angles.push_back(std::acos(c) * 180.0 / M_PI);
+        }
+        return angles;
+    }
+
+    double quantile(std::vector<double> v, double q)
+    {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[static_cast<std::size_t>(q * (v.size() - 1))];
+    }
+}  // namespace
+
+TEST(Octomap, AFlatVoxelWallGivesItsNormalEverywhereIncludingSeams)
+{
+    // the face at x = 1 is flat; bumps on the back split the wall into many merged boxes with coplanar faces
+    std::mt19937_64 rng(3);
+    std::set<std::pair<int, int>> bumps;
+    for (int i = 0; i < 120; ++i)
+        bumps.insert({std::uniform_int_distribution<int>(-20, 19)(rng), std::uniform_int_distribution<int>(-20, 19)(rng)});
+    const auto world = voxelWorld("flat_wall.bt", {0.9, -1.0, -1.0}, {1.3, 1.0, 1.0},
+                                  [&](const Eigen::Vector3d &c)
+                                  {
+                                      const std::pair<int, int> cell{int(std::floor(c.y() / kRes)),
+                                                                     int(std::floor(c.z() / kRes))};
+                                      return c.x() > 1.0 && (c.x() < 1.1 || (c.x() < 1.2 && bumps.count(cell)));
+                                  });
+    std::size_t boxes = 0;
+    const std::vector<double> angles = wallNormalErrors(world, -Eigen::Vector3d::UnitX(), 10000, boxes);
+    std::cout << "[ stats    ] flat voxel wall: " << boxes << " merged boxes, " << angles.size()
+              << " contacts, worst normal error " << quantile(angles, 1.0) << " deg" << std::endl;
+    EXPECT_GT(boxes, 50u);
+    EXPECT_GT(angles.size(), 8000u);
+    EXPECT_LT(quantile(angles, 1.0), 1.0);
+}
+
+TEST(Octomap, ASlantedVoxelWallGivesStaircaseNormals)
+{
+    // a wall at 30 degrees to the grid: the voxels make a staircase, whose faces and edges the vehicle really
+    // touches; reported, not bounded (what the planner does with it: README, OctoMap worlds)
+    const double a = 30.0 * M_PI / 180.0;
+    const Eigen::Vector3d n(-std::cos(a), -std::sin(a), 0.0);  // towards the vehicle
+    const Eigen::Vector3d q(1.0, 0.0, 0.0);
+    const auto world = voxelWorld("slanted_wall.bt", {0.4, -1.2, -1.0}, {1.8, 1.2, 1.0},
+                                  [&](const Eigen::Vector3d &c)
+                                  {
+                                      const double behind = -n.dot(c - q);
+                                      return behind >= 0.0 && behind <= 0.15;
+                                  });
+    std::size_t boxes = 0;
+    const std::vector<double> angles = wallNormalErrors(world, n, 10000, boxes);
+    std::cout << "[ stats    ] slanted voxel wall (30 deg): " << boxes << " merged boxes, " << angles.size()
+              << " contacts; normal error median " << quantile(angles, 0.5) << " deg, 90th percentile "
+              << quantile(angles, 0.9) << ", worst " << quantile(angles, 1.0) << std::endl;
+    EXPECT_GT(angles.size(), 5000u);
+    // a staircase of 5 cm steps under a 0.1 m vehicle: the normal lies between the two faces' (30 and 60 deg off)
+    EXPECT_LE(quantile(angles, 1.0), 60.0 + 1e-6);
 }
