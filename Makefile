@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build test demo primitive-demo monte-carlo sim-demo asan bench bench-scaling bench-sim clean
+.PHONY: all deps build test demo primitive-demo monte-carlo sim-demo room-map asan bench bench-scaling bench-sim clean
 
 all: build
 
@@ -66,6 +66,11 @@ sim-demo: build
 		--case "gap, collision-inclusive (CI-RRT*)" build/sim_gap-ci.plan.json build/sim_gap-ci.json build/sim_gap-ci.csv \
 		--case "gap, collision-exclusive (CE-RRT*)" build/sim_gap-ce.plan.json build/sim_gap-ce.json build/sim_gap-ce.csv
 	@echo "wrote build/sim_gap.png"
+
+# The OctoMap of benchmark_configs/room.bt, made again by ray-casting a simulated depth sensor (the file is
+# committed; CTest checks that this makes the same bytes).
+room-map: build
+	$(BUILD_DIR)/demos/make_room_map benchmark_configs/room.bt
 
 # The flight benchmark of issue 13: tunnel and gap, CI and CE, SIM_SEEDS plans flown nominally, the first
 # SIM_PERTURBED_SEEDS of them SIM_RUNS times perturbed without and with replanning (about 30 s a plan).

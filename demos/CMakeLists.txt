@@ -76,3 +76,28 @@ if(CIRRT_BUILD_TESTS)
             "bogus|--bogus|--bogus: unknown option"
             "second_file|/nonexistent.cfg|/nonexistent.cfg: only one problem file is accepted")
 endif()
+
+# the OctoMap of benchmark_configs/room.bt, made by ray-casting a simulated depth sensor (make room-map)
+add_executable(make_room_map make_room_map.cpp)
+target_include_directories(make_room_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(make_room_map PRIVATE ${OCTOMAP_LIBRARIES} Eigen3::Eigen)
+target_compile_options(make_room_map PRIVATE ${CIRRT_WARNINGS})
+
+if(CIRRT_BUILD_TESTS)
+    # the committed map is the one the program makes (byte for byte), and the room's CI plan bounces off its voxels
+    add_test(NAME MakeRoomMap.RebuildsTheCommittedMap
+        COMMAND ${run_and_check} --remove ${CMAKE_CURRENT_BINARY_DIR}/room_test.bt
+                --output "resolution 0.05 m, [0-9]+ nodes"
+                --same ${CMAKE_CURRENT_BINARY_DIR}/room_test.bt,${PROJECT_SOURCE_DIR}/benchmark_configs/room.bt
+                -- $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/room_test.bt)
+    add_test(NAME CirrtPlan.BouncesOffAVoxelWallOfTheRoom
+        COMMAND ${run_and_check} --output "room: solved planner=CIRRTstar .* contacts=[1-9]"
+                --json ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json --remove ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json
+                --rows "${CMAKE_CURRENT_BINARY_DIR}/room_plan.json, *\"obstacle\": \"room_[0-9]+\",?,1"
+                -- $<TARGET_FILE:cirrt_plan> ${PROJECT_SOURCE_DIR}/benchmark_configs/room.cfg --seed 1 --iterations 3000
+                --time 60 --json ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json)
+    cirrt_bad_input_tests(PREFIX MakeRoomMap FILES ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt
+        COMMAND $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt
+        CASES
+            "resolution|--resolution|0|--resolution: expected a number in \\[0.01, 1\\], got '0'")
+endif()

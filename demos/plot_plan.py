@@ -116,17 +116,17 @@ def _read_world(doc):
             R = np.array([_vector(r, f"{key}.rotation[{i}]") for i, r in enumerate(rotation)])
             signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
             corners = center + (signs * (size / 2)) @ R.T
-            obstacles.append(("polygon", name, _hull2d(corners[:, :2])))
+            obstacles.append(("polygon", name, _hull2d(corners[:, :2]), (corners[:, 2].min(), corners[:, 2].max())))
         elif kind == "sphere":
             center = _vector(_member(o, "center", key), key + ".center")
             radius = _number(_member(o, "radius", key), key + ".radius")
-            obstacles.append(("circle", name, (center[:2], radius)))
+            obstacles.append(("circle", name, (center[:2], radius), (center[2] - radius, center[2] + radius)))
         elif kind == "convex":
             vertices = _array(_member(o, "vertices", key), key + ".vertices")
             if len(vertices) < 3:
                 raise PlanError(f"{key}.vertices: must hold at least 3 vertices")
             v = np.array([_vector(x, f"{key}.vertices[{i}]") for i, x in enumerate(vertices)])
-            obstacles.append(("polygon", name, _hull2d(v[:, :2])))
+            obstacles.append(("polygon", name, _hull2d(v[:, :2]), (v[:, 2].min(), v[:, 2].max())))
         else:
             raise PlanError(f"{key}.type: must be box, sphere or convex, got {json.dumps(kind)[:40]}")
     return {"bounds": bounds, "obstacles": obstacles}
@@ -166,6 +166,8 @@ def _read_problem(doc):
     if not isinstance(problem, dict):
         raise PlanError("problem: must be an object")
     out = {"name": str(problem.get("name", ""))}
+    if problem.get("dimension") in (2, 3):
+        out["dimension"] = problem["dimension"]
     for end in ("start", "goal"):
         if problem.get(end) is not None:
             out[end] = _vector(problem[end], f"problem.{end}")
@@ -174,6 +176,14 @@ def _read_problem(doc):
         if out["goal_tolerance"] < 0:
             raise PlanError("problem.goal_tolerance: must not be negative")
     return out
+
+
+def _slice(world, problem):
+    """A planar problem flies at z = 0: only the obstacles that meet that plane are drawn (a mapped room's floor
+    and ceiling would cover it). 3D problems are seen from above, every obstacle drawn."""
+    if world is None or problem.get("dimension") != 2:
+        return world
+    return dict(world, obstacles=[o for o in world["obstacles"] if o[3][0] <= 0.0 <= o[3][1]])
 
 
 def load_plan(path):
@@ -205,7 +215,7 @@ def load_plan(path):
             "segments": _read_segments(doc),
             "contacts": _read_collisions(doc),
             "contact_times": _read_contact_times(doc),
-            "world": _read_world(doc),
+            "world": _slice(_read_world(doc), _read_problem(doc)),
             "tree": _read_tree(doc),
             "problem": _read_problem(doc),
         }
@@ -256,7 +266,7 @@ def draw_world(ax, world):
         lo, hi = world["bounds"]
         ax.add_patch(Rectangle(lo[:2], *(hi - lo)[:2], fill=False, edgecolor="black", linestyle="--",
                                linewidth=1.0, zorder=0))
-    for kind, _, shape in world["obstacles"]:
+    for kind, _, shape, _ in world["obstacles"]:
         if kind == "circle":
             ax.add_patch(Circle(shape[0], shape[1], **OBSTACLE_STYLE))
         elif len(shape) >= 3:

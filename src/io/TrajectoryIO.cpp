@@ -496,6 +496,7 @@ nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::Space
     plan["tree"] = plannerDataToJson(tree);
     const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
     plan["problem"] = {{"name", problem.name},
+                       {"dimension", problem.dimension},
                        {"start", vec(problem.start.position)},
                        {"goal", vec(problem.goal.position)},
                        {"goal_tolerance", problem.goalTolerance},

@@ -105,8 +105,8 @@ namespace cirrt
     void writeJsonFile(const nlohmann::json &json, const std::string &path);
 
     /** \brief A plan file, what demos/plot_plan.py draws: the trajectory JSON of \e trajectory (an empty one when
-        null) with "world" (worldToJson), "tree" (plannerDataToJson of \e tree) and "problem" (name, start and
-        goal positions, vehicle radius) of \e problem. */
+        null) with "world" (worldToJson), "tree" (plannerDataToJson of \e tree) and "problem" (name, dimension, start
+        and goal positions, goal tolerance, vehicle radius) of \e problem. */
     nlohmann::json planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
                               const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
                               const ompl::base::PlannerData &tree);
