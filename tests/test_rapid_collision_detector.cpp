@@ -5,12 +5,15 @@
 #include "cirrt/collision/RapidCollisionDetector.h"
 
 #include <gtest/gtest.h>
+#include <octomap/OcTree.h>
 #include <ompl/util/Exception.h>
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <thread>
+#include <unistd.h>
 
 using cirrt::CollisionStatus;
 using cirrt::ConvexObstacle;
@@ -489,4 +492,50 @@ TEST(RapidCollisionDetector, ObstaclesWhoseBoxesCoverAFreePathAreClearedWithoutS
     EXPECT_EQ(detector.firstContact(line).status, CollisionStatus::Free);
     EXPECT_LE(detector.getSectionCount(), 3u);
     EXPECT_LE(detector.getObstacleCheckCount(), 12u);
+}
+
+TEST(RapidCollisionDetector, AgreesWithDenseSamplingOnAnOctomapWorld)
+{
+    // a voxelised ball (a staircase of merged boxes) and a slab, at 10 cm, written as an OctoMap and loaded
+    octomap::OcTree tree(0.1);
+    for (double x = -0.95; x < 1.0; x += 0.1)
+        for (double y = -0.95; y < 1.0; y += 0.1)
+            for (double z = -0.95; z < 1.0; z += 0.1)
+            {
+                const bool ball = Vector3(x, y, z).norm() < 0.5, slab = x > 0.7 && std::abs(y) < 0.6;
+                tree.updateNode(octomap::point3d(float(x), float(y), float(z)), ball || slab);
+            }
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("cirrt_detector_map_" + std::to_string(::getpid()) + ".bt")).string();
+    ASSERT_TRUE(tree.writeBinary(path));
+    const std::shared_ptr<World> world = World::load(path);
+    std::filesystem::remove(path);
+    ASSERT_GT(world->getObstacleCount(), 10u);
+#ifdef CIRRT_SANITIZED_BUILD
+    const int cases = 100;
+#else
+    const int cases = 3000;
+#endif
+    std::mt19937_64 rng(23);
+    Outcome out;
+    for (int i = 0; i < cases; ++i)
+    {
+        cirrt_test::RandomCase c = cirrt_test::randomCase(rng);
+        c.p0 = cirrt_test::uniformVector(rng, 1.5);
+        c.pf = cirrt_test::uniformVector(rng, 1.5);
+        c.T = std::uniform_real_distribution<double>(0.2, 1.0)(rng);
+        const double r = (i % 3 == 0) ? 0.0 : std::uniform_real_distribution<double>(0.0, 0.2)(rng);
+        checkCase(c.primitive(), world, r, 1e-3, out);
+    }
+    std::cout << "[ stats    ] " << cases << " primitives among " << world->getObstacleCount()
+              << " merged voxel boxes: free " << out.free << ", contact " << out.contact << ", indeterminate "
+              << out.indeterminate << std::endl;
+    EXPECT_EQ(out.missed.load(), 0);
+    EXPECT_EQ(out.early.load(), 0);
+    EXPECT_EQ(out.late.load(), 0);
+    EXPECT_EQ(out.phantom.load(), 0);
+    EXPECT_EQ(out.insidePreContact.load(), 0);
+    EXPECT_EQ(out.badNormal.load(), 0);
+    EXPECT_GT(out.contact.load(), cases / 10);
+    EXPECT_GT(out.free.load(), cases / 20);
 }
