@@ -175,12 +175,10 @@ namespace
         return node;
     }
 
-    cirrt::ConvexObstacle parseObstacle(const YAML::Node &item, std::size_t index, const std::string &source)
+    /** The entry's "name" (or \e fallback), added to \e where for the messages that follow. */
+    std::string entryName(const YAML::Node &item, const std::string &fallback, Where &where)
     {
-        Where where{source + ": obstacle " + std::to_string(index)};
-        if (!item.IsMap())
-            where.fail("obstacles[" + std::to_string(index) + "]", "expected a map, got " + describe(item));
-        std::string name = "obstacle_" + std::to_string(index);
+        std::string name = fallback;
         if (item["name"].IsDefined())
         {
             if (!item["name"].IsScalar())
@@ -188,6 +186,15 @@ namespace
             name = item["name"].Scalar();
         }
         where.text += " (" + name + ")";
+        return name;
+    }
+
+    cirrt::ConvexObstacle parseObstacle(const YAML::Node &item, std::size_t index, const std::string &source)
+    {
+        Where where{source + ": obstacle " + std::to_string(index)};
+        if (!item.IsMap())
+            where.fail("obstacles[" + std::to_string(index) + "]", "expected a map, got " + describe(item));
+        const std::string name = entryName(item, "obstacle_" + std::to_string(index), where);
         onlyKeys(item, {"name", "box", "sphere", "convex"}, where, "");
         const int kinds = item["box"].IsDefined() + item["sphere"].IsDefined() + item["convex"].IsDefined();
         if (kinds != 1)
@@ -259,14 +266,7 @@ namespace
     {
         Where where{source + ": obstacle " + std::to_string(index)};
         onlyKeys(item, {"name", "octomap"}, where, "");
-        std::string name = "octomap_" + std::to_string(index);
-        if (item["name"].IsDefined())
-        {
-            if (!item["name"].IsScalar())
-                where.fail("name", "expected a string, got " + describe(item["name"]));
-            name = item["name"].Scalar();
-        }
-        where.text += " (" + name + ")";
+        const std::string name = entryName(item, "octomap_" + std::to_string(index), where);
         const YAML::Node map = requireMap(item["octomap"], where, "octomap");
         onlyKeys(map, {"file", "unknown", "bounds"}, where, "octomap.");
         const YAML::Node file = required(map, "file", where, "octomap.");
