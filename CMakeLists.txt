@@ -26,7 +26,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.6 REQUIRED)
 # OctoMap worlds (.bt/.ot): Debian's liboctomap-dev, which FCL's package pulls in as well
 find_package(octomap REQUIRED)
-find_package(yaml-cpp REQUIRED)
+# world files: libyaml's event parser (Debian's libyaml-dev; yaml-cpp's node tree was 7x slower and 10x larger on
+# worlds of 10^5 obstacles)
+find_path(LIBYAML_INCLUDE_DIR yaml.h)
+find_library(LIBYAML_LIBRARY yaml)
+if(NOT LIBYAML_INCLUDE_DIR OR NOT LIBYAML_LIBRARY)
+    message(FATAL_ERROR "cirrt needs libyaml: run scripts/install-deps.sh (libyaml-dev)")
+endif()
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
@@ -52,6 +58,7 @@ add_library(cirrt
     src/collision/ConvexObstacle.cpp
     src/collision/World.cpp
     src/collision/OctomapObstacles.cpp
+    src/collision/YamlTree.cpp
     src/collision/RapidCollisionDetector.cpp
     src/collision/MulticopterMotionValidator.cpp
     src/collision/MulticopterStateValidityChecker.cpp
@@ -79,10 +86,10 @@ target_include_directories(cirrt
 )
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
-target_include_directories(cirrt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+target_include_directories(cirrt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${LIBYAML_INCLUDE_DIR})
 target_link_libraries(cirrt PRIVATE ${OCTOMAP_LIBRARIES})
 target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_json::nlohmann_json
-                            PRIVATE yaml-cpp Qhull::qhull_r Boost::program_options)
+                            PRIVATE ${LIBYAML_LIBRARY} Qhull::qhull_r Boost::program_options)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
 target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
 set_target_properties(cirrt PROPERTIES

@@ -12,7 +12,7 @@ packages=(
     # OMPL 1.5.2's CMake config links these but its package does not depend on them
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     # worlds: geometry back end, world files, convex hulls
-    libfcl-dev liboctomap-dev libyaml-cpp-dev libqhull-dev
+    libfcl-dev liboctomap-dev libyaml-dev libqhull-dev
     # trajectory files (JSON) and problem files (INI)
     nlohmann-json3-dev libboost-program-options-dev
     # executing plans in a physics engine (the cirrt::sim library, MuJoCo 2.2.2)

@@ -7,12 +7,16 @@
 
 #include "cirrt/collision/OctomapObstacles.h"
 
+#include "YamlTree.h"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <ompl/util/Exception.h>
-#include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -51,6 +55,28 @@ std::size_t cirrt::World::addObstacle(ConvexObstacle obstacle)
     fcl_->objects.push_back(std::move(object));
     obstacles_.push_back(std::move(obstacle));
     return index;
+}
+
+void cirrt::World::addObstacles(std::vector<ConvexObstacle> obstacles)
+{
+    if (!obstacles_.empty())
+    {
+        for (ConvexObstacle &o : obstacles)
+            addObstacle(std::move(o));
+        return;
+    }
+    obstacles_ = std::move(obstacles);
+    std::vector<fcl::CollisionObjectd *> objects;
+    objects.reserve(obstacles_.size());
+    fcl_->objects.reserve(obstacles_.size());
+    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    {
+        auto object = std::make_unique<TightObject>(obstacles_[i]);
+        object->setUserData(reinterpret_cast<void *>(i));
+        objects.push_back(object.get());
+        fcl_->objects.push_back(std::move(object));
+    }
+    fcl_->manager.registerObjects(objects);
 }
 
 void cirrt::World::setBounds(const Eigen::AlignedBox3d &bounds)
@@ -103,7 +129,7 @@ namespace
         }
     };
 
-    std::string describe(const YAML::Node &node)
+    std::string describe(const cirrt::yaml::Node &node)
     {
         if (!node.IsDefined() || node.IsNull())
             return "nothing";
@@ -112,25 +138,28 @@ namespace
         return node.IsSequence() ? "a list" : "a map";
     }
 
-    double number(const YAML::Node &node, const Where &where, const std::string &key)
+    double number(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
     {
         if (!node.IsDefined() || !node.IsScalar())
             where.fail(key, "expected a number, got " + describe(node));
-        double value;
-        try
+        const std::string text = node.Scalar();
+        double value = 0.0;
+        if (text == ".inf" || text == "+.inf" || text == "-.inf" || text == ".nan" || text == ".Inf" ||
+            text == "-.Inf" || text == ".NaN")
+            value = std::numeric_limits<double>::infinity();  // YAML's infinities and NaN: not finite
+        else
         {
-            value = node.as<double>();
-        }
-        catch (const YAML::Exception &)
-        {
-            where.fail(key, "expected a number, got " + describe(node));
+            char *end = nullptr;
+            value = text.empty() || std::isspace(static_cast<unsigned char>(text[0])) ? 0.0 : std::strtod(text.c_str(), &end);
+            if (end == nullptr || *end != '\0' || end == text.c_str())
+                where.fail(key, "expected a number, got " + describe(node));
         }
         if (!std::isfinite(value))
             where.fail(key, "expected a finite number, got " + describe(node));
         return value;
     }
 
-    Eigen::Vector3d vector3(const YAML::Node &node, const Where &where, const std::string &key)
+    Eigen::Vector3d vector3(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
     {
         if (!node.IsDefined() || !node.IsSequence() || node.size() != 3)
             where.fail(key, "expected a list of 3 numbers, got " +
@@ -139,18 +168,18 @@ namespace
                 number(node[2], where, key + "[2]")};
     }
 
-    YAML::Node requireMap(const YAML::Node &node, const Where &where, const std::string &key)
+    cirrt::yaml::Node requireMap(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
     {
         if (!node.IsMap())
             where.fail(key, "expected a map, got " + describe(node));
         return node;
     }
 
-    void onlyKeys(const YAML::Node &map, const std::set<std::string> &allowed, const Where &where,
+    void onlyKeys(const cirrt::yaml::Node &map, const std::set<std::string> &allowed, const Where &where,
                   const std::string &prefix)
     {
         std::set<std::string> seen;
-        for (const auto &entry : map)
+        for (const auto &entry : map.entries())
         {
             if (!entry.first.IsScalar())
                 where.fail(prefix + "<key>", "keys must be plain names, got " + describe(entry.first) + " as a key");
@@ -167,16 +196,16 @@ namespace
         }
     }
 
-    YAML::Node required(const YAML::Node &map, const std::string &name, const Where &where, const std::string &prefix)
+    cirrt::yaml::Node required(const cirrt::yaml::Node &map, const std::string &name, const Where &where, const std::string &prefix)
     {
-        const YAML::Node node = map[name];
+        const cirrt::yaml::Node node = map[name];
         if (!node.IsDefined())
             where.fail(prefix + name, "missing");
         return node;
     }
 
     /** The entry's "name" (or \e fallback), added to \e where for the messages that follow. */
-    std::string entryName(const YAML::Node &item, const std::string &fallback, Where &where)
+    std::string entryName(const cirrt::yaml::Node &item, const std::string &fallback, Where &where)
     {
         std::string name = fallback;
         if (item["name"].IsDefined())
@@ -189,7 +218,7 @@ namespace
         return name;
     }
 
-    cirrt::ConvexObstacle parseObstacle(const YAML::Node &item, std::size_t index, const std::string &source)
+    cirrt::ConvexObstacle parseObstacle(const cirrt::yaml::Node &item, std::size_t index, const std::string &source)
     {
         Where where{source + ": obstacle " + std::to_string(index)};
         if (!item.IsMap())
@@ -200,76 +229,72 @@ namespace
         if (kinds != 1)
             where.fail("box|sphere|convex",
                        kinds == 0 ? "missing: each obstacle needs one shape" : "more than one shape in one obstacle");
+        if (item["box"].IsDefined())
+        {
+            const cirrt::yaml::Node box = requireMap(item["box"], where, "box");
+            onlyKeys(box, {"center", "size", "rpy"}, where, "box.");
+            const Eigen::Vector3d center = vector3(required(box, "center", where, "box."), where, "box.center");
+            const Eigen::Vector3d size = vector3(required(box, "size", where, "box."), where, "box.size");
+            for (int i = 0; i < 3; ++i)
+                if (!(size[i] > 0.0))
+                    where.fail("box.size[" + std::to_string(i) + "]",
+                               "must be positive, got " + std::to_string(size[i]));
+            const Eigen::Vector3d rpy =
+                box["rpy"].IsDefined() ? vector3(box["rpy"], where, "box.rpy") : Eigen::Vector3d::Zero();
+            return cirrt::ConvexObstacle::box(name, center, size, rpy);
+        }
+        if (item["sphere"].IsDefined())
+        {
+            const cirrt::yaml::Node sphere = requireMap(item["sphere"], where, "sphere");
+            onlyKeys(sphere, {"center", "radius"}, where, "sphere.");
+            const Eigen::Vector3d center =
+                vector3(required(sphere, "center", where, "sphere."), where, "sphere.center");
+            const double radius = number(required(sphere, "radius", where, "sphere."), where, "sphere.radius");
+            if (!(radius > 0.0))
+                where.fail("sphere.radius", "must be positive, got " + std::to_string(radius));
+            return cirrt::ConvexObstacle::sphere(name, center, radius);
+        }
+        const cirrt::yaml::Node convex = requireMap(item["convex"], where, "convex");
+        onlyKeys(convex, {"vertices"}, where, "convex.");
+        const cirrt::yaml::Node list = required(convex, "vertices", where, "convex.");
+        if (!list.IsSequence() || list.size() < 4)
+            where.fail("convex.vertices",
+                       "expected a list of at least 4 non-coplanar vertices, got " +
+                           (list.IsSequence() ? "a list of " + std::to_string(list.size()) : describe(list)));
+        std::vector<Eigen::Vector3d> vertices;
+        const std::vector<cirrt::yaml::Node> points = list.children();
+        for (std::size_t k = 0; k < points.size(); ++k)
+            vertices.push_back(vector3(points[k], where, "convex.vertices[" + std::to_string(k) + "]"));
         try
         {
-            if (item["box"].IsDefined())
-            {
-                const YAML::Node box = requireMap(item["box"], where, "box");
-                onlyKeys(box, {"center", "size", "rpy"}, where, "box.");
-                const Eigen::Vector3d center = vector3(required(box, "center", where, "box."), where, "box.center");
-                const Eigen::Vector3d size = vector3(required(box, "size", where, "box."), where, "box.size");
-                for (int i = 0; i < 3; ++i)
-                    if (!(size[i] > 0.0))
-                        where.fail("box.size[" + std::to_string(i) + "]",
-                                   "must be positive, got " + std::to_string(size[i]));
-                const Eigen::Vector3d rpy =
-                    box["rpy"].IsDefined() ? vector3(box["rpy"], where, "box.rpy") : Eigen::Vector3d::Zero();
-                return cirrt::ConvexObstacle::box(name, center, size, rpy);
-            }
-            if (item["sphere"].IsDefined())
-            {
-                const YAML::Node sphere = requireMap(item["sphere"], where, "sphere");
-                onlyKeys(sphere, {"center", "radius"}, where, "sphere.");
-                const Eigen::Vector3d center =
-                    vector3(required(sphere, "center", where, "sphere."), where, "sphere.center");
-                const double radius = number(required(sphere, "radius", where, "sphere."), where, "sphere.radius");
-                if (!(radius > 0.0))
-                    where.fail("sphere.radius", "must be positive, got " + std::to_string(radius));
-                return cirrt::ConvexObstacle::sphere(name, center, radius);
-            }
-            const YAML::Node convex = requireMap(item["convex"], where, "convex");
-            onlyKeys(convex, {"vertices"}, where, "convex.");
-            const YAML::Node list = required(convex, "vertices", where, "convex.");
-            if (!list.IsSequence() || list.size() < 4)
-                where.fail("convex.vertices",
-                           "expected a list of at least 4 non-coplanar vertices, got " +
-                               (list.IsSequence() ? "a list of " + std::to_string(list.size()) : describe(list)));
-            std::vector<Eigen::Vector3d> vertices;
-            for (std::size_t k = 0; k < list.size(); ++k)
-                vertices.push_back(vector3(list[k], where, "convex.vertices[" + std::to_string(k) + "]"));
-            try
-            {
-                return cirrt::ConvexObstacle::hull(name, vertices);
-            }
-            catch (const ompl::Exception &e)
-            {
-                where.fail("convex.vertices", e.what());
-            }
+            return cirrt::ConvexObstacle::hull(name, vertices);
         }
-        catch (const YAML::Exception &e)
+        catch (const ompl::Exception &e)
         {
-            where.fail("?", std::string("malformed entry: ") + e.what());
+            where.fail("convex.vertices", e.what());
         }
     }
 
-    /** The merged boxes of an OctoMap as obstacles named <prefix>_<k>. */
-    void addOctomapBoxes(cirrt::World &world, const cirrt::OctomapObstacles &map, const std::string &prefix)
+    /** The merged boxes of an OctoMap as obstacles named <prefix>_<k>, appended to \e out. */
+    void addOctomapBoxes(std::vector<cirrt::ConvexObstacle> &out, const cirrt::OctomapObstacles &map,
+                         const std::string &prefix)
     {
         for (std::size_t k = 0; k < map.boxes.size(); ++k)
-            world.addObstacle(cirrt::ConvexObstacle::box(prefix + "_" + std::to_string(k), map.boxes[k].center(),
-                                                         map.boxes[k].sizes()));
+            out.push_back(cirrt::ConvexObstacle::box(prefix + "_" + std::to_string(k), map.boxes[k].center(),
+                                                     map.boxes[k].sizes()));
     }
 
     /** An obstacle entry {octomap: {file: map.bt, unknown: free|occupied, bounds: {min, max}}, name: ..}: the
         map's boxes, the file relative to the world file's folder. */
-    void addOctomapEntry(cirrt::World &world, const YAML::Node &item, std::size_t index, const std::string &source)
+    void addOctomapEntry(std::vector<cirrt::ConvexObstacle> &out, const cirrt::yaml::Node &item, std::size_t index,
+                         const std::string &source)
     {
         Where where{source + ": obstacle " + std::to_string(index)};
         onlyKeys(item, {"name", "octomap"}, where, "");
         const std::string name = entryName(item, "octomap_" + std::to_string(index), where);
-        const YAML::Node map = requireMap(item["octomap"], where, "octomap");
+        const cirrt::yaml::Node map = requireMap(item["octomap"], where, "octomap");
         onlyKeys(map, {"file", "unknown", "bounds"}, where, "octomap.");
-        const YAML::Node file = required(map, "file", where, "octomap.");
+        const cirrt::yaml::Node file = required(map, "file", where, "octomap.");
         if (!file.IsScalar() || file.Scalar().empty())
             where.fail("octomap.file", "expected a file name, got " + describe(file));
         std::filesystem::path path(file.Scalar());
@@ -285,7 +310,7 @@ namespace
         }
         if (map["bounds"].IsDefined())
         {
-            const YAML::Node bounds = requireMap(map["bounds"], where, "octomap.bounds");
+            const cirrt::yaml::Node bounds = requireMap(map["bounds"], where, "octomap.bounds");
             onlyKeys(bounds, {"min", "max"}, where, "octomap.bounds.");
             const Eigen::Vector3d lo =
                 vector3(required(bounds, "min", where, "octomap.bounds."), where, "octomap.bounds.min");
@@ -299,7 +324,7 @@ namespace
             where.fail("octomap.bounds", "missing: unknown: occupied needs the bounds to fill");
         try
         {
-            addOctomapBoxes(world, cirrt::readOctomap(path.lexically_normal().string(), settings), name);
+            addOctomapBoxes(out, cirrt::readOctomap(path.lexically_normal().string(), settings), name);
         }
         catch (const ompl::Exception &e)
         {
@@ -310,15 +335,16 @@ namespace
 
 std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const std::string &source)
 {
-    YAML::Node root;
+    std::unique_ptr<cirrt::yaml::Document> document;
     try
     {
-        root = YAML::Load(yaml);
+        document = std::make_unique<cirrt::yaml::Document>(yaml);
     }
-    catch (const YAML::ParserException &e)
+    catch (const cirrt::yaml::SyntaxError &e)
     {
-        throw ompl::Exception(source + ": line " + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+        throw ompl::Exception(source + ": line " + std::to_string(e.line) + ": not valid YAML: " + e.what());
     }
+    const cirrt::yaml::Node root = document->root();
     const Where top{source};
     if (!root.IsMap())
         throw ompl::Exception(source + ": expected a map with the keys 'bounds' and 'obstacles', got " +
@@ -327,7 +353,7 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
     auto world = std::make_shared<World>();
     if (root["bounds"].IsDefined())
     {
-        const YAML::Node bounds = requireMap(root["bounds"], top, "bounds");
+        const cirrt::yaml::Node bounds = requireMap(root["bounds"], top, "bounds");
         onlyKeys(bounds, {"min", "max"}, top, "bounds.");
         const Eigen::Vector3d lo = vector3(required(bounds, "min", top, "bounds."), top, "bounds.min");
         const Eigen::Vector3d hi = vector3(required(bounds, "max", top, "bounds."), top, "bounds.max");
@@ -337,16 +363,20 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
                                        std::to_string(lo[i]) + " >= " + std::to_string(hi[i]));
         world->setBounds(Eigen::AlignedBox3d(lo, hi));
     }
-    const YAML::Node obstacles = root["obstacles"];
+    const cirrt::yaml::Node obstacles = root["obstacles"];
     if (obstacles.IsDefined() && !obstacles.IsNull())
     {
         if (!obstacles.IsSequence())
             top.fail("obstacles", "expected a list, got " + describe(obstacles));
-        for (std::size_t i = 0; i < obstacles.size(); ++i)
-            if (obstacles[i].IsMap() && obstacles[i]["octomap"].IsDefined())
-                addOctomapEntry(*world, obstacles[i], i, source);
+        const std::vector<cirrt::yaml::Node> items = obstacles.children();
+        std::vector<ConvexObstacle> all;
+        all.reserve(items.size());
+        for (std::size_t i = 0; i < items.size(); ++i)
+            if (items[i].IsMap() && items[i]["octomap"].IsDefined())
+                addOctomapEntry(all, items[i], i, source);
             else
-                world->addObstacle(parseObstacle(obstacles[i], i, source));
+                all.push_back(parseObstacle(items[i], i, source));
+        world->addObstacles(std::move(all));
     }
     world->fcl_->manager.setup();
     return world;
@@ -358,7 +388,9 @@ std::shared_ptr<cirrt::World> cirrt::World::load(const std::string &path)
     if (extension == ".bt" || extension == ".ot")
     {
         auto world = std::make_shared<World>();
-        addOctomapBoxes(*world, readOctomap(path), std::filesystem::path(path).stem().string());
+        std::vector<ConvexObstacle> boxes;
+        addOctomapBoxes(boxes, readOctomap(path), std::filesystem::path(path).stem().string());
+        world->addObstacles(std::move(boxes));
         world->fcl_->manager.setup();
         return world;
     }

@@ -61,6 +61,10 @@ namespace cirrt
         /** \brief Add an obstacle; returns its index. */
         std::size_t addObstacle(ConvexObstacle obstacle);
 
+        /** \brief Add many obstacles at once (indices in order from getObstacleCount()): into an empty world the
+            broad phase is built in bulk, top-down, instead of by one insertion per obstacle. */
+        void addObstacles(std::vector<ConvexObstacle> obstacles);
+
         /** \brief Set the workspace box. \throws ompl::Exception unless min < max on every axis. */
         void setBounds(const Eigen::AlignedBox3d &bounds);
 

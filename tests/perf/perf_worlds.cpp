@@ -1,5 +1,6 @@
-// Micro benchmarks of OctoMap worlds (issue 14): loading a map of about 10^6 voxels (a forest of 450 solid trunks
-// at 5 cm, made once by the benchmark) into merged boxes, and first-contact checks among them.
+// Micro benchmarks of large worlds (issue 14): loading a map of about 10^6 voxels (a forest of 450 solid trunks at
+// 5 cm, made once by the benchmark) into merged boxes and first-contact checks among them; loading a YAML world of
+// 2 x 10^5 boxes.
 #include "cirrt/collision/OctomapObstacles.h"
 #include "cirrt/collision/RapidCollisionDetector.h"
 #include "cirrt/collision/World.h"
@@ -9,6 +10,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -82,4 +84,40 @@ namespace
         state.counters["contact fraction"] = static_cast<double>(contacts) / static_cast<double>(state.iterations());
     }
     BENCHMARK(BM_OctomapForestFirstContact);
+
+    /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use. */
+    const std::string &yamlBoxes()
+    {
+        static const std::string path = []
+        {
+            const std::string file =
+                (std::filesystem::temp_directory_path() / ("cirrt_perf_boxes_" + std::to_string(::getpid()) + ".yaml"))
+                    .string();
+            std::ofstream out(file);
+            out << "bounds: {min: [0, 0, 0], max: [100, 100, 10]}\nobstacles:\n";
+            std::mt19937_64 rng(3);
+            std::uniform_real_distribution<double> u(0.0, 100.0), z(0.0, 10.0);
+            out.precision(6);
+            for (int i = 0; i < 200000; ++i)
+                out << "  - box: {center: [" << u(rng) << ", " << u(rng) << ", " << z(rng)
+                    << "], size: [0.05, 0.05, 0.05]}\n";
+            return file;
+        }();
+        static const bool removed = std::atexit([] { std::filesystem::remove(yamlBoxes()); }) == 0;
+        (void)removed;
+        return path;
+    }
+
+    void BM_YamlWorldOf200000BoxesLoad(benchmark::State &state)
+    {
+        std::size_t n = 0;
+        for (auto _ : state)
+        {
+            const auto world = cirrt::World::load(yamlBoxes());
+            n = world->getObstacleCount();
+            benchmark::DoNotOptimize(world);
+        }
+        state.counters["obstacles"] = static_cast<double>(n);
+    }
+    BENCHMARK(BM_YamlWorldOf200000BoxesLoad)->Unit(benchmark::kMillisecond);
 }  // namespace
