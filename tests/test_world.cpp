@@ -474,3 +474,26 @@ TEST(World, BadFilesNameFileObstacleAndKey)
         }
     }
 }
+
+TEST(World, YamlAnchorsNullsAndNumberForms)
+{
+    // an anchored size used again by an alias; numbers written as YAML allows; a null obstacle list is none
+    const auto world = World::parse("obstacles:\n"
+                                    "  - box: {center: [1e0, -0.5, +2], size: &cube [0.5, .5, 5e-1]}\n"
+                                    "  - box: {center: [3, 0, 0], size: *cube}\n",
+                                    "anchors.yaml");
+    ASSERT_EQ(world->getObstacleCount(), 2u);
+    EXPECT_TRUE(world->getObstacle(0).getCenter().isApprox(Eigen::Vector3d(1, -0.5, 2)));
+    EXPECT_TRUE(world->getObstacle(1).getHalfExtents().isApprox(Eigen::Vector3d::Constant(0.25)));
+    EXPECT_EQ(World::parse("obstacles: ~\n", "null.yaml")->getObstacleCount(), 0u);
+    EXPECT_THROW(World::parse("", "empty.yaml"), ompl::Exception);  // a world file is a map
+    try
+    {
+        World::parse("obstacles:\n  - box: {center: [0, 0, 0], size: *nowhere}\n", "alias.yaml");
+        FAIL() << "an alias without its anchor was accepted";
+    }
+    catch (const ompl::Exception &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("alias.yaml: line 2"), std::string::npos) << e.what();
+    }
+}
