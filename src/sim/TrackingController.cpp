@@ -5,6 +5,8 @@
 
 #include "cirrt/sim/TrackingController.h"
 
+#include "ParameterChecks.h"
+
 #include "cirrt/primitive/Format.h"
 #include "cirrt/sim/FlatOutputs.h"
 
@@ -21,9 +23,7 @@ namespace
 {
     void requirePositive(double value, const char *name)
     {
-        if (!std::isfinite(value) || value <= 0.0)
-            throw ompl::Exception(std::string("TrackingGains: ") + name + " must be positive and finite, got " +
-                                  cirrt::formatNumber(value));
+        cirrt::sim_checks::requirePositive(value, "TrackingGains", name);
     }
 
     /** vee of a skew-symmetric matrix */

@@ -5,6 +5,8 @@
 
 #include "cirrt/sim/TrajectorySimulator.h"
 
+#include "ParameterChecks.h"
+
 #include "cirrt/primitive/Format.h"
 #include "cirrt/sim/FlatOutputs.h"
 #include "cirrt/sim/ImpactSensor.h"
@@ -22,19 +24,8 @@
 
 namespace
 {
-    void requireNonNegative(double value, const char *owner, const char *name)
-    {
-        if (!std::isfinite(value) || value < 0.0)
-            throw ompl::Exception(std::string(owner) + ": " + name + " must be non-negative and finite, got " +
-                                  cirrt::formatNumber(value));
-    }
-
-    void requirePositive(double value, const char *owner, const char *name)
-    {
-        if (!std::isfinite(value) || value <= 0.0)
-            throw ompl::Exception(std::string(owner) + ": " + name + " must be positive and finite, got " +
-                                  cirrt::formatNumber(value));
-    }
+    using cirrt::sim_checks::requireNonNegative;
+    using cirrt::sim_checks::requirePositive;
 
     /** A random unit vector. */
     Eigen::Vector3d randomDirection(std::mt19937_64 &rng)

@@ -5,6 +5,8 @@
 
 #include "cirrt/sim/VehicleParameters.h"
 
+#include "ParameterChecks.h"
+
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/primitive/Format.h"
 
@@ -17,9 +19,7 @@ namespace
 {
     void requirePositive(double value, const char *name)
     {
-        if (!std::isfinite(value) || value <= 0.0)
-            throw ompl::Exception("VehicleParameters: " + std::string(name) + " must be positive and finite, got " +
-                                  cirrt::formatNumber(value));
+        cirrt::sim_checks::requirePositive(value, "VehicleParameters", name);
     }
 }  // namespace
 

@@ -17,14 +17,21 @@
 
 namespace
 {
+    /** A scratch file of the benchmark run, removed at exit: \e write fills it the first time. */
+    std::string scratchFile(const std::string &name, void (*write)(const std::string &path))
+    {
+        const std::string path =
+            (std::filesystem::temp_directory_path() / ("cirrt_perf_" + std::to_string(::getpid()) + "_" + name))
+                .string();
+        write(path);
+        return path;
+    }
+
     /** The forest map's file, written on first use: trunks of radius 0.15 m and height 4 m in a 30 m square. */
     const std::string &forestMap()
     {
-        static const std::string path = []
+        static const std::string path = scratchFile("forest.bt", [](const std::string &file)
         {
-            const std::string file =
-                (std::filesystem::temp_directory_path() / ("cirrt_perf_forest_" + std::to_string(::getpid()) + ".bt"))
-                    .string();
             octomap::OcTree tree(0.05);
             std::mt19937_64 rng(1);
             std::uniform_real_distribution<double> u(0.0, 30.0);
@@ -39,8 +46,7 @@ namespace
             }
             tree.updateInnerOccupancy();
             tree.writeBinary(file);
-            return file;
-        }();
+        });
         // registered after the path is built: it runs before the path is destroyed
         static const bool removed = std::atexit([] { std::filesystem::remove(forestMap()); }) == 0;
         (void)removed;
@@ -88,11 +94,8 @@ namespace
     /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use. */
     const std::string &yamlBoxes()
     {
-        static const std::string path = []
+        static const std::string path = scratchFile("boxes.yaml", [](const std::string &file)
         {
-            const std::string file =
-                (std::filesystem::temp_directory_path() / ("cirrt_perf_boxes_" + std::to_string(::getpid()) + ".yaml"))
-                    .string();
             std::ofstream out(file);
             out << "bounds: {min: [0, 0, 0], max: [100, 100, 10]}\nobstacles:\n";
             std::mt19937_64 rng(3);
@@ -101,8 +104,7 @@ namespace
             for (int i = 0; i < 200000; ++i)
                 out << "  - box: {center: [" << u(rng) << ", " << u(rng) << ", " << z(rng)
                     << "], size: [0.05, 0.05, 0.05]}\n";
-            return file;
-        }();
+        });
         static const bool removed = std::atexit([] { std::filesystem::remove(yamlBoxes()); }) == 0;
         (void)removed;
         return path;
