@@ -1,13 +1,16 @@
 // Micro benchmarks of large worlds (issue 14): loading a map of about 10^6 voxels (a forest of 450 solid trunks at
 // 5 cm, made once by the benchmark) into merged boxes and first-contact checks among them; loading a YAML world of
-// 2 x 10^5 boxes.
+// 2 x 10^5 boxes, and refusing a problem on that world whose goal is inside one of them.
 #include "cirrt/collision/OctomapObstacles.h"
 #include "cirrt/collision/RapidCollisionDetector.h"
 #include "cirrt/collision/World.h"
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/setup/ProblemSetup.h"
 
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +59,7 @@ namespace
     void BM_OctomapForestLoad(benchmark::State &state)
     {
         std::size_t boxes = 0;
+        forestMap();  // written before the clock starts
         for (auto _ : state)
         {
             const auto world = cirrt::World::load(forestMap());
@@ -91,7 +95,8 @@ namespace
     }
     BENCHMARK(BM_OctomapForestFirstContact);
 
-    /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use. */
+    /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use; the first box
+        is centred at (50, 50, 5). */
     const std::string &yamlBoxes()
     {
         static const std::string path = scratchFile("boxes.yaml", [](const std::string &file)
@@ -101,7 +106,8 @@ namespace
             std::mt19937_64 rng(3);
             std::uniform_real_distribution<double> u(0.0, 100.0), z(0.0, 10.0);
             out.precision(6);
-            for (int i = 0; i < 200000; ++i)
+            out << "  - box: {center: [50, 50, 5], size: [0.05, 0.05, 0.05]}\n";
+            for (int i = 1; i < 200000; ++i)
                 out << "  - box: {center: [" << u(rng) << ", " << u(rng) << ", " << z(rng)
                     << "], size: [0.05, 0.05, 0.05]}\n";
         });
@@ -113,6 +119,7 @@ namespace
     void BM_YamlWorldOf200000BoxesLoad(benchmark::State &state)
     {
         std::size_t n = 0;
+        yamlBoxes();
         for (auto _ : state)
         {
             const auto world = cirrt::World::load(yamlBoxes());
@@ -122,4 +129,45 @@ namespace
         state.counters["obstacles"] = static_cast<double>(n);
     }
     BENCHMARK(BM_YamlWorldOf200000BoxesLoad)->Unit(benchmark::kMillisecond);
+
+    /** A problem on the world of 2 x 10^5 boxes whose goal is at the centre of its first box. */
+    const std::string &goalInsideABox()
+    {
+        static const std::string path = scratchFile("inside.cfg", [](const std::string &file)
+        {
+            std::ofstream out(file);
+            out << "[problem]\nworld = " << yamlBoxes() << "\ndimension = 3\n"
+                << "start.x = 10\nstart.y = 10\nstart.z = 5\ngoal.x = 50\ngoal.y = 50\ngoal.z = 5\n"
+                << "velocity.max = 3\nacceleration.max = 5\nvehicle.radius = 0.1\nvehicle.thrust.min = 5\n"
+                << "vehicle.thrust.max = 30\nvehicle.rate.max = 20\n[planner]\ncirrtstar =\n";
+        });
+        static const bool removed = std::atexit([] { std::filesystem::remove(goalInsideABox()); }) == 0;
+        (void)removed;
+        return path;
+    }
+
+    /** Problem-file validation on the large world: the time from reading the problem file (the world
+        included) to the error that the goal is inside an obstacle; "validation" is the part after the load. */
+    void BM_GoalInsideOneOf200000BoxesRefused(benchmark::State &state)
+    {
+        double validation = 0.0;
+        goalInsideABox();
+        for (auto _ : state)
+        {
+            const cirrt::Problem problem = cirrt::loadProblem(goalInsideABox());
+            const auto begin = std::chrono::steady_clock::now();
+            try
+            {
+                cirrt::makeProblemSetup(problem);
+                state.SkipWithError("the goal inside a box was accepted");
+                return;
+            }
+            catch (const cirrt::ProblemFileError &)
+            {
+            }
+            validation += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
+        state.counters["validation ms"] = 1e3 * validation / static_cast<double>(state.iterations());
+    }
+    BENCHMARK(BM_GoalInsideOneOf200000BoxesRefused)->Unit(benchmark::kMillisecond);
 }  // namespace
