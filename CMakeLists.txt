@@ -73,6 +73,7 @@ add_library(cirrt
     src/setup/ControlSetup.cpp
     src/setup/PlannerRegistry.cpp
     src/setup/PlannerSetup.cpp
+    src/setup/PlanningRun.cpp
     src/benchmark/PathFigures.cpp
     src/benchmark/BenchmarkRun.cpp
     src/benchmark/BenchmarkRunJson.cpp

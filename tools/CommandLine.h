@@ -9,6 +9,8 @@
 #ifndef CIRRT_TOOLS_COMMAND_LINE_
 #define CIRRT_TOOLS_COMMAND_LINE_
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -18,6 +20,13 @@
 
 namespace cirrt_tools
 {
+    /** \brief \e s in lower case (--planner names are case-insensitive). */
+    inline std::string lower(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+        return s;
+    }
+
     /** \brief A data file of the tools (a plot script): \e installed, relative to the running executable
         (bin/../share/cirrt/...), when it is there, else \e source (the source tree's). */
     inline std::string toolDataFile(const std::string &installed, const std::string &source)

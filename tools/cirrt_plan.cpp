@@ -10,12 +10,12 @@
 // input (the message names the option, key or file).
 
 #include "CommandLine.h"
-#include "PlannerChoice.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
+#include "cirrt/setup/PlanningRun.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -133,8 +133,6 @@ int main(int argc, char **argv)
                            "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");
         setup.emplace(cirrt::makePlannerSetup(problem, entry));
         planner = setup->planner;
-        if (auto *ours = dynamic_cast<cirrt::CIRRTstar *>(planner.get()); ours != nullptr && haveSeed)
-            ours->setSeed(static_cast<std::uint_fast32_t>(seed));  // as cirrt_benchmark's run with this seed
     }
     catch (const BadInput &e)
     {
@@ -147,37 +145,19 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    ompl::base::PlannerStatus status;
+    std::optional<cirrt::PlanningRun> run;
     try
     {
-        status = planner->solve(cirrt_tools::terminationCondition(*planner, time, iterations));
+        run.emplace(cirrt::solvePlanner(std::move(*setup), cirrt::planningBudget(*planner, time, iterations),
+                                        haveSeed ? std::optional<unsigned long>(seed) : std::nullopt));
     }
     catch (const std::exception &e)  // values the checks let through but the planner cannot work with
     {
         std::cerr << "cirrt_plan: planning failed: " << e.what() << "\n";
         return 2;
     }
-    const bool solved = setup->pdef->hasExactSolution();
-    const bool approximate = !solved && setup->pdef->hasApproximateSolution();
-    auto *cirrt = dynamic_cast<cirrt::CIRRTstar *>(planner.get());
-    std::shared_ptr<const cirrt::MulticopterTrajectory> trajectory;
-    if (cirrt != nullptr)
-        trajectory = cirrt->getBestTrajectory();
-    else if (setup->pdef->hasSolution())
-        trajectory = cirrt::MulticopterTrajectory::fromPath(setup->pdef->getSolutionPath());
-    ompl::base::PlannerData data(setup->si);
-    planner->getPlannerData(data);
-    (void)status;
-
-    std::printf("%s: %s planner=%s trajectory_time=%.6g jerk_cost=%.6g nodes=%zu collision_nodes=%zu contacts=%zu\n",
-                problem.name.c_str(),
-                solved        ? "solved"
-                : approximate ? "approximate"
-                              : "not_solved",
-                setup->logName.c_str(), trajectory ? trajectory->getDuration() : NAN,
-                trajectory ? trajectory->getJerkCost() : NAN,
-                cirrt ? cirrt->getNodeCount() : static_cast<std::size_t>(data.numVertices()),
-                cirrt ? cirrt->getCollisionNodeCount() : 0, trajectory ? trajectory->getCollisions().size() : 0);
+    std::printf("%s\n", run->summary(problem.name).c_str());
+    const std::shared_ptr<const cirrt::MulticopterTrajectory> &trajectory = run->trajectory;
 
     try
     {
@@ -188,7 +168,7 @@ int main(int argc, char **argv)
         if (!planPath.empty())
         {
             const nlohmann::json plan =
-                cirrt::planToJson(problem, setup->si, trajectory.get(), planner->getName(), solved, data);
+                cirrt::planToJson(problem, run->setup.si, trajectory.get(), planner->getName(), run->solved, *run->tree);
             cirrt::writeJsonFile(plan, planPath);
         }
         if (!csvPath.empty() && trajectory)
@@ -211,5 +191,5 @@ int main(int argc, char **argv)
         std::cerr << "cirrt_plan: " << e.what() << "\n";
         return 2;
     }
-    return solved ? 0 : 1;
+    return run->solved ? 0 : 1;
 }

@@ -11,13 +11,13 @@
 // 1 some did not, 2 bad input.
 
 #include "CommandLine.h"
-#include "PlannerChoice.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
+#include "cirrt/setup/PlanningRun.h"
 #include "cirrt/setup/ProblemSetup.h"
 #include "cirrt/sim/SimulationOutput.h"
 #include "cirrt/sim/TrajectorySimulator.h"
@@ -218,7 +218,7 @@ namespace
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, entry);
         auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
         planner->setSeed(static_cast<std::uint_fast32_t>(o.seed));
-        planner->solve(cirrt_tools::terminationCondition(*planner, o.time, o.iterations));
+        planner->solve(cirrt::planningBudget(*planner, o.time, o.iterations));
         const cirrt::MulticopterTrajectoryPtr best = planner->getBestTrajectory();
         if (!planOut.empty())
         {
