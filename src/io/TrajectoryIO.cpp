@@ -411,18 +411,21 @@ nlohmann::json cirrt::plannerDataToJson(const ompl::base::PlannerData &data)
     return {{"vertices", vertices}, {"edges", edges}, {"start", start}, {"goal", goal}};
 }
 
-void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ostream &out, double step,
-                               const Eigen::Vector3d &gravity)
+std::vector<cirrt::TrajectorySample> cirrt::sampleTrajectory(const MulticopterTrajectory &trajectory, double step,
+                                                             const Eigen::Vector3d &gravity)
 {
     if (!(step > 0.0) || !std::isfinite(step))
-        throw ompl::Exception("writeTrajectoryCsv: the step must be positive and finite, got " + format(step));
-    out << "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision\n";
+        throw ompl::Exception("sampleTrajectory: the step must be positive and finite, got " + format(step));
+    std::vector<TrajectorySample> samples;
     const auto &segments = trajectory.getSegments();
     if (segments.empty())
-        return;
+        return samples;
     const auto &collisions = trajectory.getCollisions();
     const double start = trajectory.getStartTime(), end = trajectory.getEndTime();
     constexpr double snap = 1e-9;
+    if ((end - start) / step > 1e8)
+        throw ompl::Exception("sampleTrajectory: a step of " + format(step) + " s gives more than 10^8 samples of " +
+                              format(end - start) + " s");
 
     // Grid times, the end snapped to (or appended).
     std::vector<double> times;
@@ -437,9 +440,7 @@ void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ost
         times.push_back(t);
     }
 
-    const std::ios_base::fmtflags flags = out.flags();
-    const std::streamsize precision = out.precision();
-    out << std::setprecision(17);
+    samples.reserve(times.size());
     std::size_t nextCollision = 0;
     for (std::size_t n = 0; n < times.size(); ++n)
     {
@@ -455,20 +456,40 @@ void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ost
         }
         const TrajectorySegment &s = segments[k];
         const double tau = std::clamp(t - s.t0, 0.0, s.primitive.getDuration());
-        const Eigen::Vector3d p = s.primitive.position(tau), v = s.primitive.velocity(tau),
-                              a = s.primitive.acceleration(tau), j = s.primitive.jerk(tau);
-        int contacts = 0;
+        TrajectorySample sample;
+        sample.t = t;
+        sample.state = {s.primitive.position(tau), s.primitive.velocity(tau), s.primitive.acceleration(tau)};
+        sample.jerk = s.primitive.jerk(tau);
+        sample.thrust = (sample.state.acceleration - gravity).norm();
+        sample.bodyRateBound = s.primitive.bodyRateBound(tau, gravity);
+        sample.segment = k;
         const bool last = n + 1 == times.size();
         while (nextCollision < collisions.size() && (last || collisions[nextCollision].time <= t + snap))
         {
-            ++contacts;
+            ++sample.contacts;
             ++nextCollision;
         }
-        out << t;
-        for (const Eigen::Vector3d *x : {&p, &v, &a, &j})
+        samples.push_back(sample);
+    }
+    return samples;
+}
+
+void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ostream &out, double step,
+                               const Eigen::Vector3d &gravity)
+{
+    if (!(step > 0.0) || !std::isfinite(step))
+        throw ompl::Exception("writeTrajectoryCsv: the step must be positive and finite, got " + format(step));
+    const std::vector<TrajectorySample> samples = sampleTrajectory(trajectory, step, gravity);
+    out << "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision\n";
+    const std::ios_base::fmtflags flags = out.flags();
+    const std::streamsize precision = out.precision();
+    out << std::setprecision(17);
+    for (const TrajectorySample &s : samples)
+    {
+        out << s.t;
+        for (const Eigen::Vector3d *x : {&s.state.position, &s.state.velocity, &s.state.acceleration, &s.jerk})
             out << ',' << x->x() << ',' << x->y() << ',' << x->z();
-        out << ',' << (a - gravity).norm() << ',' << s.primitive.bodyRateBound(tau, gravity) << ',' << k << ','
-            << contacts << '\n';
+        out << ',' << s.thrust << ',' << s.bodyRateBound << ',' << s.segment << ',' << s.contacts << '\n';
     }
     out.flags(flags);
     out.precision(precision);

@@ -18,6 +18,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace cirrt
 {
@@ -84,6 +85,30 @@ namespace cirrt
         states; the cost of an edge is its weight (null if not finite).
         \throws ompl::Exception if the planner data is not on a MulticopterStateSpace. */
     nlohmann::json plannerDataToJson(const ompl::base::PlannerData &data);
+
+    /** \brief One sample of a trajectory (a row of writeTrajectoryCsv()). */
+    struct TrajectorySample
+    {
+        /** \brief Trajectory time. */
+        double t{0.0};
+        /** \brief Position, velocity and acceleration (after a contact at t: the post-collision state). */
+        KinematicState state;
+        Eigen::Vector3d jerk{Eigen::Vector3d::Zero()};
+        /** \brief Mass-normalised thrust \f$\|a - g\|\f$ (m/s^2). */
+        double thrust{0.0};
+        /** \brief MinimumJerkPrimitive::bodyRateBound() (rad/s, inf without thrust). */
+        double bodyRateBound{0.0};
+        /** \brief Index of the segment sampled. */
+        std::size_t segment{0};
+        /** \brief Contacts at or since the previous sample. */
+        int contacts{0};
+    };
+
+    /** \brief The samples of writeTrajectoryCsv(): every \e step seconds from the start time and at the end (see
+        there). An empty trajectory gives none. \throws ompl::Exception when \e step is not positive and finite or
+        would give more than 10^8 samples. */
+    std::vector<TrajectorySample> sampleTrajectory(const MulticopterTrajectory &trajectory, double step,
+                                                   const Eigen::Vector3d &gravity);
 
     /** \brief Samples of the trajectory as CSV, with the header
         \code
