@@ -67,7 +67,11 @@ namespace
 cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const PlannerEntry &entry)
 {
     const auto where = [&](int line)
-    { return problem.source + ": line " + std::to_string(line) + ": planner '" + entry.type + "'"; };
+    {
+        // a parameter given in code (the Python package) has no line
+        return problem.source + (line > 0 ? ": line " + std::to_string(line) : std::string()) + ": planner '" +
+               entry.type + "'";
+    };
     std::string full;
     try
     {
