@@ -17,6 +17,8 @@ option(CIRRT_BUILD_DEMOS "Build the demos" ON)
 option(BUILD_SHARED_LIBS "Build cirrt as a shared library" ON)
 option(CIRRT_BUILD_SIM "Build cirrt::sim, plans flown in MuJoCo (needs libmujoco-dev)" ON)
 option(CIRRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CIRRT_BUILD_TOOLS "Build the command-line tools (cirrt_plan, cirrt_benchmark, ...)" ON)
+option(CIRRT_BUILD_PYTHON "Build the Python module cirrt._cirrt (needs nanobind; pip install . turns it on)" OFF)
 
 include(GNUInstallDirs)
 
@@ -139,27 +141,34 @@ if(CIRRT_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
-# Installed executables find the installed library relative to themselves ($ORIGIN/../lib), so that a prefix can
-# be moved and needs no LD_LIBRARY_PATH.
-file(RELATIVE_PATH CIRRT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
-# and the dependencies where the build found them (an OMPL in /opt/ompl, say); system directories are left out
-set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
-add_subdirectory(tools)
-# cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
-install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
-file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
-target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
-if(TARGET cirrt_simulate)
-    # cirrt_simulate --plot runs demos/plot_simulation.py, which imports plot_plan.py from its own folder
-    install(FILES demos/plot_simulation.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
-    install(TARGETS cirrt_simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-    target_compile_definitions(cirrt_simulate PRIVATE
-        CIRRT_INSTALLED_SIM_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_simulation.py")
+if(CIRRT_BUILD_TOOLS)
+    # Installed executables find the installed library relative to themselves ($ORIGIN/../lib), so that a prefix can
+    # be moved and needs no LD_LIBRARY_PATH.
+    file(RELATIVE_PATH CIRRT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+    set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
+    # and the dependencies where the build found them (an OMPL in /opt/ompl, say); system directories are left out
+    set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+    add_subdirectory(tools)
+    # cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
+    install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+    file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
+    target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
+    if(TARGET cirrt_simulate)
+        # cirrt_simulate --plot runs demos/plot_simulation.py, which imports plot_plan.py from its own folder
+        install(FILES demos/plot_simulation.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+        install(TARGETS cirrt_simulate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+        target_compile_definitions(cirrt_simulate PRIVATE
+            CIRRT_INSTALLED_SIM_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_simulation.py")
+    endif()
 endif()
 
 if(CIRRT_BUILD_DEMOS)
     add_subdirectory(demos)
+endif()
+
+# The Python package (python/): the nanobind module linked with this library, installed as component "python"
+if(CIRRT_BUILD_PYTHON)
+    add_subdirectory(python)
 endif()
 
 # ---- install and package config: find_package(cirrt) + cirrt::cirrt ----

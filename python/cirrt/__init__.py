@@ -1,0 +1,61 @@
+"""cirrt: collision-inclusive RRT* for multicopters (Zha and Mueller, ICRA 2021), on OMPL.
+
+Plan a problem file and use the result as NumPy arrays::
+
+    import cirrt
+    problem = cirrt.Problem.load("benchmark_configs/tunnel.cfg")
+    plan = problem.plan("cirrtstar", time=1.0, seed=1)
+    print(plan.figures)                       # what cirrt_plan prints
+    samples = plan.trajectory.sample(0.01)    # t, p, v, a, j, thrust, ... as arrays
+    cirrt.plot(plan)                          # what cirrt_plan --plot draws
+
+The classes come from the C++ library the command-line tools use (the module cirrt._cirrt): Problem, Plan,
+Trajectory, Segment, TrajectoryContact, Tree, State, MinimumJerkPrimitive, InputFeasibilityChecker, World,
+RapidCollisionDetector, Contact, RestitutionCollisionModel. Bad input raises ValueError with the message the
+command line prints (file, line, key, value).
+"""
+import json as _json
+
+from ._cirrt import (  # noqa: F401
+    Contact,
+    InputFeasibilityChecker,
+    MinimumJerkPrimitive,
+    Plan,
+    Problem,
+    RapidCollisionDetector,
+    RestitutionCollisionModel,
+    Segment,
+    State,
+    Trajectory,
+    TrajectoryContact,
+    Tree,
+    World,
+)
+
+__all__ = [
+    "Contact",
+    "InputFeasibilityChecker",
+    "MinimumJerkPrimitive",
+    "Plan",
+    "Problem",
+    "RapidCollisionDetector",
+    "RestitutionCollisionModel",
+    "Segment",
+    "State",
+    "Trajectory",
+    "TrajectoryContact",
+    "Tree",
+    "World",
+    "plot",
+]
+
+
+def plot(plan, ax=None, title=None):
+    """Draw a plan as cirrt_plan --plot does (demos/plot_plan.py, the same code: cirrt.plotting): the world, the
+    tree (regular nodes green, collision nodes red), the trajectory with its contacts, start and goal, in the x-y
+    plane (3D problems seen from above). ``plan`` is a Plan or a plan file's parsed JSON (a dict); ``ax`` a
+    matplotlib axes (a new figure when None). Returns the axes. Needs matplotlib."""
+    from . import plotting
+
+    doc = _json.loads(plan.to_json()) if isinstance(plan, Plan) else plan
+    return plotting.draw_plan(doc, ax=ax, title=title)

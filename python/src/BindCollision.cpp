@@ -1,0 +1,215 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+// cirrt.World, cirrt.RapidCollisionDetector (with cirrt.Contact) and cirrt.RestitutionCollisionModel
+// (include/cirrt/collision/).
+
+#include "Bindings.h"
+#include "Conversions.h"
+
+#include "cirrt/collision/RapidCollisionDetector.h"
+#include "cirrt/collision/RestitutionCollisionModel.h"
+#include "cirrt/collision/World.h"
+
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/shared_ptr.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+using namespace nanobind::literals;
+
+namespace cirrt_python
+{
+    namespace
+    {
+        /** The world's obstacles as dicts, as cirrt_plan's plan file lists them. */
+        nb::dict obstacleDict(const cirrt::ConvexObstacle &o)
+        {
+            nb::dict d;
+            d["name"] = o.getName();
+            switch (o.getShape())
+            {
+                case cirrt::ConvexObstacle::Shape::Box:
+                {
+                    d["type"] = "box";
+                    d["center"] = toArray(o.getCenter());
+                    d["size"] = toArray(Eigen::Vector3d(2.0 * o.getHalfExtents()));
+                    std::vector<double> r(9);
+                    for (int i = 0; i < 3; ++i)
+                        for (int j = 0; j < 3; ++j)
+                            r[3 * i + j] = o.getRotation()(i, j);
+                    d["rotation"] = toArray(std::move(r), {3, 3});
+                    break;
+                }
+                case cirrt::ConvexObstacle::Shape::Sphere:
+                    d["type"] = "sphere";
+                    d["center"] = toArray(o.getCenter());
+                    d["radius"] = o.getHalfExtents().x();
+                    break;
+                case cirrt::ConvexObstacle::Shape::Hull:
+                    d["type"] = "convex";
+                    d["vertices"] = toArray(o.getVertices());
+                    break;
+            }
+            return d;
+        }
+    }  // namespace
+
+    void bindCollision(nb::module_ &m)
+    {
+        nb::class_<cirrt::World>(m, "World",
+                                 "The obstacles a multicopter flies among (convex boxes, spheres and hulls, and "
+                                 "OctoMap occupancy maps as merged boxes) and an optional workspace box. Queries go "
+                                 "through FCL's broad phase (a dynamic AABB tree).")
+            .def(nb::init<>(), "An empty world.")
+            .def_static("load", &cirrt::World::load, "path"_a,
+                        "Read a world file: YAML (README 'World files') or an OctoMap (.bt, .ot). Raises "
+                        "ValueError naming the file, the obstacle and the key.")
+            .def_static("parse", &cirrt::World::parse, "text"_a, "name"_a = "<string>",
+                        "Read a world from YAML text; name names it in error messages.")
+            .def(
+                "add_box",
+                [](cirrt::World &w, const nb::handle &center, const nb::handle &size, const nb::handle &rpy,
+                   const std::string &name)
+                {
+                    return w.addObstacle(cirrt::ConvexObstacle::box(
+                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
+                        toVector(center, "center"), toVector(size, "size"), toVector(rpy, "rpy")));
+                },
+                "center"_a, "size"_a, "rpy"_a = nb::make_tuple(0.0, 0.0, 0.0), "name"_a = "",
+                "Add a box (edge lengths size, rotated by roll, pitch, yaw); returns its index.")
+            .def(
+                "add_sphere",
+                [](cirrt::World &w, const nb::handle &center, double radius, const std::string &name)
+                {
+                    return w.addObstacle(cirrt::ConvexObstacle::sphere(
+                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
+                        toVector(center, "center"), radius));
+                },
+                "center"_a, "radius"_a, "name"_a = "", "Add a sphere; returns its index.")
+            .def(
+                "add_convex",
+                [](cirrt::World &w, const nb::ndarray<const double, nb::shape<-1, 3>, nb::device::cpu> &vertices,
+                   const std::string &name)
+                {
+                    std::vector<Eigen::Vector3d> v(vertices.shape(0));
+                    const auto view = vertices.view();
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                        v[i] = Eigen::Vector3d(view(i, 0), view(i, 1), view(i, 2));
+                    return w.addObstacle(cirrt::ConvexObstacle::hull(
+                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name, v));
+                },
+                "vertices"_a, "name"_a = "",
+                "Add the convex hull of an (N, 3) array of vertices (N >= 4, not coplanar); returns its index.")
+            .def(
+                "set_bounds",
+                [](cirrt::World &w, const nb::handle &low, const nb::handle &high)
+                { w.setBounds(Eigen::AlignedBox3d(toVector(low, "low"), toVector(high, "high"))); },
+                "low"_a, "high"_a, "Set the workspace box.")
+            .def_prop_ro(
+                "bounds",
+                [](const cirrt::World &w) -> nb::object
+                {
+                    if (!w.getBounds())
+                        return nb::none();
+                    return nb::make_tuple(toArray(Eigen::Vector3d(w.getBounds()->min())),
+                                          toArray(Eigen::Vector3d(w.getBounds()->max())));
+                },
+                "The workspace box as (low, high) arrays, or None.", nb::rv_policy::move)
+            .def("__len__", &cirrt::World::getObstacleCount, "The number of obstacles.")
+            .def_prop_ro(
+                "obstacles",
+                [](const cirrt::World &w)
+                {
+                    nb::list list;
+                    for (std::size_t i = 0; i < w.getObstacleCount(); ++i)
+                        list.append(obstacleDict(w.getObstacle(i)));
+                    return list;
+                },
+                "The obstacles as dicts: name, type ('box', 'sphere', 'convex') and the shape's values.")
+            .def(
+                "obstacle_name", [](const cirrt::World &w, std::size_t i)
+                {
+                    if (i >= w.getObstacleCount())
+                        throw nb::index_error(("obstacle index " + std::to_string(i) + " out of range (" +
+                                               std::to_string(w.getObstacleCount()) + " obstacles)")
+                                                  .c_str());
+                    return w.getObstacle(i).getName();
+                },
+                "index"_a, "The name of obstacle index.");
+
+        nb::class_<cirrt::Contact>(m, "Contact", "The first contact of a primitive with the obstacles.")
+            .def_ro("time", &cirrt::Contact::time,
+                    "Contact time t_c (s): at most the time tolerance before the true first contact, never after it.")
+            .def_ro("obstacle", &cirrt::Contact::obstacle, "Index of the obstacle hit (World.obstacle_name()).")
+            .def_prop_ro(
+                "point", [](const cirrt::Contact &c) { return toArray(c.point); },
+                "The obstacle surface point closest to the vehicle at t_c.", nb::rv_policy::move)
+            .def_prop_ro(
+                "normal", [](const cirrt::Contact &c) { return toArray(c.normal); },
+                "Outward unit surface normal there.", nb::rv_policy::move)
+            .def_ro("state", &cirrt::Contact::preContact, "The primitive's state at t_c.")
+            .def("__repr__", [](const cirrt::Contact &c)
+                 { return "Contact(time=" + std::to_string(c.time) + ", obstacle=" + std::to_string(c.obstacle) + ")"; });
+
+        nb::class_<cirrt::RapidCollisionDetector>(
+            m, "RapidCollisionDetector",
+            "First-contact detection of minimum-jerk primitives against convex obstacles (Bucki and Mueller, IROS "
+            "2019; the seed paper's CollisionFree and CollisionTime, Sec. III-B).")
+            .def(
+                "__init__",
+                [](cirrt::RapidCollisionDetector *d, std::shared_ptr<cirrt::World> world, double radius, double tolerance)
+                { new (d) cirrt::RapidCollisionDetector(std::move(world), radius, tolerance); },
+                "world"_a, "vehicle_radius"_a = 0.0, "time_tolerance"_a = 1e-3,
+                "A detector for a vehicle of the given radius, contact times within time_tolerance seconds.")
+            .def(
+                "first_contact",
+                [](const cirrt::RapidCollisionDetector &d, const cirrt::MinimumJerkPrimitive &p) -> nb::object
+                {
+                    cirrt::CollisionResult r;
+                    {
+                        nb::gil_scoped_release release;
+                        r = d.firstContact(p);
+                    }
+                    if (r.status == cirrt::CollisionStatus::Free)
+                        return nb::none();
+                    if (r.status == cirrt::CollisionStatus::Indeterminate)
+                        return nb::str("indeterminate");
+                    return nb::cast(r.contact);
+                },
+                "primitive"_a,
+                nb::sig("def first_contact(self, primitive: MinimumJerkPrimitive) -> Contact | str | None"),
+                "The first contact of the primitive: a Contact, None when it is free (proven), or 'indeterminate' "
+                "when it grazes an obstacle closer than the resolution can decide.")
+            .def_prop_ro("vehicle_radius", &cirrt::RapidCollisionDetector::getVehicleRadius)
+            .def_prop_ro("time_tolerance", &cirrt::RapidCollisionDetector::getTimeTolerance);
+
+        nb::class_<cirrt::RestitutionCollisionModel>(
+            m, "RestitutionCollisionModel",
+            "The collision model of the seed paper's vehicle (Sec. V-A, Eq. 3-4): position unchanged, the normal "
+            "velocity reversed and scaled by the restitution e, the tangential velocity reduced by "
+            "kappa (1 + e) atan(|v_t| / |v_n|) |v_n| (never reversed), the acceleration zero; impacts with a normal "
+            "speed above max_normal_speed are not survivable.")
+            .def(nb::init<double, double, double>(), "restitution"_a = 0.43, "kappa"_a = 0.2,
+                 "max_normal_speed"_a = 6.5)
+            .def(
+                "post_collision_state",
+                [](const cirrt::RestitutionCollisionModel &model, const cirrt::KinematicState &pre,
+                   const nb::handle &normal) { return model.postCollisionState(pre, toVector(normal, "normal")); },
+                "pre"_a, "normal"_a,
+                "The state just after a contact with outward normal n, or None when the impact is not survivable.")
+            .def_prop_ro("restitution", &cirrt::RestitutionCollisionModel::getRestitution)
+            .def_prop_ro("kappa", &cirrt::RestitutionCollisionModel::getKappa)
+            .def_prop_ro("max_normal_speed", &cirrt::RestitutionCollisionModel::getMaxImpactSpeed);
+    }
+}  // namespace cirrt_python

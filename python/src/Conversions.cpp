@@ -1,0 +1,94 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "Conversions.h"
+
+#include <cmath>
+
+using namespace nanobind::literals;
+
+namespace cirrt_python
+{
+    Array toArray(std::vector<double> values, std::initializer_list<std::size_t> shape)
+    {
+        auto *data = new std::vector<double>(std::move(values));
+        nb::capsule owner(data, [](void *p) noexcept { delete static_cast<std::vector<double> *>(p); });
+        return Array(data->data(), shape.size(), shape.begin(), owner);
+    }
+
+    nb::ndarray<nb::numpy, std::int64_t> toIndexArray(std::vector<std::int64_t> values)
+    {
+        auto *data = new std::vector<std::int64_t>(std::move(values));
+        nb::capsule owner(data, [](void *p) noexcept { delete static_cast<std::vector<std::int64_t> *>(p); });
+        const std::size_t shape[1] = {data->size()};
+        return nb::ndarray<nb::numpy, std::int64_t>(data->data(), 1, shape, owner);
+    }
+
+    Array toArray(const std::vector<Eigen::Vector3d> &vectors)
+    {
+        std::vector<double> values;
+        values.reserve(3 * vectors.size());
+        for (const Eigen::Vector3d &v : vectors)
+            values.insert(values.end(), {v.x(), v.y(), v.z()});
+        return toArray(std::move(values), {vectors.size(), 3});
+    }
+
+    Array toArray(const Eigen::Vector3d &v)
+    {
+        return toArray(std::vector<double>{v.x(), v.y(), v.z()}, {3});
+    }
+
+    namespace
+    {
+        /** numpy.asarray(value, dtype=float64) as a C-contiguous array. */
+        nb::ndarray<const double, nb::c_contig, nb::device::cpu> asDoubles(const nb::handle &value, const char *what)
+        {
+            nb::module_ numpy = nb::module_::import_("numpy");
+            nb::object array;
+            try
+            {
+                array = numpy.attr("ascontiguousarray")(value, "dtype"_a = "float64");
+            }
+            catch (const nb::python_error &e)
+            {
+                throw nb::value_error((std::string(what) + ": expected numbers, got " +
+                                       nb::cast<std::string>(nb::repr(value)))
+                                          .c_str());
+            }
+            return nb::cast<nb::ndarray<const double, nb::c_contig, nb::device::cpu>>(array);
+        }
+    }  // namespace
+
+    std::vector<double> toTimes(const nb::handle &t, const char *what)
+    {
+        using namespace nb::literals;
+        const auto a = asDoubles(t, what);
+        if (a.ndim() > 1)
+            throw nb::value_error((std::string(what) + ": expected a number or a 1-D array of times, got an array of " +
+                                   std::to_string(a.ndim()) + " dimensions")
+                                      .c_str());
+        const std::size_t n = a.ndim() == 0 ? 1 : a.shape(0);
+        std::vector<double> times(a.data(), a.data() + n);
+        for (double x : times)
+            if (std::isnan(x))
+                throw nb::value_error((std::string(what) + ": a time is NaN").c_str());
+        return times;
+    }
+
+    Eigen::Vector3d toVector(const nb::handle &v, const char *what)
+    {
+        const auto a = asDoubles(v, what);
+        if (a.ndim() != 1 || (a.shape(0) != 3 && a.shape(0) != 2))
+        {
+            std::string shape;
+            for (std::size_t i = 0; i < a.ndim(); ++i)
+                shape += (i == 0 ? "" : ", ") + std::to_string(a.shape(i));
+            throw nb::value_error((std::string(what) + ": expected 3 numbers (or 2 for a planar problem), got shape (" +
+                                   shape + (a.ndim() == 1 ? ",)" : ")"))
+                                      .c_str());
+        }
+        return {a.data()[0], a.data()[1], a.shape(0) == 3 ? a.data()[2] : 0.0};
+    }
+}  // namespace cirrt_python
