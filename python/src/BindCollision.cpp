@@ -99,17 +99,14 @@ namespace cirrt_python
                 "center"_a, "radius"_a, "name"_a = "", "Add a sphere; returns its index.")
             .def(
                 "add_convex",
-                [](cirrt::World &w, const nb::ndarray<const double, nb::shape<-1, 3>, nb::device::cpu> &vertices,
-                   const std::string &name)
+                [](cirrt::World &w, const nb::handle &vertices, const std::string &name)
                 {
-                    std::vector<Eigen::Vector3d> v(vertices.shape(0));
-                    const auto view = vertices.view();
-                    for (std::size_t i = 0; i < v.size(); ++i)
-                        v[i] = Eigen::Vector3d(view(i, 0), view(i, 1), view(i, 2));
                     return w.addObstacle(cirrt::ConvexObstacle::hull(
-                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name, v));
+                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
+                        toVectors(vertices, "vertices")));
                 },
                 "vertices"_a, "name"_a = "",
+                nb::sig("def add_convex(self, vertices: numpy.typing.ArrayLike, name: str = '') -> int"),
                 "Add the convex hull of an (N, 3) array of vertices (N >= 4, not coplanar); returns its index.")
             .def(
                 "set_bounds",

@@ -5,6 +5,8 @@
 
 #include "Conversions.h"
 
+#include <nanobind/stl/string.h>
+
 #include <cmath>
 
 using namespace nanobind::literals;
@@ -77,16 +79,35 @@ namespace cirrt_python
         return times;
     }
 
+    namespace
+    {
+        std::string shapeOf(const nb::ndarray<const double, nb::c_contig, nb::device::cpu> &a)
+        {
+            std::string shape;
+            for (std::size_t i = 0; i < a.ndim(); ++i)
+                shape += (i == 0 ? "" : ", ") + std::to_string(a.shape(i));
+            return "(" + shape + (a.ndim() == 1 ? ",)" : ")");
+        }
+    }  // namespace
+
+    std::vector<Eigen::Vector3d> toVectors(const nb::handle &v, const char *what)
+    {
+        const auto a = asDoubles(v, what);
+        if (a.ndim() != 2 || a.shape(1) != 3)
+            throw nb::value_error((std::string(what) + ": expected an (N, 3) array, got shape " + shapeOf(a)).c_str());
+        std::vector<Eigen::Vector3d> vectors(a.shape(0));
+        for (std::size_t i = 0; i < vectors.size(); ++i)
+            vectors[i] = Eigen::Vector3d(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+        return vectors;
+    }
+
     Eigen::Vector3d toVector(const nb::handle &v, const char *what)
     {
         const auto a = asDoubles(v, what);
         if (a.ndim() != 1 || (a.shape(0) != 3 && a.shape(0) != 2))
         {
-            std::string shape;
-            for (std::size_t i = 0; i < a.ndim(); ++i)
-                shape += (i == 0 ? "" : ", ") + std::to_string(a.shape(i));
-            throw nb::value_error((std::string(what) + ": expected 3 numbers (or 2 for a planar problem), got shape (" +
-                                   shape + (a.ndim() == 1 ? ",)" : ")"))
+            const std::string shape = shapeOf(a);
+            throw nb::value_error((std::string(what) + ": expected 3 numbers (or 2 for a planar problem), got shape " + shape)
                                       .c_str());
         }
         return {a.data()[0], a.data()[1], a.shape(0) == 3 ? a.data()[2] : 0.0};

@@ -42,6 +42,9 @@ namespace cirrt_python
     /** \brief A 3-vector given as a sequence or array of 3 numbers (2 numbers: z = 0, for planar problems).
         \throws nb::value_error naming \e what and the shape for anything else. */
     Eigen::Vector3d toVector(const nb::handle &v, const char *what);
+    /** \brief An (N, 3) array of numbers (anything NumPy converts) as vectors. \throws nb::value_error naming
+        \e what and the shape for anything else. */
+    std::vector<Eigen::Vector3d> toVectors(const nb::handle &v, const char *what);
 }  // namespace cirrt_python
 
 #endif
