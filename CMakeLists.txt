@@ -148,6 +148,7 @@ set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 add_subdirectory(tools)
 # cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
 install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+install(FILES python/cirrt/plotting.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
 file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
 target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
 if(TARGET cirrt_simulate)
