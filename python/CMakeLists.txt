@@ -13,7 +13,8 @@ if(NOT nanobind_DIR)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_cirrt NB_STATIC
+# NOMINSIZE: nanobind builds modules with -Os by default, which makes the vectorised primitive 10x slower
+nanobind_add_module(_cirrt NB_STATIC NOMINSIZE
     src/Module.cpp
     src/Conversions.cpp
     src/BindPrimitive.cpp
@@ -22,7 +23,9 @@ nanobind_add_module(_cirrt NB_STATIC
     src/Interrupt.cpp
 )
 target_link_libraries(_cirrt PRIVATE cirrt::cirrt)
-target_compile_options(_cirrt PRIVATE ${CIRRT_WARNINGS})
+# -fno-trapping-math lets the compiler hoist the primitive's constant divisions out of the sampling loops (the loops may
+# run zero times, and a division that could trap may not be moved before them otherwise); results are unchanged
+target_compile_options(_cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno -fno-trapping-math)
 
 set(CIRRT_PYTHON_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/cirrt)
 set_target_properties(_cirrt PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CIRRT_PYTHON_PACKAGE})
@@ -42,5 +45,8 @@ nanobind_add_stub(_cirrt_stub
     PYTHON_PATH ${CMAKE_CURRENT_BINARY_DIR}
     DEPENDS _cirrt)
 
-install(TARGETS _cirrt LIBRARY DESTINATION cirrt COMPONENT python)
-install(FILES ${CIRRT_PYTHON_PACKAGE}/_cirrt.pyi DESTINATION cirrt COMPONENT python)
+# into the wheel (pip install .); a development build is used from its build tree and installs no Python files
+if(SKBUILD)
+    install(TARGETS _cirrt LIBRARY DESTINATION cirrt COMPONENT python)
+    install(FILES ${CIRRT_PYTHON_PACKAGE}/_cirrt.pyi DESTINATION cirrt COMPONENT python)
+endif()

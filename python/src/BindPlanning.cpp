@@ -25,6 +25,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -60,6 +61,8 @@ namespace cirrt_python
         {
             cirrt::Problem problem;
             std::shared_ptr<cirrt::PlanningRun> run;
+            /** Wall-clock seconds of the C++ part of plan(): the planner's entry, set-up and solve. */
+            double planningTime{0.0};
         };
 
         Eigen::Vector3d gravityOf(const cirrt::Problem &problem)
@@ -111,6 +114,7 @@ namespace cirrt_python
         Plan plan(const cirrt::Problem &problem, const std::string &planner, double time, std::optional<unsigned long> seed,
                   std::optional<long long> iterations, const nb::kwargs &params)
         {
+            const auto begin = std::chrono::steady_clock::now();
             if (!(time > 0.0) || !std::isfinite(time))
                 throw nb::value_error(("plan(): time must be a positive number of seconds, got " +
                                        nb::cast<std::string>(nb::repr(nb::float_(time))))
@@ -143,7 +147,7 @@ namespace cirrt_python
                     entry.parameterLines.push_back(0);
                 }
             }
-            Plan result{problem, nullptr};
+            Plan result{problem, nullptr, 0.0};
             cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, entry);
             SignalCheck signals;
             const std::optional<unsigned long> budget =
@@ -155,6 +159,7 @@ namespace cirrt_python
                 result.run = std::make_shared<cirrt::PlanningRun>(cirrt::solvePlanner(std::move(setup), ptc, seed));
             }
             signals.rethrow();
+            result.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             return result;
         }
 
@@ -421,6 +426,9 @@ namespace cirrt_python
                 "path"_a, "Write the plan file (what cirrt_plan --json writes).")
             .def_prop_ro(
                 "problem", [](const Plan &p) { return p.problem; }, "The problem planned.")
+            .def_ro("planning_time", &Plan::planningTime,
+                    "Wall-clock seconds plan() spent in the C++ library (the planner's set-up and solve): the rest "
+                    "of the call's time is the binding's overhead.")
             .def("__repr__", [](const Plan &p) { return "<Plan " + p.run->summary(p.problem.name) + ">"; });
 
         nb::class_<cirrt::Problem>(m, "Problem",

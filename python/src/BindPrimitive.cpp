@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,52 +31,68 @@ namespace cirrt_python
         using Vector3 = Eigen::Vector3d;
 
         /** f(t) of the primitive at every time of \e t: a (3,) array for a number, an (N, 3) array for N times. */
-        /** The times of \e t, each in [0, T] of the primitive (1e-12 T of slack). \throws nb::value_error. */
-        std::vector<double> primitiveTimes(const nb::handle &t, double T)
+        /** \e f(t) at every time of \e t (a number or a 1-D array of times in [0, T], 1e-12 T of slack), as
+            \e width numbers each: a float or a (width,) array for a number, an (N,) or (N, width) array for N
+            times. The times are read in place and the output is written once (no copies, no zeroing), without the
+            GIL. \throws nb::value_error for other shapes, NaN, or a time outside [0, T]. */
+        template <std::size_t width, typename F>
+        nb::object sample(const nb::handle &t, double T, F f)
         {
-            std::vector<double> times = toTimes(t, "t");
-            for (double &x : times)
+            const Times times(t, "t");
+            const std::size_t n = times.size();
+            // the output allocated by NumPy (its allocator keeps large arrays cheap), written once
+            nb::module_ numpy = nb::module_::import_("numpy");
+            nb::object result = times.scalar() ? (width == 1 ? numpy.attr("empty")(1) : numpy.attr("empty")(width))
+                                               : (width == 1 ? numpy.attr("empty")(n)
+                                                             : numpy.attr("empty")(nb::make_tuple(n, width)));
+            double *out = nb::cast<nb::ndarray<double, nb::c_contig, nb::device::cpu>>(result).data();
+            const double low = -1e-12 * T, high = T * (1.0 + 1e-12);
+            std::size_t bad = n;
             {
-                if (x < -1e-12 * T || x > T * (1.0 + 1e-12))
-                    throw nb::value_error(("t: every time must be in [0, duration] = [0, " + std::to_string(T) +
-                                           "], got " + std::to_string(x))
-                                              .c_str());
-                x = std::clamp(x, 0.0, T);
+                nb::gil_scoped_release release;
+                const double *in = times.data();
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const double x = in[i];
+                    if (!(x >= low && x <= high))  // NaN too
+                    {
+                        bad = i;
+                        break;
+                    }
+                    f(std::clamp(x, 0.0, T), out + width * i);
+                }
             }
-            return times;
+            if (bad < n && std::isnan(times.data()[bad]))
+                throw nb::value_error("t: a time is NaN");
+            if (bad < n)
+                throw nb::value_error(("t: every time must be in [0, duration] = [0, " + std::to_string(T) +
+                                       "], got " + std::to_string(times.data()[bad]))
+                                          .c_str());
+            if (times.scalar() && width == 1)
+                return nb::float_(out[0]);
+            return result;
         }
 
+        /** A vector-valued f(t) written as 3 numbers. */
         template <typename F>
         nb::object sampleVectors(const nb::handle &t, double T, F f)
         {
-            const std::vector<double> times = primitiveTimes(t, T);
-            std::vector<double> values(3 * times.size());
-            {
-                nb::gil_scoped_release release;
-                for (std::size_t i = 0; i < times.size(); ++i)
-                {
-                    const Vector3 v = f(times[i]);
-                    values[3 * i] = v.x();
-                    values[3 * i + 1] = v.y();
-                    values[3 * i + 2] = v.z();
-                }
-            }
-            if (nb::isinstance<nb::float_>(t) || nb::isinstance<nb::int_>(t))
-                return nb::cast(toArray(std::move(values), {3}));
-            return nb::cast(toArray(std::move(values), {times.size(), 3}));
+            // f copied in (with the primitive): the compiler then knows the output does not alias it
+            return sample<3>(t, T,
+                             [f](double s, double *out)
+                             {
+                                 const Vector3 v = f(s);
+                                 out[0] = v.x();
+                                 out[1] = v.y();
+                                 out[2] = v.z();
+                             });
         }
 
-        /** f(t) of the primitive at every time of \e t: a float for a number, an (N,) array for N times. */
+        /** A scalar f(t). */
         template <typename F>
         nb::object sampleScalars(const nb::handle &t, double T, F f)
         {
-            const std::vector<double> times = primitiveTimes(t, T);
-            std::vector<double> values(times.size());
-            for (std::size_t i = 0; i < times.size(); ++i)
-                values[i] = f(times[i]);
-            if (nb::isinstance<nb::float_>(t) || nb::isinstance<nb::int_>(t))
-                return nb::float_(values[0]);
-            return nb::cast(toArray(std::move(values), {times.size()}));
+            return sample<1>(t, T, [f](double s, double *out) { *out = f(s); });
         }
 
         std::string stateRepr(const cirrt::KinematicState &s)
@@ -159,22 +176,22 @@ namespace cirrt_python
                 "The end state.")
             .def(
                 "position", [](const Primitive &p, const nb::handle &t)
-                { return sampleVectors(t, p.getDuration(), [&p](double s) { return p.position(s); }); },
+                { return sampleVectors(t, p.getDuration(), [q = p](double s) { return q.position(s); }); },
                 "t"_a, nb::sig("def position(self, t: float | numpy.typing.ArrayLike) -> numpy.ndarray"),
                 "Position at time t in [0, duration]: a (3,) array for a number, an (N, 3) array for N times.")
             .def(
                 "velocity", [](const Primitive &p, const nb::handle &t)
-                { return sampleVectors(t, p.getDuration(), [&p](double s) { return p.velocity(s); }); },
+                { return sampleVectors(t, p.getDuration(), [q = p](double s) { return q.velocity(s); }); },
                 "t"_a, nb::sig("def velocity(self, t: float | numpy.typing.ArrayLike) -> numpy.ndarray"),
                 "Velocity at time t: a (3,) array for a number, an (N, 3) array for N times.")
             .def(
                 "acceleration", [](const Primitive &p, const nb::handle &t)
-                { return sampleVectors(t, p.getDuration(), [&p](double s) { return p.acceleration(s); }); },
+                { return sampleVectors(t, p.getDuration(), [q = p](double s) { return q.acceleration(s); }); },
                 "t"_a, nb::sig("def acceleration(self, t: float | numpy.typing.ArrayLike) -> numpy.ndarray"),
                 "Acceleration at time t: a (3,) array for a number, an (N, 3) array for N times.")
             .def(
                 "jerk", [](const Primitive &p, const nb::handle &t)
-                { return sampleVectors(t, p.getDuration(), [&p](double s) { return p.jerk(s); }); },
+                { return sampleVectors(t, p.getDuration(), [q = p](double s) { return q.jerk(s); }); },
                 "t"_a, nb::sig("def jerk(self, t: float | numpy.typing.ArrayLike) -> numpy.ndarray"),
                 "Jerk at time t: a (3,) array for a number, an (N, 3) array for N times.")
             .def(
@@ -182,7 +199,7 @@ namespace cirrt_python
                 [](const Primitive &p, const nb::handle &t, const nb::handle &gravity)
                 {
                     const Vector3 g = toVector(gravity, "gravity");
-                    return sampleScalars(t, p.getDuration(), [&p, &g](double s) { return p.thrust(s, g); });
+                    return sampleScalars(t, p.getDuration(), [q = p, g](double s) { return q.thrust(s, g); });
                 },
                 "t"_a, "gravity"_a = nb::make_tuple(0.0, 0.0, -9.81),
                 nb::sig("def thrust(self, t: float | numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike = "
@@ -193,7 +210,7 @@ namespace cirrt_python
                 [](const Primitive &p, const nb::handle &t, const nb::handle &gravity)
                 {
                     const Vector3 g = toVector(gravity, "gravity");
-                    return sampleScalars(t, p.getDuration(), [&p, &g](double s) { return p.bodyRateBound(s, g); });
+                    return sampleScalars(t, p.getDuration(), [q = p, g](double s) { return q.bodyRateBound(s, g); });
                 },
                 "t"_a, "gravity"_a = nb::make_tuple(0.0, 0.0, -9.81),
                 nb::sig("def body_rate_bound(self, t: float | numpy.typing.ArrayLike, gravity: numpy.typing.ArrayLike "

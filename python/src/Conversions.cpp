@@ -20,6 +20,13 @@ namespace cirrt_python
         return Array(data->data(), shape.size(), shape.begin(), owner);
     }
 
+    Array toArray(std::unique_ptr<double[]> values, std::initializer_list<std::size_t> shape)
+    {
+        double *data = values.release();
+        nb::capsule owner(data, [](void *p) noexcept { delete[] static_cast<double *>(p); });
+        return Array(data, shape.size(), shape.begin(), owner);
+    }
+
     nb::ndarray<nb::numpy, std::int64_t> toIndexArray(std::vector<std::int64_t> values)
     {
         auto *data = new std::vector<std::int64_t>(std::move(values));
@@ -63,20 +70,13 @@ namespace cirrt_python
         }
     }  // namespace
 
-    std::vector<double> toTimes(const nb::handle &t, const char *what)
+    Times::Times(const nb::handle &t, const char *what)
+      : array_(asDoubles(t, what)), scalar_(nb::cast<int>(nb::module_::import_("numpy").attr("ndim")(t)) == 0)
     {
-        using namespace nb::literals;
-        const auto a = asDoubles(t, what);
-        if (a.ndim() > 1)
+        if (array_.ndim() > 1)
             throw nb::value_error((std::string(what) + ": expected a number or a 1-D array of times, got an array of " +
-                                   std::to_string(a.ndim()) + " dimensions")
+                                   std::to_string(array_.ndim()) + " dimensions")
                                       .c_str());
-        const std::size_t n = a.ndim() == 0 ? 1 : a.shape(0);
-        std::vector<double> times(a.data(), a.data() + n);
-        for (double x : times)
-            if (std::isnan(x))
-                throw nb::value_error((std::string(what) + ": a time is NaN").c_str());
-        return times;
     }
 
     namespace

@@ -13,6 +13,7 @@
 #include <nanobind/ndarray.h>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,34 @@ namespace cirrt_python
     /** \brief A NumPy array of \e shape (at most 2 dimensions) holding \e values (row-major), moved in. */
     Array toArray(std::vector<double> values, std::initializer_list<std::size_t> shape);
 
+    /** \brief A NumPy array of \e shape holding \e values (row-major), moved in. */
+    Array toArray(std::unique_ptr<double[]> values, std::initializer_list<std::size_t> shape);
+
+    /** \brief Times given as a float or a 1-D array (anything NumPy converts to float64), read in place. \throws
+        nb::value_error naming \e what for other shapes. */
+    class Times
+    {
+    public:
+        Times(const nb::handle &t, const char *what);
+        const double *data() const
+        {
+            return array_.data();
+        }
+        std::size_t size() const
+        {
+            return array_.ndim() == 0 ? 1 : array_.shape(0);  // a 0-d array holds one number
+        }
+        /** \brief True when \e t was a number (or a 0-d array). */
+        bool scalar() const
+        {
+            return scalar_;
+        }
+
+    private:
+        nb::ndarray<const double, nb::c_contig, nb::device::cpu> array_;
+        bool scalar_{false};
+    };
+
     /** \brief A NumPy array of int64 that owns its data, of \e shape (1 dimension). */
     nb::ndarray<nb::numpy, std::int64_t> toIndexArray(std::vector<std::int64_t> values);
 
@@ -34,10 +63,6 @@ namespace cirrt_python
 
     /** \brief A (3,) array. */
     Array toArray(const Eigen::Vector3d &v);
-
-    /** \brief Times given as a float or a 1-D array of floats (anything NumPy converts: lists, arrays of any
-        float or integer dtype). \throws nb::value_error naming \e what for other shapes or NaN. */
-    std::vector<double> toTimes(const nb::handle &t, const char *what);
 
     /** \brief A 3-vector given as a sequence or array of 3 numbers (2 numbers: z = 0, for planar problems).
         \throws nb::value_error naming \e what and the shape for anything else. */

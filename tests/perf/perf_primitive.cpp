@@ -133,4 +133,31 @@ namespace
         state.SetItemsProcessed(state.iterations());
     }
     BENCHMARK(BM_MinimumPlaneDistance)->ComputeStatistics("min", minimum);
+
+    /** The C++ side of the Python package's benchmark (scripts/bench_python.py): position() of one primitive at
+        10^6 times spread over [0, T] into an (N, 3) buffer, as MinimumJerkPrimitive.position(t) does for an
+        array t. */
+    void BM_PositionAt1e6Times(benchmark::State &state)
+    {
+        const cirrt::MinimumJerkPrimitive p(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d::Zero(),
+                                            Eigen::Vector3d(2, 1, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                            2.0);
+        constexpr std::size_t n = 1000000;
+        std::vector<double> times(n), out(3 * n);
+        for (std::size_t i = 0; i < n; ++i)
+            times[i] = 2.0 * static_cast<double>(i) / static_cast<double>(n - 1);
+        for (auto _ : state)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const Eigen::Vector3d x = p.position(times[i]);
+                out[3 * i] = x.x();
+                out[3 * i + 1] = x.y();
+                out[3 * i + 2] = x.z();
+            }
+            benchmark::DoNotOptimize(out.data());
+            benchmark::ClobberMemory();
+        }
+    }
+    BENCHMARK(BM_PositionAt1e6Times)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", minimum);
 }  // namespace
