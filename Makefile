@@ -6,16 +6,44 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build test demo primitive-demo monte-carlo sim-demo room-map asan bench bench-scaling bench-sim clean
+.PHONY: all deps build python python-test bench-python test demo primitive-demo monte-carlo sim-demo room-map asan bench bench-scaling bench-sim clean
 
 all: build
 
 deps:
 	@./scripts/install-deps.sh
 
-build: deps
-	cmake --preset $(PRESET)
+# The Python package's virtual environment (Debian's NumPy and matplotlib seen through --system-site-packages) with
+# its build requirements and pytest from PyPI; pip install . into it builds the package (pyproject.toml).
+VENV := build/venv
+VENV_PYTHON := $(VENV)/bin/python
+
+$(VENV_PYTHON):
+	$(PYTHON) -m venv --system-site-packages $(VENV)
+	$(VENV)/bin/pip install --quiet "scikit-build-core>=0.10" "nanobind>=2.2,<4" pytest
+
+# The sanitizer build holds a development build of the Python module too (build/asan/python), which the Python
+# tests then run on with the sanitizers' runtime preloaded.
+ifeq ($(PRESET),asan)
+BUILD_NEEDS := $(VENV_PYTHON)
+CMAKE_ARGS := -DCIRRT_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(VENV_PYTHON))
+PYTEST_ENV := PYTHONPATH=$(abspath $(BUILD_DIR))/python ASAN_OPTIONS=detect_leaks=0 \
+	LD_PRELOAD="$(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)"
+endif
+
+build: deps $(BUILD_NEEDS)
+	cmake --preset $(PRESET) $(CMAKE_ARGS)
 	cmake --build --preset $(PRESET) -j $(JOBS)
+
+# pip install . into build/venv (its CMake build in build/python/ is kept, so that a second install is quick).
+python: deps $(VENV_PYTHON)
+	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(VENV)/bin/pip install --quiet --no-build-isolation .
+
+# The Python package's tests (tests/python) on the installed package, against this build's command-line tools;
+# with PRESET=asan on the sanitizer build's module.
+python-test: $(if $(filter asan,$(PRESET)),build,python)
+	cd build && $(PYTEST_ENV) CIRRT_TOOLS=$(abspath $(BUILD_DIR))/tools $(abspath $(VENV_PYTHON)) -m pytest -q \
+		-p no:cacheprovider $(abspath tests/python)
 
 # Planner Arena (PyPI's plannerarena) in a virtual environment, for the test that loads our database with it.
 PLANNERARENA := build/plannerarena/bin/plannerarena
@@ -26,6 +54,7 @@ $(PLANNERARENA):
 
 test: build $(PLANNERARENA)
 	ctest --preset $(PRESET) -j $(JOBS)
+	@$(MAKE) --no-print-directory python-test PRESET=$(PRESET)
 
 # The paper's two scenes, collision-inclusive (CIRRTstar) against collision-exclusive (CERRTstar): the tunnel after
 # 0.1 s of planning side by side (Fig. 5: regular nodes green, collision nodes red, trajectory blue, contacts
@@ -88,6 +117,11 @@ asan:
 # Google Benchmark micro benchmarks (release build).
 bench: build
 	$(BUILD_DIR)/tests/perf/cirrt_perf --benchmark_min_time=1
+
+# The Python package's benchmark: plan()'s overhead over the C++ planner, the vectorised primitive against the C++
+# loop (the README's table).
+bench-python: build python
+	$(VENV_PYTHON) scripts/bench_python.py $(BUILD_DIR)/tests/perf/cirrt_perf
 
 # The scaling benchmark: CIRRTstar on three problems for SCALING_TIME s (one thread per run, two runs at a time),
 # SCALING_SEEDS seeds, the neighbour index on (from the first node), off, and as by default; tree size, iterations per second and best trajectory time

@@ -24,6 +24,9 @@ packages=(
     ompl-demos python3-venv
     # plots (Debian's /usr/bin/python3 with matplotlib)
     python3 python3-matplotlib
+    # the Python package (pip install .: the headers to build its module; NumPy, which it returns arrays of);
+    # scikit-build-core, nanobind and pytest come from PyPI into build/venv
+    python3-dev python3-numpy
     # integration tests (tests/integration): a one-node Slurm cluster for the documented array job, and headless
     # Chromium to load Planner Arena's page
     munge slurmctld slurmd slurm-client chromium

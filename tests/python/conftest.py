@@ -26,3 +26,9 @@ def cirrt_plan():
         return subprocess.run([str(tool), *map(str, args)], capture_output=True, text=True, timeout=600)
 
     return run
+
+
+def pytest_report_header(config):
+    import cirrt
+
+    return f"cirrt from {pathlib.Path(cirrt.__file__).parent}"
