@@ -87,6 +87,7 @@ namespace cirrt_python
                         toVector(center, "center"), toVector(size, "size"), toVector(rpy, "rpy")));
                 },
                 "center"_a, "size"_a, "rpy"_a = nb::make_tuple(0.0, 0.0, 0.0), "name"_a = "",
+                nb::sig("def add_box(self, center: numpy.typing.ArrayLike, size: numpy.typing.ArrayLike, rpy: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), name: str = '') -> int"),
                 "Add a box (edge lengths size, rotated by roll, pitch, yaw); returns its index.")
             .def(
                 "add_sphere",
@@ -96,7 +97,8 @@ namespace cirrt_python
                         name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
                         toVector(center, "center"), radius));
                 },
-                "center"_a, "radius"_a, "name"_a = "", "Add a sphere; returns its index.")
+                "center"_a, "radius"_a, "name"_a = "",
+                nb::sig("def add_sphere(self, center: numpy.typing.ArrayLike, radius: float, name: str = '') -> int"), "Add a sphere; returns its index.")
             .def(
                 "add_convex",
                 [](cirrt::World &w, const nb::handle &vertices, const std::string &name)
@@ -112,7 +114,8 @@ namespace cirrt_python
                 "set_bounds",
                 [](cirrt::World &w, const nb::handle &low, const nb::handle &high)
                 { w.setBounds(Eigen::AlignedBox3d(toVector(low, "low"), toVector(high, "high"))); },
-                "low"_a, "high"_a, "Set the workspace box.")
+                "low"_a, "high"_a,
+                nb::sig("def set_bounds(self, low: numpy.typing.ArrayLike, high: numpy.typing.ArrayLike) -> None"), "Set the workspace box.")
             .def_prop_ro(
                 "bounds",
                 [](const cirrt::World &w) -> nb::object
@@ -204,6 +207,7 @@ namespace cirrt_python
                 [](const cirrt::RestitutionCollisionModel &model, const cirrt::KinematicState &pre,
                    const nb::handle &normal) { return model.postCollisionState(pre, toVector(normal, "normal")); },
                 "pre"_a, "normal"_a,
+                nb::sig("def post_collision_state(self, pre: State, normal: numpy.typing.ArrayLike) -> State | None"),
                 "The state just after a contact with outward normal n, or None when the impact is not survivable.")
             .def_prop_ro("restitution", &cirrt::RestitutionCollisionModel::getRestitution)
             .def_prop_ro("kappa", &cirrt::RestitutionCollisionModel::getKappa)

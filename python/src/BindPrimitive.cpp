@@ -119,6 +119,9 @@ namespace cirrt_python
                 },
                 "position"_a = nb::make_tuple(0.0, 0.0, 0.0), "velocity"_a = nb::make_tuple(0.0, 0.0, 0.0),
                 "acceleration"_a = nb::make_tuple(0.0, 0.0, 0.0),
+                nb::sig("def __init__(self, position: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), velocity: "
+                        "numpy.typing.ArrayLike = (0.0, 0.0, 0.0), acceleration: numpy.typing.ArrayLike = "
+                        "(0.0, 0.0, 0.0)) -> None"),
                 "A state from 3 numbers each (2 numbers: z = 0).")
             .def_prop_rw(
                 "position", [](const cirrt::KinematicState &s) { return toArray(s.position); },
@@ -231,6 +234,8 @@ namespace cirrt_python
                                                          toVector(gravity, "gravity")); },
                 "thrust_min"_a, "thrust_max"_a, "rate_max"_a, "min_section"_a = 0.002,
                 "gravity"_a = nb::make_tuple(0.0, 0.0, -9.81),
+                nb::sig("def __init__(self, thrust_min: float, thrust_max: float, rate_max: float, min_section: float "
+                        "= 0.002, gravity: numpy.typing.ArrayLike = (0.0, 0.0, -9.81)) -> None"),
                 "Thrust in [thrust_min, thrust_max] m/s^2 (mass-normalised), body rate at most rate_max rad/s, "
                 "sections no shorter than min_section s. Raises ValueError for bad limits.")
             .def(

@@ -157,9 +157,12 @@ def test_parameters_reach_the_planner(tunnel):
 
 
 def test_stock_planners_plan_too(tunnel):
+    # OMPL's planners draw from OMPL's global seed: only what does not depend on the samples is checked
     plan = tunnel.plan("geometric_rrt", time=600, iterations=300)
-    assert plan.planner == "geometric_RRT" and len(plan.tree) > 1
-    assert plan.figures["collision_nodes"] == 0
+    assert plan.planner == "geometric_RRT" and len(plan.tree) >= 1
+    assert plan.figures["collision_nodes"] == 0 and plan.figures["nodes"] == len(plan.tree)
+    roots = plan.tree.positions[plan.tree.parents == -1]
+    assert any(np.array_equal(r, tunnel.start.position) for r in roots)
 
 
 def test_the_gil_is_released_while_planning(tunnel):
