@@ -92,6 +92,16 @@ namespace cirrt_python
             return tree;
         }
 
+        /** One component of the tree's states as an (N, 3) array. */
+        Array column(const Tree &tree, Eigen::Vector3d cirrt::KinematicState::*component)
+        {
+            std::vector<Eigen::Vector3d> v;
+            v.reserve(tree.states.size());
+            for (const cirrt::KinematicState &s : tree.states)
+                v.push_back(s.*component);
+            return toArray(v);
+        }
+
         /** The plan file cirrt_plan --json writes, as text (the same bytes: 2-space indent, final newline). */
         std::string planText(const Plan &plan)
         {
@@ -276,33 +286,15 @@ namespace cirrt_python
             .def_ro("primitive", &cirrt::TrajectorySegment::primitive,
                     "The MinimumJerkPrimitive (its time runs from 0 at t0).")
             .def_prop_ro(
-                "start",
-                [](const cirrt::TrajectorySegment &s)
-                {
-                    const auto &p = s.primitive;
-                    return cirrt::KinematicState{p.position(0.0), p.velocity(0.0), p.acceleration(0.0)};
-                },
+                "start", [](const cirrt::TrajectorySegment &s) { return stateAt(s.primitive, 0.0); },
                 "The start state.")
             .def_prop_ro(
-                "end",
-                [](const cirrt::TrajectorySegment &s)
-                {
-                    const auto &p = s.primitive;
-                    const double T = p.getDuration();
-                    return cirrt::KinematicState{p.position(T), p.velocity(T), p.acceleration(T)};
-                },
+                "end", [](const cirrt::TrajectorySegment &s)
+                { return stateAt(s.primitive, s.primitive.getDuration()); },
                 "The end state (before the contact when it ends in one).")
             .def_prop_ro(
                 "coefficients",
-                [](const cirrt::TrajectorySegment &s)
-                {
-                    const auto c = s.primitive.getPositionCoefficients();
-                    std::vector<double> values(18);
-                    for (int i = 0; i < 3; ++i)
-                        for (int k = 0; k < 6; ++k)
-                            values[6 * i + k] = c(i, k);
-                    return toArray(std::move(values), {3, 6});
-                },
+                [](const cirrt::TrajectorySegment &s) { return coefficientsArray(s.primitive); },
                 "Position polynomial, a (3, 6) array: p_i(t) = sum_k c[i, k] (t - t0)^k.", nb::rv_policy::move)
             .def_ro("ends_in_collision", &cirrt::TrajectorySegment::endsInCollision,
                     "True when the segment ends in a contact.");
@@ -346,31 +338,13 @@ namespace cirrt_python
 
         nb::class_<Tree>(m, "Tree", "The planner's tree as arrays (one row per node, in the planner data's order).")
             .def_prop_ro(
-                "positions", [](const Tree &t)
-                {
-                    std::vector<Eigen::Vector3d> v;
-                    for (const auto &s : t.states)
-                        v.push_back(s.position);
-                    return toArray(v);
-                },
+                "positions", [](const Tree &t) { return column(t, &cirrt::KinematicState::position); },
                 "Node positions, (N, 3).", nb::rv_policy::move)
             .def_prop_ro(
-                "velocities", [](const Tree &t)
-                {
-                    std::vector<Eigen::Vector3d> v;
-                    for (const auto &s : t.states)
-                        v.push_back(s.velocity);
-                    return toArray(v);
-                },
+                "velocities", [](const Tree &t) { return column(t, &cirrt::KinematicState::velocity); },
                 "Node velocities, (N, 3).", nb::rv_policy::move)
             .def_prop_ro(
-                "accelerations", [](const Tree &t)
-                {
-                    std::vector<Eigen::Vector3d> v;
-                    for (const auto &s : t.states)
-                        v.push_back(s.acceleration);
-                    return toArray(v);
-                },
+                "accelerations", [](const Tree &t) { return column(t, &cirrt::KinematicState::acceleration); },
                 "Node accelerations, (N, 3).", nb::rv_policy::move)
             .def_prop_ro(
                 "times", [](const Tree &t) { return toArray(t.times, {t.times.size()}); }, "Node times (s), (N,).", nb::rv_policy::move)

@@ -155,27 +155,13 @@ namespace cirrt_python
             .def_prop_ro("cost", &Primitive::getCost, "Jerk cost: the integral of |j(t)|^2 over [0, T] (Eq. 1).")
             .def_prop_ro(
                 "coefficients",
-                [](const Primitive &p)
-                {
-                    const Primitive::Coefficients c = p.getPositionCoefficients();
-                    std::vector<double> values(18);
-                    for (int i = 0; i < 3; ++i)
-                        for (int k = 0; k < 6; ++k)
-                            values[6 * i + k] = c(i, k);
-                    return toArray(std::move(values), {3, 6});
-                },
+                [](const Primitive &p) { return coefficientsArray(p); },
                 "Position polynomial coefficients, a (3, 6) array: row i is axis i, column k the coefficient of t^k.", nb::rv_policy::move)
             .def_prop_ro(
-                "start", [](const Primitive &p)
-                { return cirrt::KinematicState{p.position(0.0), p.velocity(0.0), p.acceleration(0.0)}; },
+                "start", [](const Primitive &p) { return stateAt(p, 0.0); },
                 "The start state.")
             .def_prop_ro(
-                "end",
-                [](const Primitive &p)
-                {
-                    const double T = p.getDuration();
-                    return cirrt::KinematicState{p.position(T), p.velocity(T), p.acceleration(T)};
-                },
+                "end", [](const Primitive &p) { return stateAt(p, p.getDuration()); },
                 "The end state.")
             .def(
                 "position", [](const Primitive &p, const nb::handle &t)

@@ -27,6 +27,16 @@ namespace cirrt_python
         return Array(data, shape.size(), shape.begin(), owner);
     }
 
+    Array coefficientsArray(const cirrt::MinimumJerkPrimitive &p)
+    {
+        const cirrt::MinimumJerkPrimitive::Coefficients c = p.getPositionCoefficients();
+        std::vector<double> values(18);
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 6; ++k)
+                values[6 * i + k] = c(i, k);
+        return toArray(std::move(values), {3, 6});
+    }
+
     nb::ndarray<nb::numpy, std::int64_t> toIndexArray(std::vector<std::int64_t> values)
     {
         auto *data = new std::vector<std::int64_t>(std::move(values));
