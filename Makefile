@@ -22,12 +22,19 @@ $(VENV_PYTHON):
 	$(PYTHON) -m venv --system-site-packages $(VENV)
 	$(VENV)/bin/pip install --quiet "scikit-build-core>=0.10" "nanobind>=2.2,<4" pytest
 
-# The sanitizer build holds a development build of the Python module too (build/asan/python), which the Python
-# tests then run on with the sanitizers' runtime preloaded.
-ifeq ($(PRESET),asan)
+# Other presets (asan, debug) hold a development build of the Python module (build/<preset>/python), which the
+# Python tests then run on, so that it is compared with that build's tools; the sanitizer build runs Python with
+# the sanitizers' runtime preloaded (and leak checks off: CPython does not free everything at exit).
+ifneq ($(PRESET),release)
 BUILD_NEEDS := $(VENV_PYTHON)
 CMAKE_ARGS := -DCIRRT_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(VENV_PYTHON))
-PYTEST_ENV := PYTHONPATH=$(abspath $(BUILD_DIR))/python ASAN_OPTIONS=detect_leaks=0 \
+PYTEST_ENV := PYTHONPATH=$(abspath $(BUILD_DIR))/python
+PYTEST_NEEDS := build
+else
+PYTEST_NEEDS := build python
+endif
+ifeq ($(PRESET),asan)
+PYTEST_ENV += ASAN_OPTIONS=detect_leaks=0 \
 	LD_PRELOAD="$(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)"
 endif
 
@@ -39,9 +46,9 @@ build: deps $(BUILD_NEEDS)
 python: deps $(VENV_PYTHON)
 	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(VENV)/bin/pip install --quiet --no-build-isolation .
 
-# The Python package's tests (tests/python) on the installed package, against this build's command-line tools;
-# with PRESET=asan on the sanitizer build's module.
-python-test: $(if $(filter asan,$(PRESET)),build,python)
+# The Python package's tests (tests/python) on the installed package (other presets: on their module), against
+# this build's command-line tools.
+python-test: $(PYTEST_NEEDS)
 	cd build && $(PYTEST_ENV) CIRRT_TOOLS=$(abspath $(BUILD_DIR))/tools $(abspath $(VENV_PYTHON)) -m pytest -q \
 		-p no:cacheprovider $(abspath tests/python)
 

@@ -67,10 +67,11 @@ namespace cirrt_python
 
     void bindCollision(nb::module_ &m)
     {
-        nb::class_<cirrt::World>(m, "World",
+        nb::class_<cirrt::World>(m, "World", nb::dynamic_attr(),
                                  "The obstacles a multicopter flies among (convex boxes, spheres and hulls, and "
                                  "OctoMap occupancy maps as merged boxes) and an optional workspace box. Queries go "
-                                 "through FCL's broad phase (a dynamic AABB tree).")
+                                 "through FCL's broad phase (a dynamic AABB tree). A world is built, then read: once "
+                                 "a RapidCollisionDetector holds it, or it is a Problem's, it cannot change.")
             .def(nb::init<>(), "An empty world.")
             .def_static("load", &cirrt::World::load, "path"_a,
                         "Read a world file: YAML (README 'World files') or an OctoMap (.bt, .ot). Raises "
@@ -82,6 +83,7 @@ namespace cirrt_python
                 [](cirrt::World &w, const nb::handle &center, const nb::handle &size, const nb::handle &rpy,
                    const std::string &name)
                 {
+                    requireMutable(w);
                     return w.addObstacle(cirrt::ConvexObstacle::box(
                         name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
                         toVector(center, "center"), toVector(size, "size"), toVector(rpy, "rpy")));
@@ -93,6 +95,7 @@ namespace cirrt_python
                 "add_sphere",
                 [](cirrt::World &w, const nb::handle &center, double radius, const std::string &name)
                 {
+                    requireMutable(w);
                     return w.addObstacle(cirrt::ConvexObstacle::sphere(
                         name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
                         toVector(center, "center"), radius));
@@ -103,6 +106,7 @@ namespace cirrt_python
                 "add_convex",
                 [](cirrt::World &w, const nb::handle &vertices, const std::string &name)
                 {
+                    requireMutable(w);
                     return w.addObstacle(cirrt::ConvexObstacle::hull(
                         name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
                         toVectors(vertices, "vertices")));
@@ -113,7 +117,10 @@ namespace cirrt_python
             .def(
                 "set_bounds",
                 [](cirrt::World &w, const nb::handle &low, const nb::handle &high)
-                { w.setBounds(Eigen::AlignedBox3d(toVector(low, "low"), toVector(high, "high"))); },
+                {
+                    requireMutable(w);
+                    w.setBounds(Eigen::AlignedBox3d(toVector(low, "low"), toVector(high, "high")));
+                },
                 "low"_a, "high"_a,
                 nb::sig("def set_bounds(self, low: numpy.typing.ArrayLike, high: numpy.typing.ArrayLike) -> None"), "Set the workspace box.")
             .def_prop_ro(
@@ -138,13 +145,13 @@ namespace cirrt_python
                 },
                 "The obstacles as dicts: name, type ('box', 'sphere', 'convex') and the shape's values.")
             .def(
-                "obstacle_name", [](const cirrt::World &w, std::size_t i)
+                "obstacle_name", [](const cirrt::World &w, long long i)
                 {
-                    if (i >= w.getObstacleCount())
+                    if (i < 0 || static_cast<unsigned long long>(i) >= w.getObstacleCount())
                         throw nb::index_error(("obstacle index " + std::to_string(i) + " out of range (" +
                                                std::to_string(w.getObstacleCount()) + " obstacles)")
                                                   .c_str());
-                    return w.getObstacle(i).getName();
+                    return w.getObstacle(static_cast<std::size_t>(i)).getName();
                 },
                 "index"_a, "The name of obstacle index.");
 
@@ -169,7 +176,11 @@ namespace cirrt_python
             .def(
                 "__init__",
                 [](cirrt::RapidCollisionDetector *d, std::shared_ptr<cirrt::World> world, double radius, double tolerance)
-                { new (d) cirrt::RapidCollisionDetector(std::move(world), radius, tolerance); },
+                {
+                    new (d) cirrt::RapidCollisionDetector(world, radius, tolerance);
+                    if (const nb::handle self = nb::find(world.get()); self.is_valid())
+                        markInUse(self);  // first_contact() reads it without the GIL
+                },
                 "world"_a, "vehicle_radius"_a = 0.0, "time_tolerance"_a = 1e-3,
                 "A detector for a vehicle of the given radius, contact times within time_tolerance seconds.")
             .def(

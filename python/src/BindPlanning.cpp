@@ -11,7 +11,9 @@
 #include "Interrupt.h"
 
 #include "cirrt/io/ProblemFile.h"
+#include "cirrt/primitive/Format.h"
 #include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/PlanningRun.h"
 #include "cirrt/setup/ProblemSetup.h"
@@ -24,10 +26,14 @@
 #include <nanobind/stl/vector.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <utility>
@@ -102,9 +108,20 @@ namespace cirrt_python
             return toArray(v);
         }
 
+        /** cirrt_plan's refusal to write a control planner's plan as minimum-jerk trajectories. */
+        void requireMinimumJerk(const Plan &plan, const char *what)
+        {
+            if (cirrt::isControlPlanner(plan.run->setup.type))
+                throw nb::value_error((std::string(what) + ": control planner '" + plan.run->setup.type +
+                                       "' returns piecewise-constant jerk, not minimum-jerk trajectories (its figures "
+                                       "and tree are in the Plan; cirrt_benchmark compares it)")
+                                          .c_str());
+        }
+
         /** The plan file cirrt_plan --json writes, as text (the same bytes: 2-space indent, final newline). */
         std::string planText(const Plan &plan)
         {
+            requireMinimumJerk(plan, "Plan.to_json");
             const cirrt::PlanningRun &run = *plan.run;
             const nlohmann::json json = cirrt::planToJson(plan.problem, run.setup.si, run.trajectory.get(),
                                                           run.setup.planner->getName(), run.solved, *run.tree);
@@ -112,35 +129,77 @@ namespace cirrt_python
         }
 
         /** A planner parameter given in Python as the text OMPL's setParam() reads. */
-        std::string parameterText(const nb::handle &value)
+        std::string parameterText(const std::string &name, const nb::handle &value)
         {
-            if (nb::isinstance<nb::bool_>(value))
-                return nb::cast<bool>(value) ? "1" : "0";
-            if (nb::isinstance<nb::float_>(value))
-                return nb::cast<std::string>(nb::repr(value));
+            const nb::module_ numpy = nb::module_::import_("numpy");
+            if (nb::isinstance<nb::bool_>(value) || nb::isinstance(value, numpy.attr("bool_")))
+                return nb::cast<bool>(nb::bool_(value)) ? "1" : "0";
+            if (value.is_none())
+                throw nb::value_error(("plan(): parameter '" + name + "' = None: expected a value").c_str());
+            if (nb::isinstance<nb::float_>(value) || nb::isinstance(value, numpy.attr("floating")))
+                return nb::cast<std::string>(nb::repr(nb::float_(value)));
             return nb::cast<std::string>(nb::str(value));
         }
 
-        Plan plan(const cirrt::Problem &problem, const std::string &planner, double time, std::optional<unsigned long> seed,
-                  std::optional<long long> iterations, const nb::kwargs &params)
+        /** An integer argument in [0, \e max] (Python int or NumPy integer); None gives nothing. */
+        std::optional<unsigned long long> count(const nb::handle &value, const char *what, unsigned long long min,
+                                                unsigned long long max)
+        {
+            if (value.is_none())
+                return std::nullopt;
+            const nb::module_ numpy = nb::module_::import_("numpy");
+            if (nb::isinstance<nb::bool_>(value) ||
+                !(nb::isinstance<nb::int_>(value) || nb::isinstance(value, numpy.attr("integer"))))
+                throw nb::value_error(("plan(): " + std::string(what) + " must be an integer or None, got " +
+                                       nb::cast<std::string>(nb::repr(value)))
+                                          .c_str());
+            const nb::int_ i(value);
+            int overflow = 0;
+            const long long x = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+            if (overflow != 0 || x < 0 || static_cast<unsigned long long>(x) < min ||
+                static_cast<unsigned long long>(x) > max)
+                throw nb::value_error(("plan(): " + std::string(what) + " must be in [" + std::to_string(min) + ", " +
+                                       std::to_string(max) + "], got " + nb::cast<std::string>(nb::repr(value)))
+                                          .c_str());
+            return static_cast<unsigned long long>(x);
+        }
+
+        /** OMPL's global seed set to \e seed for the RNGs created from now on (those of a new planner and its
+            space): OMPL reseeds its seed generator even after RNGs exist, but logs an error then, which is kept quiet.
+            cirrt_plan --seed seeds it before any RNG exists, so the planners' RNGs get the same seeds. */
+        void seedOmpl(unsigned long long seed)
+        {
+            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+            ompl::msg::setLogLevel(level);
+        }
+
+        Plan plan(const cirrt::Problem &problem, const std::string &planner, double time, const nb::handle &seedArg,
+                  const nb::handle &iterationsArg, const nb::kwargs &params)
         {
             const auto begin = std::chrono::steady_clock::now();
-            if (!(time > 0.0) || !std::isfinite(time))
-                throw nb::value_error(("plan(): time must be a positive number of seconds, got " +
+            if (!(time >= 1e-3 && time <= 1e6))  // cirrt_plan --time's range (NaN too)
+                throw nb::value_error(("plan(): time must be in [0.001, 1e6] seconds, got " +
                                        nb::cast<std::string>(nb::repr(nb::float_(time))))
                                           .c_str());
-            if (iterations && *iterations <= 0)
-                throw nb::value_error(
-                    ("plan(): iterations must be positive, got " + std::to_string(*iterations)).c_str());
+            const std::optional<unsigned long long> seed = count(seedArg, "seed", 0, 999999999999999999ULL);
+            const std::optional<unsigned long long> iterations =
+                count(iterationsArg, "iterations", 1, 999999999999999999ULL);
             cirrt::PlannerEntry entry = cirrt::findPlannerEntry(problem, planner);
             for (const auto &[key, value] : params)
             {
-                const std::string name = nb::cast<std::string>(key), text = parameterText(value);
+                const std::string name = nb::cast<std::string>(key);
                 if (name == "name")
                 {
-                    entry.name = text;
+                    if (!nb::isinstance<nb::str>(value) || nb::cast<std::string>(value).empty())
+                        throw nb::value_error(("plan(): name must be a non-empty string, got " +
+                                               nb::cast<std::string>(nb::repr(value)))
+                                                  .c_str());
+                    entry.name = nb::cast<std::string>(value);
                     continue;
                 }
+                const std::string text = parameterText(name, value);
                 bool replaced = false;
                 for (std::size_t k = 0; k < entry.parameters.size(); ++k)
                     if (entry.parameters[k].first == name)
@@ -157,16 +216,20 @@ namespace cirrt_python
                     entry.parameterLines.push_back(0);
                 }
             }
+            if (seed)
+                seedOmpl(*seed);
             Plan result{problem, nullptr, 0.0};
             cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, entry);
             SignalCheck signals;
             const std::optional<unsigned long> budget =
                 iterations ? std::optional<unsigned long>(static_cast<unsigned long>(*iterations)) : std::nullopt;
+            const std::optional<unsigned long> planSeed =
+                seed ? std::optional<unsigned long>(static_cast<unsigned long>(*seed)) : std::nullopt;
             const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
                 cirrt::planningBudget(*setup.planner, time, budget), signals.condition());
             {
                 nb::gil_scoped_release release;
-                result.run = std::make_shared<cirrt::PlanningRun>(cirrt::solvePlanner(std::move(setup), ptc, seed));
+                result.run = std::make_shared<cirrt::PlanningRun>(cirrt::solvePlanner(std::move(setup), ptc, planSeed));
             }
             signals.rethrow();
             result.planningTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -187,42 +250,71 @@ namespace cirrt_python
             return d;
         }
 
+        /** An empty NumPy array of doubles or int64 of \e shape, and its data. */
+        template <typename T>
+        std::pair<nb::object, T *> emptyArray(const nb::module_ &numpy, nb::object shape, const char *dtype)
+        {
+            nb::object array = numpy.attr("empty")(shape, "dtype"_a = dtype);
+            return {array, nb::cast<nb::ndarray<T, nb::c_contig, nb::device::cpu>>(array).data()};
+        }
+
+        /** The samples as NumPy arrays, written in place without the GIL (no intermediate copy). */
         nb::dict samples(const Trajectory &trajectory, double dt)
         {
-            std::vector<cirrt::TrajectorySample> rows;
+            constexpr std::size_t maxSamples = 10000000;
+            const std::size_t n = cirrt::countTrajectorySamples(*trajectory.path, dt);
+            if (n > maxSamples)
+                throw nb::value_error(("sample(): dt = " + cirrt::formatNumber(dt) + " s gives " + std::to_string(n) +
+                                       " samples of the " + cirrt::formatNumber(trajectory.path->getDuration()) +
+                                       " s trajectory, more than 10^7 (about 140 bytes each)")
+                                          .c_str());
+            const nb::module_ numpy = nb::module_::import_("numpy");
+            const nb::object vectors = nb::make_tuple(n, 3), scalars = nb::make_tuple(n);
+            auto [t, tData] = emptyArray<double>(numpy, scalars, "float64");
+            auto [p, pData] = emptyArray<double>(numpy, vectors, "float64");
+            auto [v, vData] = emptyArray<double>(numpy, vectors, "float64");
+            auto [a, aData] = emptyArray<double>(numpy, vectors, "float64");
+            auto [j, jData] = emptyArray<double>(numpy, vectors, "float64");
+            auto [thrust, thrustData] = emptyArray<double>(numpy, scalars, "float64");
+            auto [rate, rateData] = emptyArray<double>(numpy, scalars, "float64");
+            auto [segment, segmentData] = emptyArray<std::int64_t>(numpy, scalars, "int64");
+            auto [collision, collisionData] = emptyArray<std::int64_t>(numpy, scalars, "int64");
+            std::size_t i = 0;
             {
                 nb::gil_scoped_release release;
-                rows = cirrt::sampleTrajectory(*trajectory.path, dt, trajectory.gravity);
+                cirrt::visitTrajectorySamples(*trajectory.path, dt, trajectory.gravity,
+                                              [&](const cirrt::TrajectorySample &r)
+                                              {
+                                                  if (i == n)
+                                                      return;  // cannot happen: countTrajectorySamples() agrees
+                                                  tData[i] = r.t;
+                                                  for (int k = 0; k < 3; ++k)
+                                                  {
+                                                      pData[3 * i + k] = r.state.position[k];
+                                                      vData[3 * i + k] = r.state.velocity[k];
+                                                      aData[3 * i + k] = r.state.acceleration[k];
+                                                      jData[3 * i + k] = r.jerk[k];
+                                                  }
+                                                  thrustData[i] = r.thrust;
+                                                  rateData[i] = r.bodyRateBound;
+                                                  segmentData[i] = static_cast<std::int64_t>(r.segment);
+                                                  collisionData[i] = r.contacts;
+                                                  ++i;
+                                              });
             }
-            const std::size_t n = rows.size();
-            std::vector<double> t(n), p(3 * n), v(3 * n), a(3 * n), j(3 * n), thrust(n), rate(n);
-            std::vector<std::int64_t> segment(n), collision(n);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const cirrt::TrajectorySample &r = rows[i];
-                t[i] = r.t;
-                for (int k = 0; k < 3; ++k)
-                {
-                    p[3 * i + k] = r.state.position[k];
-                    v[3 * i + k] = r.state.velocity[k];
-                    a[3 * i + k] = r.state.acceleration[k];
-                    j[3 * i + k] = r.jerk[k];
-                }
-                thrust[i] = r.thrust;
-                rate[i] = r.bodyRateBound;
-                segment[i] = static_cast<std::int64_t>(r.segment);
-                collision[i] = r.contacts;
-            }
+            if (i != n)
+                throw std::logic_error("sample(): " + std::to_string(i) + " samples for " + std::to_string(n) +
+                                       " counted");
             nb::dict d;
-            d["t"] = toArray(std::move(t), {n});
-            d["p"] = toArray(std::move(p), {n, 3});
-            d["v"] = toArray(std::move(v), {n, 3});
-            d["a"] = toArray(std::move(a), {n, 3});
-            d["j"] = toArray(std::move(j), {n, 3});
-            d["thrust"] = toArray(std::move(thrust), {n});
-            d["body_rate_bound"] = toArray(std::move(rate), {n});
-            d["segment"] = toIndexArray(std::move(segment));
-            d["collision"] = toIndexArray(std::move(collision));
+            d["t"] = t;
+            d["p"] = p;
+            d["v"] = v;
+            d["a"] = a;
+            d["j"] = j;
+            d["thrust"] = thrust;
+            d["body_rate_bound"] = rate;
+            d["segment"] = segment;
+            d["collision"] = collision;
             return d;
         }
 
@@ -233,9 +325,10 @@ namespace cirrt_python
             {
                 json = nlohmann::json::parse(text);
             }
-            catch (const nlohmann::json::parse_error &e)
+            catch (const nlohmann::json::exception &e)  // a syntax error, or a number out of the double range
             {
-                throw nb::value_error((std::string("Trajectory.from_json: not JSON: ") + e.what()).c_str());
+                // ompl::Exception: its translation keeps bytes of the text that are not UTF-8 as escapes
+                throw ompl::Exception(std::string("Trajectory.from_json: not JSON: ") + e.what());
             }
             if (!json.is_object() || !json.contains("format") || json["format"] != cirrt::TRAJECTORY_JSON_FORMAT)
                 throw nb::value_error((std::string("Trajectory.from_json: format: expected '") +
@@ -312,7 +405,14 @@ namespace cirrt_python
             .def_prop_ro(
                 "contacts", [](const Trajectory &t) { return t.path->getCollisions(); }, "The contacts, in time order.")
             .def(
-                "state", [](const Trajectory &t, double time) { return t.path->stateAt(time); }, "t"_a,
+                "state",
+                [](const Trajectory &t, double time)
+                {
+                    if (std::isnan(time))
+                        throw nb::value_error("Trajectory.state: t is NaN");
+                    return t.path->stateAt(time);
+                },
+                "t"_a,
                 "The state at trajectory time t (clamped to the trajectory; after a contact, the post-collision "
                 "state).")
             .def("sample", &samples, "dt"_a = 0.01,
@@ -365,11 +465,15 @@ namespace cirrt_python
         nb::class_<Plan>(m, "Plan", "The result of Problem.plan(): what cirrt_plan prints and writes.")
             .def_prop_ro(
                 "solved", [](const Plan &p) { return p.run->solved || p.run->approximate; },
-                "True when the planner found a solution, exact or approximate.")
+                "True when the planner found a solution, exact or approximate (OMPL's bool(PlannerStatus)); see exact.")
             .def_prop_ro(
                 "exact", [](const Plan &p) { return p.run->solved; },
-                "True for an exact solution (CIRRTstar: the goal reached; OMPL's planners: within goal.threshold): "
-                "cirrt_plan's 'solved' and exit status 0.")
+                "True for an exact solution (CIRRTstar: the goal reached; OMPL's planners: within goal.threshold). This "
+                "is what cirrt_plan calls 'solved' (figures['status'], the summary line, exit status 0) and the plan "
+                "file's \"solved\".")
+            .def_prop_ro(
+                "approximate", [](const Plan &p) { return p.run->approximate; },
+                "True when the solution is only approximate (figures['status'] == 'approximate').")
             .def_prop_ro(
                 "planner", [](const Plan &p) { return p.run->setup.logName; },
                 "The planner's name in benchmark logs ('CIRRTstar', 'geometric_RRTstar', ...).")
@@ -377,12 +481,14 @@ namespace cirrt_python
                 "trajectory",
                 [](const Plan &p) -> std::optional<Trajectory>
                 {
+                    requireMinimumJerk(p, "Plan.trajectory");
                     if (!p.run->trajectory)
                         return std::nullopt;
                     return Trajectory{p.run->trajectory, p.run->setup.planner->getName(), p.run->solved,
                                       gravityOf(p.problem)};
                 },
-                "The best trajectory, or None.")
+                "The best trajectory, or None. Raises ValueError for a control planner's plan (piecewise-constant "
+                "jerk), as cirrt_plan refuses --json, --csv and --plot for it.")
             .def_prop_ro(
                 "tree", [](const Plan &p) { return treeOf(*p.run->tree); }, "The planner's tree (a Tree).")
             .def_prop_ro("figures", &figures,
@@ -425,16 +531,31 @@ namespace cirrt_python
                  "planner of cirrt_plan --planner with its defaults; params set or override its parameters "
                  "(goal_bias=0.1, collision_inclusive=False, name='CI'). Stops after time seconds, or after "
                  "iterations iterations (CIRRTstar's own count) when given, whichever comes first; with a seed, "
-                 "CIRRTstar's plan for an iteration budget is the one of cirrt_plan --seed --iterations. OMPL's "
-                 "planners use OMPL's global seed, which only the first seeding of a process sets. The GIL is "
-                 "released while planning; Ctrl+C stops the planner and raises KeyboardInterrupt.\n\n"
+                 "the plan for an iteration budget is the one of cirrt_plan --seed --iterations (CIRRTstar its own "
+                 "generator; OMPL's planners OMPL's global seed, set again for each seeded call); seed=None leaves "
+                 "the generators as they are. time is in [0.001, 1e6] s as cirrt_plan's --time. The GIL is "
+                 "released while planning; called from Python's main thread, Ctrl+C stops the planner and raises "
+                 "KeyboardInterrupt.\n\n"
                  "Raises ValueError for an unknown planner, parameter or value (the message of the command line).")
             .def_ro("source", &cirrt::Problem::source, "The problem file's path (or the name given to parse()).")
             .def_ro("name", &cirrt::Problem::name)
             .def_ro("dimension", &cirrt::Problem::dimension, "2 (planar, in the x-y plane) or 3.")
-            .def_ro("start", &cirrt::Problem::start)
-            .def_ro("goal", &cirrt::Problem::goal)
-            .def_ro("world", &cirrt::Problem::world, "The World.")
+            .def_prop_ro(
+                "start", [](const cirrt::Problem &p) { return p.start; }, "The start state (a copy).",
+                nb::rv_policy::move)
+            .def_prop_ro(
+                "goal", [](const cirrt::Problem &p) { return p.goal; }, "The goal state (a copy).",
+                nb::rv_policy::move)
+            .def_prop_ro(
+                "world",
+                [](const cirrt::Problem &p)
+                {
+                    nb::object world = nb::cast(p.world);
+                    markInUse(world);  // plans read it without the GIL: it cannot change
+                    return world;
+                },
+                nb::for_getter(nb::sig("def world(self, /) -> World")),
+                "The World (read-only: it is the problem's, which its plans read).")
             .def_ro("world_path", &cirrt::Problem::worldPath)
             .def_prop_ro(
                 "volume", [](const cirrt::Problem &p)

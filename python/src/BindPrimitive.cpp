@@ -8,6 +8,7 @@
 #include "Bindings.h"
 #include "Conversions.h"
 
+#include "cirrt/primitive/Format.h"
 #include "cirrt/primitive/InputFeasibilityChecker.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
@@ -65,8 +66,8 @@ namespace cirrt_python
             if (bad < n && std::isnan(times.data()[bad]))
                 throw nb::value_error("t: a time is NaN");
             if (bad < n)
-                throw nb::value_error(("t: every time must be in [0, duration] = [0, " + std::to_string(T) +
-                                       "], got " + std::to_string(times.data()[bad]))
+                throw nb::value_error(("t: every time must be in [0, duration] = [0, " + cirrt::formatNumber(T, 17) +
+                                       "], got " + cirrt::formatNumber(times.data()[bad], 17))
                                           .c_str());
             if (times.scalar() && width == 1)
                 return nb::float_(out[0]);
@@ -216,8 +217,15 @@ namespace cirrt_python
                 "__init__",
                 [](cirrt::InputFeasibilityChecker *c, double thrustMin, double thrustMax, double rateMax,
                    double minSection, const nb::handle &gravity)
-                { new (c) cirrt::InputFeasibilityChecker(thrustMin, thrustMax, rateMax, minSection,
-                                                         toVector(gravity, "gravity")); },
+                {
+                    // the test's work grows as duration / min_section: a tiny section would hold the GIL for ever
+                    if (!(minSection >= 1e-6 && minSection <= 1.0))
+                        throw nb::value_error(("InputFeasibilityChecker: min_section must be in [1e-6, 1] s, got " +
+                                               cirrt::formatNumber(minSection))
+                                                  .c_str());
+                    new (c) cirrt::InputFeasibilityChecker(thrustMin, thrustMax, rateMax, minSection,
+                                                           toVector(gravity, "gravity"));
+                },
                 "thrust_min"_a, "thrust_max"_a, "rate_max"_a, "min_section"_a = 0.002,
                 "gravity"_a = nb::make_tuple(0.0, 0.0, -9.81),
                 nb::sig("def __init__(self, thrust_min: float, thrust_max: float, rate_max: float, min_section: float "

@@ -122,4 +122,23 @@ namespace cirrt_python
         }
         return {a.data()[0], a.data()[1], a.shape(0) == 3 ? a.data()[2] : 0.0};
     }
+
+    namespace
+    {
+        constexpr const char *inUseAttribute = "_cirrt_in_use";
+    }
+
+    void markInUse(const nb::handle &world)
+    {
+        nb::setattr(world, inUseAttribute, nb::bool_(true));
+    }
+
+    void requireMutable(const cirrt::World &world)
+    {
+        const nb::handle self = nb::find(&world);
+        if (self.is_valid() && nb::hasattr(self, inUseAttribute))
+            throw nb::value_error("World: this world is read by a RapidCollisionDetector or a Problem, which query it "
+                                  "without the GIL, and cannot change any more; build a new World (World.load, "
+                                  "World.parse or World())");
+    }
 }  // namespace cirrt_python

@@ -8,6 +8,7 @@
 #ifndef CIRRT_PYTHON_CONVERSIONS_
 #define CIRRT_PYTHON_CONVERSIONS_
 
+#include "cirrt/collision/World.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
@@ -82,6 +83,12 @@ namespace cirrt_python
     /** \brief An (N, 3) array of numbers (anything NumPy converts) as vectors. \throws nb::value_error naming
         \e what and the shape for anything else. */
     std::vector<Eigen::Vector3d> toVectors(const nb::handle &v, const char *what);
+    /** \brief Mark the Python object of a World as in use (by a RapidCollisionDetector, or as a Problem's world):
+        its add_*() and set_bounds() then raise, since planners and detectors read a world without the GIL. */
+    void markInUse(const nb::handle &world);
+
+    /** \brief \throws nb::value_error when the Python object of \e world is marked in use. */
+    void requireMutable(const cirrt::World &world);
 }  // namespace cirrt_python
 
 #endif

@@ -15,7 +15,11 @@ namespace nb = nanobind;
 
 struct cirrt_python::SignalCheck::State
 {
-    std::thread::id mainThread{std::this_thread::get_id()};
+    /** The thread the plan runs in (it called plan()), and whether it is Python's main thread: only there do
+        signal handlers run; elsewhere the condition never takes the GIL (a daemon thread taking it while the
+        interpreter shuts down would be ended inside the planner). */
+    std::thread::id caller{std::this_thread::get_id()};
+    bool pythonMainThread{false};
     std::chrono::steady_clock::time_point next{std::chrono::steady_clock::now()};
     std::atomic<bool> stopped{false};
     PyObject *type{nullptr}, *value{nullptr}, *traceback{nullptr};
@@ -23,6 +27,9 @@ struct cirrt_python::SignalCheck::State
 
 cirrt_python::SignalCheck::SignalCheck() : state_(std::make_shared<State>())
 {
+    // constructed with the GIL held, in the thread that calls plan()
+    const nb::module_ threading = nb::module_::import_("threading");
+    state_->pythonMainThread = threading.attr("current_thread")().is(threading.attr("main_thread")());
 }
 
 cirrt_python::SignalCheck::~SignalCheck()
@@ -44,7 +51,7 @@ ompl::base::PlannerTerminationCondition cirrt_python::SignalCheck::condition()
         {
             if (state->stopped.load(std::memory_order_relaxed))
                 return true;
-            if (std::this_thread::get_id() != state->mainThread)
+            if (!state->pythonMainThread || std::this_thread::get_id() != state->caller)
                 return false;
             const auto now = std::chrono::steady_clock::now();
             if (now < state->next)

@@ -20,7 +20,10 @@ namespace cirrt_python
         released nothing would run them. condition() returns a termination condition that, every 10 ms of the
         planner's own evaluations, takes the GIL and calls PyErr_CheckSignals(): a handler that raises (SIGINT's
         default raises KeyboardInterrupt) stops the planner, and rethrow() raises that exception once the GIL is
-        held again. Evaluated from other threads (a planner's helpers) it only reports a stop already seen. */
+        held again. Evaluated from other threads (a planner's helpers) it only reports a stop already seen; a plan run
+        from a thread other than Python's main thread is not checked at all (signal handlers run only in the main
+        thread; taking the GIL from a daemon thread while the interpreter shuts down would end that thread inside
+        the planner). */
     class SignalCheck
     {
     public:

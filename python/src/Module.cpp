@@ -10,6 +10,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
+#include <string>
+
 NB_MODULE(_cirrt, m)
 {
     m.doc() = "cirrt's C++ library (collision-inclusive RRT* for multicopters, on OMPL); import cirrt to use it.";
@@ -25,10 +27,19 @@ NB_MODULE(_cirrt, m)
             }
             catch (const ompl::Exception &e)
             {
-                PyErr_SetString(PyExc_ValueError, e.what());
+                // messages may echo bytes of a file that are not UTF-8: they are kept as \xNN escapes
+                const std::string what = e.what();
+                PyObject *message = PyUnicode_DecodeUTF8(what.data(), static_cast<Py_ssize_t>(what.size()),
+                                                         "backslashreplace");
+                if (message == nullptr)
+                    return;  // the decoding error is the pending exception
+                PyErr_SetObject(PyExc_ValueError, message);
+                Py_DECREF(message);
             }
         });
-    // OMPL's informational messages stay quiet in Python; warnings and errors go to standard error
+    // OMPL's informational messages (a planner's progress) stay quiet in Python, as in cirrt_plan; warnings and
+    // errors go to standard error. This is OMPL's process-wide level: ompl.util.setLogLevel (or
+    // ompl::msg::setLogLevel) changes it back.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     cirrt_python::bindPrimitive(m);
     cirrt_python::bindCollision(m);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -411,45 +412,61 @@ nlohmann::json cirrt::plannerDataToJson(const ompl::base::PlannerData &data)
     return {{"vertices", vertices}, {"edges", edges}, {"start", start}, {"goal", goal}};
 }
 
-std::vector<cirrt::TrajectorySample> cirrt::sampleTrajectory(const MulticopterTrajectory &trajectory, double step,
-                                                             const Eigen::Vector3d &gravity)
+namespace
 {
-    if (!(step > 0.0) || !std::isfinite(step))
-        throw ompl::Exception("sampleTrajectory: the step must be positive and finite, got " + format(step));
-    std::vector<TrajectorySample> samples;
+    constexpr double sampleSnap = 1e-9;
+
+    void checkStep(double step, const char *who)
+    {
+        if (!(step > 0.0) || !std::isfinite(step))
+            throw ompl::Exception(std::string(who) + ": the step must be positive and finite, got " + format(step));
+    }
+}  // namespace
+
+std::size_t cirrt::countTrajectorySamples(const MulticopterTrajectory &trajectory, double step)
+{
+    checkStep(step, "countTrajectorySamples");
+    if (trajectory.getSegments().empty())
+        return 0;
+    const double span = trajectory.getEndTime() - trajectory.getStartTime();
+    if (span / step > 1e15)
+        throw ompl::Exception("countTrajectorySamples: a step of " + format(step) + " s of " + format(span) +
+                              " s gives more than 10^15 samples");
+    // the grid times at or before the end less the snap, then the end: the first grid index beyond it is found
+    // with visitTrajectorySamples' own test (the same rounding), from an estimate
+    const double start = trajectory.getStartTime(), end = trajectory.getEndTime();
+    const auto beyond = [&](std::size_t i) { return start + static_cast<double>(i) * step > end - sampleSnap; };
+    const double estimate = std::floor((end - sampleSnap - start) / step) + 1.0;
+    std::size_t first = estimate > 0.0 ? static_cast<std::size_t>(estimate) : 0;
+    while (first > 0 && beyond(first - 1))
+        --first;
+    while (!beyond(first))
+        ++first;
+    return first + 1;
+}
+
+void cirrt::visitTrajectorySamples(const MulticopterTrajectory &trajectory, double step, const Eigen::Vector3d &gravity,
+                                   const std::function<void(const TrajectorySample &)> &visit)
+{
+    checkStep(step, "visitTrajectorySamples");
     const auto &segments = trajectory.getSegments();
     if (segments.empty())
-        return samples;
+        return;
     const auto &collisions = trajectory.getCollisions();
     const double start = trajectory.getStartTime(), end = trajectory.getEndTime();
-    constexpr double snap = 1e-9;
-    if ((end - start) / step > 1e8)
-        throw ompl::Exception("sampleTrajectory: a step of " + format(step) + " s gives more than 10^8 samples of " +
-                              format(end - start) + " s");
-
-    // Grid times, the end snapped to (or appended).
-    std::vector<double> times;
+    std::size_t nextCollision = 0;
     for (std::size_t i = 0;; ++i)
     {
-        const double t = start + static_cast<double>(i) * step;
-        if (t > end - snap)
-        {
-            times.push_back(end);
-            break;
-        }
-        times.push_back(t);
-    }
-
-    samples.reserve(times.size());
-    std::size_t nextCollision = 0;
-    for (std::size_t n = 0; n < times.size(); ++n)
-    {
-        double t = times[n];
+        // grid times, the end snapped to (or appended)
+        double t = start + static_cast<double>(i) * step;
+        const bool last = t > end - sampleSnap;
+        if (last)
+            t = end;
         std::size_t k = trajectory.segmentAt(t);
         // Samples next to a segment boundary are taken at it (the later segment's start at a joint).
-        if (std::abs(t - segments[k].t0) <= snap)
+        if (std::abs(t - segments[k].t0) <= sampleSnap)
             t = segments[k].t0;
-        else if (std::abs(t - segments[k].t1()) <= snap)
+        else if (std::abs(t - segments[k].t1()) <= sampleSnap)
         {
             t = segments[k].t1();
             k = trajectory.segmentAt(t);
@@ -463,34 +480,35 @@ std::vector<cirrt::TrajectorySample> cirrt::sampleTrajectory(const MulticopterTr
         sample.thrust = (sample.state.acceleration - gravity).norm();
         sample.bodyRateBound = s.primitive.bodyRateBound(tau, gravity);
         sample.segment = k;
-        const bool last = n + 1 == times.size();
-        while (nextCollision < collisions.size() && (last || collisions[nextCollision].time <= t + snap))
+        while (nextCollision < collisions.size() && (last || collisions[nextCollision].time <= t + sampleSnap))
         {
             ++sample.contacts;
             ++nextCollision;
         }
-        samples.push_back(sample);
+        visit(sample);
+        if (last)
+            break;
     }
-    return samples;
 }
 
 void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ostream &out, double step,
                                const Eigen::Vector3d &gravity)
 {
-    if (!(step > 0.0) || !std::isfinite(step))
-        throw ompl::Exception("writeTrajectoryCsv: the step must be positive and finite, got " + format(step));
-    const std::vector<TrajectorySample> samples = sampleTrajectory(trajectory, step, gravity);
+    checkStep(step, "writeTrajectoryCsv");
     out << "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision\n";
     const std::ios_base::fmtflags flags = out.flags();
     const std::streamsize precision = out.precision();
     out << std::setprecision(17);
-    for (const TrajectorySample &s : samples)
-    {
-        out << s.t;
-        for (const Eigen::Vector3d *x : {&s.state.position, &s.state.velocity, &s.state.acceleration, &s.jerk})
-            out << ',' << x->x() << ',' << x->y() << ',' << x->z();
-        out << ',' << s.thrust << ',' << s.bodyRateBound << ',' << s.segment << ',' << s.contacts << '\n';
-    }
+    visitTrajectorySamples(trajectory, step, gravity,
+                           [&out](const TrajectorySample &s)
+                           {
+                               out << s.t;
+                               for (const Eigen::Vector3d *x :
+                                    {&s.state.position, &s.state.velocity, &s.state.acceleration, &s.jerk})
+                                   out << ',' << x->x() << ',' << x->y() << ',' << x->z();
+                               out << ',' << s.thrust << ',' << s.bodyRateBound << ',' << s.segment << ','
+                                   << s.contacts << '\n';
+                           });
     out.flags(flags);
     out.precision(precision);
 }

@@ -1,5 +1,6 @@
 find_package(benchmark REQUIRED)
-add_executable(cirrt_perf perf_primitive.cpp perf_collision.cpp perf_worlds.cpp)
+add_executable(cirrt_perf perf_primitive.cpp perf_collision.cpp perf_worlds.cpp perf_planning.cpp)
 target_link_libraries(cirrt_perf PRIVATE cirrt::cirrt benchmark::benchmark benchmark::benchmark_main ${OCTOMAP_LIBRARIES})
 target_include_directories(cirrt_perf SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_options(cirrt_perf PRIVATE ${CIRRT_WARNINGS})
+target_compile_definitions(cirrt_perf PRIVATE CIRRT_BENCHMARK_CONFIGS="${PROJECT_SOURCE_DIR}/benchmark_configs")

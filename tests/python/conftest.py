@@ -20,6 +20,8 @@ def cirrt_plan():
     """Runs the command-line cirrt_plan with the given arguments; returns the CompletedProcess."""
     tool = pathlib.Path(os.environ.get("CIRRT_TOOLS", REPO / "build" / "release" / "tools")) / "cirrt_plan"
     if not tool.exists():
+        if "CIRRT_TOOLS" in os.environ:  # make python-test sets it: the comparison must run
+            pytest.fail(f"{tool} does not exist (CIRRT_TOOLS={os.environ['CIRRT_TOOLS']})")
         pytest.skip(f"{tool} is not built (make build, or set CIRRT_TOOLS)")
 
     def run(*args):

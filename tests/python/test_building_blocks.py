@@ -148,6 +148,8 @@ def test_worlds_from_python_and_from_files(configs):
         cirrt.World.load("/nonexistent/missing.bt")
     with pytest.raises(IndexError):
         world.obstacle_name(99)
+    with pytest.raises(IndexError):
+        world.obstacle_name(-1)
 
 
 @pytest.mark.parametrize("call,message", [
@@ -162,6 +164,7 @@ def test_worlds_from_python_and_from_files(configs):
     (lambda: cirrt.MinimumJerkPrimitive(cirrt.State(), cirrt.State((1, 0, 0)), 1.0).position([0.1, float("nan")]),
      r"NaN"),
     (lambda: cirrt.InputFeasibilityChecker(30.0, 5.0, 20.0), r"thrust"),
+    (lambda: cirrt.InputFeasibilityChecker(5.0, 30.0, 20.0, 1e-300), r"min_section must be in \[1e-6, 1\]"),
     (lambda: cirrt.World().add_sphere((0, 0, 0), -1.0), r"radius"),
     (lambda: cirrt.World().add_box((0, 0, 0), (1, 1)), r"size"),
     (lambda: cirrt.World().add_convex(np.zeros((4, 2))), r"vertices: expected an \(N, 3\) array"),

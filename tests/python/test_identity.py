@@ -8,7 +8,9 @@ import pytest
 
 import cirrt
 
-CASES = [("tunnel.cfg", "cirrtstar", 2000), ("hysst_tunnel.cfg", "cirrtstar", 1500), ("tunnel.cfg", "cerrtstar", 800)]
+# CIRRTstar (its own generator) and an OMPL planner (OMPL's global seed, set again by each seeded plan())
+CASES = [("tunnel.cfg", "cirrtstar", 2000), ("hysst_tunnel.cfg", "cirrtstar", 1500), ("tunnel.cfg", "cerrtstar", 800),
+         ("gap.cfg", "geometric_rrt", 3000)]
 
 
 @pytest.mark.parametrize("config,planner,iterations", CASES)

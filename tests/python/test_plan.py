@@ -2,6 +2,7 @@
 polynomials, the tree's structure, parameters, the GIL and Ctrl+C."""
 import configparser
 import json
+import math
 import subprocess
 import sys
 import textwrap
@@ -107,6 +108,32 @@ def test_json_round_trip(tunnel, tunnel_plan):
         cirrt.Trajectory.from_json("{", tunnel)
     with pytest.raises(ValueError, match="format"):
         cirrt.Trajectory.from_json('{"format": "other"}', tunnel)
+    with pytest.raises(ValueError, match="not JSON"):
+        cirrt.Trajectory.from_json(text.replace('"duration": ', '"duration": 1e400, "x": ', 1), tunnel)
+    with pytest.raises(ValueError, match="not JSON"):
+        cirrt.Trajectory.from_json("\xff", tunnel)
+
+
+def test_sample_and_state_refuse_bad_times(tunnel_plan):
+    trajectory = tunnel_plan.trajectory
+    for dt in (0.0, -0.01, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="step"):
+            trajectory.sample(dt)
+    with pytest.raises(ValueError, match="more than 10\\^7"):
+        trajectory.sample(1e-7)
+    with pytest.raises(ValueError, match="NaN"):
+        trajectory.state(float("nan"))
+    # one sample per step and the end, and the end exactly
+    samples = trajectory.sample(0.5)
+    assert len(samples["t"]) == math.floor(trajectory.duration / 0.5 - 1e-9) + 2
+    assert samples["t"][-1] == trajectory.duration and samples["t"][0] == 0.0
+
+
+def test_messages_keep_bytes_that_are_not_utf8(tmp_path):
+    bad = tmp_path / "bytes.cfg"
+    bad.write_bytes(b"[problem]\nst\xe9rt.x = 1\n")
+    with pytest.raises(ValueError, match=r"line 2: unknown key 'st\\xe9rt\.x'"):
+        cirrt.Problem.load(str(bad))
 
 
 def test_save_writes_the_plan_file(tunnel_plan, tmp_path):
@@ -151,18 +178,63 @@ def test_parameters_reach_the_planner(tunnel):
         tunnel.plan(bogus=1)
     with pytest.raises(ValueError, match="unknown planner 'nope'"):
         tunnel.plan("nope")
-    for bad in (dict(time=-1.0), dict(time=float("nan")), dict(time=0.0), dict(iterations=0), dict(iterations=-5)):
-        with pytest.raises(ValueError):
+    for bad, message in ((dict(time=-1.0), "time"), (dict(time=float("nan")), "time"), (dict(time=0.0), "time"),
+                         (dict(time=1e10), "time"), (dict(iterations=0), "iterations"), (dict(iterations=-5), "iterations"),
+                         (dict(iterations=1.5), "iterations"), (dict(seed=-1), "seed"), (dict(seed=2**70), "seed"),
+                         (dict(seed="1"), "seed"), (dict(name=None), "name"), (dict(name=""), "name"),
+                         (dict(goal_bias=None), "goal_bias")):
+        with pytest.raises(ValueError, match=message):
             tunnel.plan(**bad)
+    # NumPy numbers are numbers
+    plan = tunnel.plan(seed=np.int64(3), iterations=np.int32(300), collision_inclusive=np.bool_(False),
+                       goal_bias=np.float32(0.25))
+    assert plan.figures["collision_nodes"] == 0
 
 
 def test_stock_planners_plan_too(tunnel):
-    # OMPL's planners draw from OMPL's global seed: only what does not depend on the samples is checked
-    plan = tunnel.plan("geometric_rrt", time=600, iterations=300)
+    plan = tunnel.plan("geometric_rrt", seed=11, time=600, iterations=1000)
     assert plan.planner == "geometric_RRT" and len(plan.tree) >= 1
     assert plan.figures["collision_nodes"] == 0 and plan.figures["nodes"] == len(plan.tree)
     roots = plan.tree.positions[plan.tree.parents == -1]
     assert any(np.array_equal(r, tunnel.start.position) for r in roots)
+    # each seeded call sets OMPL's global seed again: the same seed, the same plan, in one process
+    assert tunnel.plan("geometric_rrt", seed=11, time=600, iterations=1000).to_json() == plan.to_json()
+
+
+def test_control_planners_have_no_minimum_jerk_trajectory(tunnel):
+    plan = tunnel.plan("control_rrt", seed=1, time=600, iterations=200)
+    assert plan.planner == "control_RRT (jerk)" and plan.figures["nodes"] >= 1
+    for call in (lambda: plan.trajectory, plan.to_json, lambda: cirrt.plot(plan)):
+        with pytest.raises(ValueError, match="control planner 'control_rrt' returns piecewise-constant jerk"):
+            call()
+
+
+def test_problem_fields_are_copies_and_its_world_is_read_only(configs):
+    problem = cirrt.Problem.load(str(configs / "tunnel.cfg"))
+    start = problem.start
+    start.position = (9, 9, 9)
+    np.testing.assert_array_equal(problem.start.position, [1, 2, 0])
+    with pytest.raises(ValueError, match="cannot change"):
+        problem.world.add_box((0, 0, 0), (1, 1, 1))
+    with pytest.raises(ValueError, match="cannot change"):
+        problem.world.set_bounds((0, 0, 0), (1, 1, 1))
+    assert len(problem.world) == 3
+    world = cirrt.World()
+    world.add_box((0, 0, 0), (1, 1, 1))
+    cirrt.RapidCollisionDetector(world, 0.1)
+    with pytest.raises(ValueError, match="cannot change"):
+        world.add_sphere((3, 0, 0), 1.0)
+
+
+def test_a_plan_in_a_daemon_thread_does_not_abort_the_exit(configs):
+    script = textwrap.dedent(f"""
+        import threading, time, cirrt
+        problem = cirrt.Problem.load({str(configs / "tunnel.cfg")!r})
+        threading.Thread(target=lambda: problem.plan(time=30.0), daemon=True).start()
+        time.sleep(0.3)
+        """)
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=100)
+    assert run.returncode == 0, run.stderr
 
 
 def test_the_gil_is_released_while_planning(tunnel):

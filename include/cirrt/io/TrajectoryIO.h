@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -104,11 +106,15 @@ namespace cirrt
         int contacts{0};
     };
 
-    /** \brief The samples of writeTrajectoryCsv(): every \e step seconds from the start time and at the end (see
-        there). An empty trajectory gives none. \throws ompl::Exception when \e step is not positive and finite or
-        would give more than 10^8 samples. */
-    std::vector<TrajectorySample> sampleTrajectory(const MulticopterTrajectory &trajectory, double step,
-                                                   const Eigen::Vector3d &gravity);
+    /** \brief Call \e visit with each sample of writeTrajectoryCsv() in time order: every \e step seconds from the
+        start time and at the end (see there), one at a time (no sample is stored). An empty trajectory gives none.
+        \throws ompl::Exception when \e step is not positive and finite. */
+    void visitTrajectorySamples(const MulticopterTrajectory &trajectory, double step, const Eigen::Vector3d &gravity,
+                                const std::function<void(const TrajectorySample &)> &visit);
+
+    /** \brief The number of samples visitTrajectorySamples() gives, without computing them.
+        \throws ompl::Exception when \e step is not positive and finite or gives more than 10^15 samples. */
+    std::size_t countTrajectorySamples(const MulticopterTrajectory &trajectory, double step);
 
     /** \brief Samples of the trajectory as CSV, with the header
         \code
