@@ -44,6 +44,11 @@ if(CIRRT_BUILD_BENCHMARKS)
     add_subdirectory(perf)
 endif()
 
+# The C++ first-contact results the Python package's tests compare with (tests/python; make python-test runs them)
+add_executable(cirrt_first_contact_reference python/first_contact_reference.cpp)
+target_link_libraries(cirrt_first_contact_reference PRIVATE cirrt::cirrt)
+target_compile_options(cirrt_first_contact_reference PRIVATE ${CIRRT_WARNINGS})
+
 # The layers of the library (CONTRIBUTING.md): no header or source includes a higher layer; the checker finds one.
 add_test(NAME Layers.NoUpwardInclude COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
                                              ${PROJECT_SOURCE_DIR})

@@ -91,6 +91,38 @@ def test_first_contact_agrees_with_dense_sampling():
     assert contacts > 30
 
 
+def test_first_contact_is_the_cpp_detectors(configs, first_contact_reference):
+    """The same random primitives through the binding and through the C++ library's detector (a C++ program):
+    the same status, time, obstacle, point and normal, to the last bit."""
+    rng = np.random.default_rng(6)
+    world = cirrt.World.load(str(configs / "tunnel.yaml"))
+    detector = cirrt.RapidCollisionDetector(world, 0.1, 1e-3)
+    rows = []
+    for _ in range(500):
+        start = np.concatenate([rng.uniform(0, 6, 2), [0.0], rng.uniform(-3, 3, 2), [0.0], rng.uniform(-2, 2, 2), [0.0]])
+        end = np.concatenate([rng.uniform(0, 6, 2), [0.0], rng.uniform(-3, 3, 2), [0.0], [0.0, 0.0, 0.0]])
+        rows.append(list(start) + list(end) + [rng.uniform(0.2, 3.0)])
+    expected = first_contact_reference(configs / "tunnel.yaml", 0.1, 1e-3, rows)
+    assert len(expected) == len(rows)
+    contacts = 0
+    for row, line in zip(rows, expected):
+        r = row
+        p = cirrt.MinimumJerkPrimitive(cirrt.State(r[0:3], r[3:6], r[6:9]), cirrt.State(r[9:12], r[12:15], r[15:18]),
+                                       r[18])
+        result = detector.first_contact(p)
+        words = line.split()
+        if words[0] == "free":
+            assert result is None
+        elif words[0] == "indeterminate":
+            assert result == "indeterminate"
+        else:
+            contacts += 1
+            assert result.time == float(words[1]) and result.obstacle == int(words[2])
+            np.testing.assert_array_equal(result.point, [float(w) for w in words[3:6]])
+            np.testing.assert_array_equal(result.normal, [float(w) for w in words[6:9]])
+    assert contacts > 50
+
+
 def test_restitution_model_is_the_papers_equations():
     model = cirrt.RestitutionCollisionModel(0.43, 0.2, 6.5)
     rng = np.random.default_rng(4)
