@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <string>
 
@@ -62,6 +64,25 @@ namespace
         ompl::msg::LogLevel level_;
         std::string last_;
     };
+
+    /** Why a number \e given was not taken as it is: OMPL converts with boost::lexical_cast, which reads "-1" as
+        4294967295 for an unsigned parameter and an integer parameter's "1.5" as 1 without a word. Empty when the
+        parameter reads back as the same number (or when either side is not a number: booleans, names). */
+    std::string readBackDiffers(const std::string &given, const std::string &stored)
+    {
+        const auto number = [](const std::string &text, double &x)
+        {
+            const char *begin = text.c_str();
+            char *end = nullptr;
+            x = std::strtod(begin, &end);
+            return end != begin && *end == '\0';
+        };
+        double a = 0.0, b = 0.0;
+        if (!number(given, a) || !number(stored, b) || a == b)
+            return {};
+        return "the planner would read it as " + stored + " (expected " +
+               (std::floor(a) == a ? "a value in its range" : "an integer") + ")";
+    }
 }  // namespace
 
 cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const PlannerEntry &entry)
@@ -109,6 +130,8 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
                 why = "expected 0 or 1 (or true or false)";  // OMPL would read anything else as true
             else if (WarningCapture capture; !r.planner->params().setParam(key, value))
                 why = capture.reason();  // our setters' std::invalid_argument, which OMPL logs
+            else
+                why = readBackDiffers(value, r.planner->params()[key].getValue());
         }
         catch (const std::exception &e)  // OMPL's conversion errors (std::runtime_error)
         {
