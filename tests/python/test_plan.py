@@ -182,7 +182,9 @@ def test_parameters_reach_the_planner(tunnel):
                          (dict(time=1e10), "time"), (dict(iterations=0), "iterations"), (dict(iterations=-5), "iterations"),
                          (dict(iterations=1.5), "iterations"), (dict(seed=-1), "seed"), (dict(seed=2**70), "seed"),
                          (dict(seed="1"), "seed"), (dict(name=None), "name"), (dict(name=""), "name"),
-                         (dict(goal_bias=None), "goal_bias")):
+                         (dict(goal_bias=None), "goal_bias"),
+                         (dict(neighbour_index_min_nodes=-1), "would read it as 4294967295"),
+                         (dict(neighbour_index_min_nodes=1.5), "expected an integer")):
         with pytest.raises(ValueError, match=message):
             tunnel.plan(**bad)
     # NumPy numbers are numbers
