@@ -12,13 +12,10 @@
 #include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/io/TrajectoryIO.h"
-#include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/PlanningRun.h"
 
-#include <ompl/base/PlannerData.h>
-#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
@@ -26,7 +23,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
