@@ -26,8 +26,8 @@ target_link_libraries(cirrt_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Thr
 target_include_directories(cirrt_tests SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_compile_options(cirrt_tests PRIVATE ${CIRRT_WARNINGS})
 if(CIRRT_SANITIZE)
-    # Sanitizer builds check memory and undefined behaviour, not statistics: the 10^5-case sampling test runs
-    # a tenth of its cases there (it takes 6 minutes in full under ASan).
+    # Sanitizer builds check memory and undefined behaviour, not statistics: the 10^5-case dense-sampling tests
+    # (the detector's, the feasibility test's) run 2500 cases there (in full they take minutes each under ASan).
     target_compile_definitions(cirrt_tests PRIVATE CIRRT_SANITIZED_BUILD=1)
 endif()
 gtest_discover_tests(cirrt_tests DISCOVERY_TIMEOUT 60)

@@ -87,7 +87,7 @@ TEST(InputFeasibility, AgreesWithDenseSamplingOnRandomPrimitives)
     const Vector3 g = checker.getGravity();
     std::mt19937_64 rng(21);
 #ifdef CIRRT_SANITIZED_BUILD
-    const int cases = 10000;
+    const int cases = 2500;
 #else
     const int cases = 100000;
 #endif
@@ -334,7 +334,7 @@ TEST(InputFeasibility, JerkBoundsAgreeWithDenseSampling)
     std::mt19937_64 rng(61);
     std::uniform_real_distribution<double> factor(0.5, 1.5);
 #ifdef CIRRT_SANITIZED_BUILD
-    const int cases = 10000;
+    const int cases = 2500;
 #else
     const int cases = 100000;
 #endif

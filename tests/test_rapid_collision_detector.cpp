@@ -210,7 +210,7 @@ namespace
 TEST(RapidCollisionDetector, AgreesWithDenseSamplingOnRandomPrimitives)
 {
 #ifdef CIRRT_SANITIZED_BUILD
-    const int cases = 10000;
+    const int cases = 2500;
 #else
     const int cases = 100000;
 #endif
