@@ -250,14 +250,6 @@ namespace cirrt_python
             return d;
         }
 
-        /** An empty NumPy array of doubles or int64 of \e shape, and its data. */
-        template <typename T>
-        std::pair<nb::object, T *> emptyArray(const nb::module_ &numpy, nb::object shape, const char *dtype)
-        {
-            nb::object array = numpy.attr("empty")(shape, "dtype"_a = dtype);
-            return {array, nb::cast<nb::ndarray<T, nb::c_contig, nb::device::cpu>>(array).data()};
-        }
-
         /** The samples as NumPy arrays, written in place without the GIL (no intermediate copy). */
         nb::dict samples(const Trajectory &trajectory, double dt)
         {
@@ -268,17 +260,16 @@ namespace cirrt_python
                                        " samples of the " + cirrt::formatNumber(trajectory.path->getDuration()) +
                                        " s trajectory, more than 10^7 (about 140 bytes each)")
                                           .c_str());
-            const nb::module_ numpy = nb::module_::import_("numpy");
             const nb::object vectors = nb::make_tuple(n, 3), scalars = nb::make_tuple(n);
-            auto [t, tData] = emptyArray<double>(numpy, scalars, "float64");
-            auto [p, pData] = emptyArray<double>(numpy, vectors, "float64");
-            auto [v, vData] = emptyArray<double>(numpy, vectors, "float64");
-            auto [a, aData] = emptyArray<double>(numpy, vectors, "float64");
-            auto [j, jData] = emptyArray<double>(numpy, vectors, "float64");
-            auto [thrust, thrustData] = emptyArray<double>(numpy, scalars, "float64");
-            auto [rate, rateData] = emptyArray<double>(numpy, scalars, "float64");
-            auto [segment, segmentData] = emptyArray<std::int64_t>(numpy, scalars, "int64");
-            auto [collision, collisionData] = emptyArray<std::int64_t>(numpy, scalars, "int64");
+            auto [t, tData] = emptyArray<double>(scalars);
+            auto [p, pData] = emptyArray<double>(vectors);
+            auto [v, vData] = emptyArray<double>(vectors);
+            auto [a, aData] = emptyArray<double>(vectors);
+            auto [j, jData] = emptyArray<double>(vectors);
+            auto [thrust, thrustData] = emptyArray<double>(scalars);
+            auto [rate, rateData] = emptyArray<double>(scalars);
+            auto [segment, segmentData] = emptyArray<std::int64_t>(scalars);
+            auto [collision, collisionData] = emptyArray<std::int64_t>(scalars);
             std::size_t i = 0;
             {
                 nb::gil_scoped_release release;

@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,7 +30,6 @@ namespace cirrt_python
         using Primitive = cirrt::MinimumJerkPrimitive;
         using Vector3 = Eigen::Vector3d;
 
-        /** f(t) of the primitive at every time of \e t: a (3,) array for a number, an (N, 3) array for N times. */
         /** \e f(t) at every time of \e t (a number or a 1-D array of times in [0, T], 1e-12 T of slack), as
             \e width numbers each: a float or a (width,) array for a number, an (N,) or (N, width) array for N
             times. The times are read in place and the output is written once (no copies, no zeroing), without the
@@ -41,12 +39,9 @@ namespace cirrt_python
         {
             const Times times(t, "t");
             const std::size_t n = times.size();
-            // the output allocated by NumPy (its allocator keeps large arrays cheap), written once
-            nb::module_ numpy = nb::module_::import_("numpy");
-            nb::object result = times.scalar() ? (width == 1 ? numpy.attr("empty")(1) : numpy.attr("empty")(width))
-                                               : (width == 1 ? numpy.attr("empty")(n)
-                                                             : numpy.attr("empty")(nb::make_tuple(n, width)));
-            double *out = nb::cast<nb::ndarray<double, nb::c_contig, nb::device::cpu>>(result).data();
+            auto [result, out] = emptyArray<double>(times.scalar() ? nb::cast(width)
+                                                    : width == 1   ? nb::cast(n)
+                                                                   : nb::object(nb::make_tuple(n, width)));
             const double low = -1e-12 * T, high = T * (1.0 + 1e-12);
             std::size_t bad = n;
             {

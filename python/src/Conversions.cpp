@@ -20,13 +20,6 @@ namespace cirrt_python
         return Array(data->data(), shape.size(), shape.begin(), owner);
     }
 
-    Array toArray(std::unique_ptr<double[]> values, std::initializer_list<std::size_t> shape)
-    {
-        double *data = values.release();
-        nb::capsule owner(data, [](void *p) noexcept { delete[] static_cast<double *>(p); });
-        return Array(data, shape.size(), shape.begin(), owner);
-    }
-
     Array coefficientsArray(const cirrt::MinimumJerkPrimitive &p)
     {
         const cirrt::MinimumJerkPrimitive::Coefficients c = p.getPositionCoefficients();

@@ -17,7 +17,8 @@
 #include <nanobind/ndarray.h>
 
 #include <cstddef>
-#include <memory>
+#include <type_traits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,6 @@ namespace cirrt_python
 
     /** \brief A NumPy array of \e shape (at most 2 dimensions) holding \e values (row-major), moved in. */
     Array toArray(std::vector<double> values, std::initializer_list<std::size_t> shape);
-
-    /** \brief A NumPy array of \e shape holding \e values (row-major), moved in. */
-    Array toArray(std::unique_ptr<double[]> values, std::initializer_list<std::size_t> shape);
 
     /** \brief Times given as a float or a 1-D array (anything NumPy converts to float64), read in place. \throws
         nb::value_error naming \e what for other shapes. */
@@ -58,6 +56,17 @@ namespace cirrt_python
         nb::ndarray<const double, nb::c_contig, nb::device::cpu> array_;
         bool scalar_{false};
     };
+
+    /** \brief An uninitialised NumPy array of \e shape (an int or a tuple) and its data, for C++ to fill in place
+        (NumPy's allocator keeps large arrays cheap; nothing is zeroed or copied). T: double or std::int64_t. */
+    template <typename T>
+    std::pair<nb::object, T *> emptyArray(const nb::object &shape)
+    {
+        static_assert(std::is_same_v<T, double> || std::is_same_v<T, std::int64_t>, "float64 or int64 arrays");
+        nb::object array = nb::module_::import_("numpy").attr("empty")(
+            shape, nb::arg("dtype") = std::is_same_v<T, double> ? "float64" : "int64");
+        return {array, nb::cast<nb::ndarray<T, nb::c_contig, nb::device::cpu>>(array).data()};
+    }
 
     /** \brief A NumPy array of int64 that owns its data, of \e shape (1 dimension). */
     nb::ndarray<nb::numpy, std::int64_t> toIndexArray(std::vector<std::int64_t> values);
