@@ -66,6 +66,8 @@ add_library(cirrt
     src/collision/MulticopterStateValidityChecker.cpp
     src/planners/MulticopterTrajectory.cpp
     src/planners/NeighbourIndex.cpp
+    src/planners/TimeBounds.cpp
+    src/planners/TrajectoryRefiner.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFileEntries.cpp
     src/io/PlannerSection.cpp

@@ -18,6 +18,7 @@ set(CIRRT_TEST_SOURCES
     test_stock_components.cpp
     test_goal_regions.cpp
     test_neighbour_index.cpp
+    test_paper_mode.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

@@ -5,6 +5,7 @@
 
 #include "cirrt/planners/CIRRTstar.h"
 
+#include "cirrt/planners/DurationSearch.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
@@ -26,6 +27,12 @@ namespace
 {
     /** Connections shorter than this are not primitives (their cost grows as 1/T^5). */
     constexpr double minimumDuration = 1e-6;
+
+    /** The scan of the arrival-time search (setArrivalSearch()): a grid of durations, then bisections. */
+    constexpr cirrt::DurationSearchSettings arrivalScan{12, 5};
+
+    /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
+    constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3;
 
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
@@ -63,6 +70,13 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
                                &CIRRTstar::getNeighbourIndexMinNodes, "0:1000:1000000");
     declareParam<double>("contact_time_tolerance", this, &CIRRTstar::setContactTimeTolerance,
                          &CIRRTstar::getContactTimeTolerance, "0.0001:0.0001:1.");
+    declareParam<bool>("paper", this, &CIRRTstar::setPaper, &CIRRTstar::getPaper, "0,1");
+    declareParam<double>("informed_fraction", this, &CIRRTstar::setInformedFraction, &CIRRTstar::getInformedFraction,
+                         "0.:.05:1.");
+    declareParam<bool>("pruning", this, &CIRRTstar::setPruning, &CIRRTstar::getPruning, "0,1");
+    declareParam<bool>("arrival_search", this, &CIRRTstar::setArrivalSearch, &CIRRTstar::getArrivalSearch, "0,1");
+    declareParam<double>("refinement_share", this, &CIRRTstar::setRefinementShare, &CIRRTstar::getRefinementShare,
+                         "0.:.05:.9");
 
     addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime(), 12); });
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
@@ -90,6 +104,41 @@ void cirrt::CIRRTstar::setPropagationFraction(double fraction)
 {
     propagationFraction_ = probability("propagation_fraction", fraction);
     samplingSet_[1] = true;
+}
+
+void cirrt::CIRRTstar::setPaper(bool paper)
+{
+    informedFraction_ = paper ? 0.0 : defaultInformedFraction;
+    pruning_ = !paper;
+    arrivalSearch_ = !paper;
+    refinementShare_ = paper ? 0.0 : defaultRefinementShare;
+}
+
+bool cirrt::CIRRTstar::getPaper() const
+{
+    return informedFraction_ == 0.0 && !pruning_ && !arrivalSearch_ && refinementShare_ == 0.0;
+}
+
+void cirrt::CIRRTstar::setInformedFraction(double fraction)
+{
+    informedFraction_ = probability("informed_fraction", fraction);
+}
+
+void cirrt::CIRRTstar::setPruning(bool pruning)
+{
+    pruning_ = pruning;
+}
+
+void cirrt::CIRRTstar::setArrivalSearch(bool arrivalSearch)
+{
+    arrivalSearch_ = arrivalSearch;
+}
+
+void cirrt::CIRRTstar::setRefinementShare(double share)
+{
+    if (!(share >= 0.0 && share <= 0.9))
+        throw std::invalid_argument(getName() + ": refinement_share must be in [0, 0.9], got " + formatNumber(share));
+    refinementShare_ = share;
 }
 
 void cirrt::CIRRTstar::setPropagationPathBias(double bias)
@@ -189,6 +238,8 @@ void cirrt::CIRRTstar::setup()
         propagationFraction_ = jerkBounded ? 0.8 : 0.0;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
+    // The bounds on time hold through contacts only when the collision model keeps the position
+    boundsHold_ = !collisionInclusive_ || validator_->getCollisionModel()->keepsPosition();
     if (pdef_)
         useObjective();  // (else at solve())
 }
@@ -245,6 +296,11 @@ void cirrt::CIRRTstar::clear()
     checks_ = 0;
     haveGoal_ = false;
     published_ = nullptr;
+    shortcutDone_ = nullptr;
+    pruneAt_ = std::numeric_limits<double>::infinity();
+    liveNodes_ = 0;
+    refinerChecks_ = 0;
+    refinements_ = 0;
 }
 
 cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
@@ -267,7 +323,7 @@ bool cirrt::CIRRTstar::inGoal(const KinematicState &s) const
 
 std::size_t cirrt::CIRRTstar::prescreenCount() const
 {
-    const double k = 2.0 * std::exp(1.0) * std::log(static_cast<double>(std::max<std::size_t>(nodes_.size(), 1)));
+    const double k = 2.0 * std::exp(1.0) * std::log(static_cast<double>(std::max<std::size_t>(liveCount(), 1)));
     return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(k)));
 }
 
@@ -282,7 +338,10 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     nodes_.push_back(node);
     Node *n = &nodes_.back();
     n->id = static_cast<std::uint32_t>(nodes_.size() - 1);
-    hot_.push_back({n->time, n->cost, n->leaf, n->constraint, n->departure(), n->state});
+    const double reach = reachOf(n->state.position, n->time);
+    hot_.push_back({n->time, reach, n->cost, n->leaf, n->constraint, n->departure(), n->state});
+    if (alive(reach))
+        ++liveNodes_;
     n->omplState = si_->allocState();
     auto *s = n->omplState->as<MulticopterStateSpace::StateType>();
     s->setFromVectors(n->state.position, n->state.velocity, n->state.acceleration);
@@ -361,6 +420,8 @@ void cirrt::CIRRTstar::sample(Node &node, bool &goal)
             state.position += MulticopterGoalRegion::sampleBall(rng_, d, goal_.tolerance);
         node.constraint = goal_.constraint;
         node.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
+        if (informedFraction_ > 0.0 && boundsHold_ && rng_.uniform01() < informedFraction_)
+            node.time = rng_.uniformReal(std::min(bounds_.fromStart(state.position), tEnd_), tEnd_);
         return;
     }
     if (propagationFraction_ > 0.0 && haveJerkBox_ && rng_.uniform01() < propagationFraction_)
@@ -369,26 +430,42 @@ void cirrt::CIRRTstar::sample(Node &node, bool &goal)
         if (samplePropagated(node))
             return;
     }
-    if (freeEndFraction_ > 0.0 && rng_.uniform01() < freeEndFraction_)
-    {
-        // a position and a time; the velocity and acceleration (placeholders: 0) follow the parent
-        node.constraint = EndStateConstraint::Position;
-        state.velocity.setZero();
-        state.acceleration.setZero();
-        for (unsigned int i = 0; i < d; ++i)
-            state.position[i] = rng_.uniformReal(space_->getPositionSamplingBounds().low[i],
-                                                 space_->getPositionSamplingBounds().high[i]);
-        return;
-    }
+    const bool freeEnd = freeEndFraction_ > 0.0 && rng_.uniform01() < freeEndFraction_;
+    // (drawn only with informed sampling on: the paper's samples draw exactly what they drew before it)
+    const bool informed = informedFraction_ > 0.0 && boundsHold_ && rng_.uniform01() < informedFraction_;
     const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
                                                      &space_->getAccelerationBounds()};
     Eigen::Vector3d *out[3] = {&state.position, &state.velocity, &state.acceleration};
-    for (int c = 0; c < 3; ++c)
+    for (int attempt = 0;; ++attempt)
     {
-        out[c]->setZero();
-        for (unsigned int i = 0; i < d; ++i)
-            (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
+        // a position and a time (free end: the velocity and acceleration, placeholders 0, follow the parent), or a
+        // full state
+        for (int c = 0; c < 3; ++c)
+        {
+            out[c]->setZero();
+            if (c == 0 || !freeEnd)
+                for (unsigned int i = 0; i < d; ++i)
+                    (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
+        }
+        if (!informed || sampleTime(node) || attempt == 7)
+            break;
     }
+    if (freeEnd)
+        node.constraint = EndStateConstraint::Position;
+}
+
+bool cirrt::CIRRTstar::sampleTime(Node &node)
+{
+    const double low = bounds_.fromStart(node.state.position), high = tEnd_ - bounds_.toGoal(node.state.position);
+    if (!(high > low))
+        return false;
+    node.time = rng_.uniformReal(low, high);
+    return true;
+}
+
+double cirrt::CIRRTstar::reachOf(const Eigen::Vector3d &position, double time) const
+{
+    return pruning_ && boundsHold_ ? time + bounds_.toGoal(position) : -std::numeric_limits<double>::infinity();
 }
 
 bool cirrt::CIRRTstar::samplePropagated(Node &node)
@@ -451,7 +528,9 @@ const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled,
     {
         Candidate c;
         index_->beginParents(search_, sampled.state, sampled.time, sampled.constraint, false, false);
-        const bool found = index_->next(search_, c);
+        bool found = false;
+        while ((found = index_->next(search_, c)) && !alive(hot_[c.id].reach))
+            ;  // (pruned: every state it reaches is pruned too)
         primitives_ += search_.getCostCount();
         return found ? &nodes_[c.id] : nullptr;
     }
@@ -463,7 +542,7 @@ const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled,
     {
         const HotNode &n = hot_[i];
         double c = std::numeric_limits<double>::infinity();
-        if (sampled.time - n.time > minimumDuration && !n.leaf)
+        if (sampled.time - n.time > minimumDuration && !n.leaf && alive(n.reach))
         {
             ++primitives_;
             c = connectCost(n.departure, n.time, sampled.state, sampled.time, sampled.constraint);
@@ -538,7 +617,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
         for (std::uint32_t id = 0; id < hot_.size(); ++id)
         {
             const HotNode &n = hot_[id];
-            if (!(node.time - n.time > minimumDuration) || n.leaf ||
+            if (!(node.time - n.time > minimumDuration) || n.leaf || !alive(n.reach) ||
                 !reachable(n.departure, node.state, node.time - n.time, node.constraint))
                 continue;
             double c;
@@ -562,8 +641,8 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
     while (nextCandidate(c, node.cost))
     {
         Node &parent = nodes_[c.id];
-        if (!(parent.cost + c.primitiveCost < node.cost))
-            continue;  // cannot improve: skipped before any check
+        if (!(parent.cost + c.primitiveCost < node.cost) || !alive(hot_[c.id].reach))
+            continue;  // cannot improve (or pruned): skipped before any check
         if (++checked % terminationStride == 0 && ptc())
             break;
         const MinimumJerkPrimitive p = connect(parent.departure(), parent.time, node.state, node.time, node.constraint);
@@ -600,7 +679,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         for (std::uint32_t id = 0; id < hot_.size(); ++id)
         {
             const HotNode &n = hot_[id];
-            if (!(n.time - node.time > minimumDuration))
+            if (!(n.time - node.time > minimumDuration) || !alive(n.reach))
                 continue;
             // to a leaf with its free components free; to any other node's full state
             const EndStateConstraint constraint =
@@ -619,8 +698,8 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
     while (feasibleCount < k && nextCandidate(c))
     {
         Node *n = &nodes_[c.id];
-        if (!(node.cost + c.primitiveCost < n->cost))
-            continue;  // an earlier rewiring lowered its cost
+        if (!(node.cost + c.primitiveCost < n->cost) || !alive(hot_[c.id].reach))
+            continue;  // an earlier rewiring lowered its cost (or pruned)
         if (++checked % terminationStride == 0 && ptc())
             break;
         const EndStateConstraint constraint =
@@ -688,8 +767,10 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     goal_ = goal;
     if (haveGoal_ && !(goal_ == previousGoal_))
     {
-        // a new goal: the goal nodes are those in the new region
+        // a new goal: the goal nodes are those in the new region, and the bounds on time change with it
         best_ = nullptr;
+        shortcutDone_ = nullptr;
+        pruneAt_ = std::numeric_limits<double>::infinity();
         withdrawSolution();  // our trajectory to the old goal solves nothing now
         for (Node &n : nodes_)
         {
@@ -718,6 +799,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
         addNode(root);
     }
+    setBounds();  // (for this goal, start and validator)
     if (best_ == nullptr)
     {
         // the time_horizon overestimate, within the state space's time bound
@@ -748,6 +830,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         }
         if (!goalSample && !isValidNode(n))
             continue;
+        if (!alive(reachOf(n.state.position, n.time)))
+            continue;  // (pruning: it cannot lead to an earlier arrival)
         if (!connectMinCostPath(n, steerCosts, ptc))
             continue;
         // the best end node is the earliest node in the goal region, goal sample or not
@@ -756,11 +840,11 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         if (!index_)
             updateIndex();  // (once the tree is large enough for it)
         rewire(*added, ptc);
-        if (added->goal && (best_ == nullptr || added->time < best_->time))
-        {
-            best_ = added;
-            reportBest();
-        }
+        offerGoal(added);
+        if (arrivalSearch_ && !added->goal && !added->leaf)
+            searchArrival(*added, ptc);
+        if (refinementShare_ > 0.0 && best_ != nullptr)
+            refineBest();
     }
 
     // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
@@ -774,9 +858,177 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     return best_ == nullptr ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::EXACT_SOLUTION;
 }
 
+void cirrt::CIRRTstar::offerGoal(Node *node)
+{
+    if (node->goal && (best_ == nullptr || node->time < best_->time))
+    {
+        best_ = node;
+        reportBest();
+    }
+}
+
+void cirrt::CIRRTstar::setBounds()
+{
+    const unsigned int d = space_->getSpatialDimension();
+    Eigen::Vector3d low = Eigen::Vector3d::Zero(), high = Eigen::Vector3d::Zero();
+    for (unsigned int i = 0; i < d; ++i)
+    {
+        low[i] = space_->getVelocityBounds().low[i];
+        high[i] = space_->getVelocityBounds().high[i];
+    }
+    bounds_ = boundsHold_ ? TimeBounds(d, nodes_.front().state.position, goal_.state.position, goal_.tolerance, low,
+                                       high)
+                          : TimeBounds();
+    refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
+    for (HotNode &n : hot_)
+        n.reach = reachOf(n.state.position, n.time);
+    updatePruning();
+}
+
+void cirrt::CIRRTstar::updatePruning()
+{
+    pruneAt_ = pruning_ && boundsHold_ && best_ != nullptr ? best_->time : std::numeric_limits<double>::infinity();
+    liveNodes_ = static_cast<std::size_t>(
+        std::count_if(hot_.begin(), hot_.end(), [this](const HotNode &n) { return alive(n.reach); }));
+}
+
+bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
+{
+    if (!alive(hot_[node.id].reach))
+        return false;
+    const KinematicState &from = node.departure();
+    // the goal state, at the point of the goal region closest to the node
+    KinematicState to = goal_.state;
+    const Eigen::Vector3d offset = from.position - goal_.state.position;
+    if (goal_.tolerance > 0.0 && offset.norm() > goal_.tolerance)
+        to.position += offset * (goal_.tolerance / offset.norm()) * (1 - 1e-9);
+    const double latest = (best_ != nullptr ? best_->time : nodes_.front().time + tEnd_) - node.time;
+    const double earliest = std::max(minimumDuration, bounds_.between(from.position, to.position));
+    const std::optional<double> T =
+        earliestFeasibleDuration(earliest, latest * (1 - 1e-9), arrivalScan, [&](double duration) {
+            if (!reachable(from, to, duration, goal_.constraint))
+                return false;
+            ++primitives_;
+            return feasible(connect(from, node.time, to, node.time + duration, goal_.constraint));
+        });
+    if (!T)
+        return false;
+    Node g;
+    g.time = node.time + *T;
+    const MinimumJerkPrimitive p = connect(from, node.time, to, g.time, goal_.constraint);
+    g.state = {p.position(*T), p.velocity(*T), p.acceleration(*T)};
+    g.state.position = to.position;  // (exactly the region's point)
+    g.constraint = goal_.constraint;
+    g.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
+    g.goal = true;
+    g.parent = &node;
+    g.edgeCost = p.getCost();
+    g.cost = node.cost + g.edgeCost;
+    Node *added = addNode(g);
+    rewire(*added, ptc);
+    offerGoal(added);
+    return true;
+}
+
+std::vector<cirrt::Waypoint> cirrt::CIRRTstar::bestChain() const
+{
+    std::vector<Waypoint> chain;
+    for (const Node *n = best_; n != nullptr; n = n->parent)
+    {
+        Waypoint w;
+        w.state = n->state;
+        w.time = n->time;
+        // the intermediate states are fixed whole (their free components were taken from their primitives)
+        w.constraint = n == best_ ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
+        w.collision = n->collision;
+        w.post = n->post;
+        w.obstacle = n->obstacle;
+        w.point = n->point;
+        w.normal = n->normal;
+        chain.push_back(w);
+    }
+    std::reverse(chain.begin(), chain.end());
+    return chain;
+}
+
+void cirrt::CIRRTstar::refineBest()
+{
+    // within the share of the checks: refinement checks <= share / (1 - share) x the tree's checks
+    const double allowed = refinementShare_ / (1.0 - refinementShare_) * static_cast<double>(checks_ - refinerChecks_);
+    if (static_cast<double>(refinerChecks_) >= allowed)
+        return;
+    std::vector<Waypoint> chain = bestChain();
+    const double before = chain.back().time;
+    const std::uint64_t start = refiner_.getCheckCount();
+    if (shortcutDone_ != best_)
+    {
+        // a new best trajectory from the tree: its segments at their earliest, then shortcuts
+        refiner_.retime(chain);
+        refiner_.shortcut(chain);
+    }
+    for (int k = 0; k < 16 && static_cast<double>(refinerChecks_ + refiner_.getCheckCount() - start) < allowed; ++k)
+        refiner_.perturb(chain, rng_);
+    const std::uint64_t used = refiner_.getCheckCount() - start;
+    refinerChecks_ += used;
+    checks_ += used;
+    if (chain.back().time < before)
+        adoptChain(chain);
+    shortcutDone_ = best_;
+}
+
+bool cirrt::CIRRTstar::adoptChain(const std::vector<Waypoint> &chain)
+{
+    // checked as the trajectory it is, independently of the refiner's tests
+    MulticopterTrajectory trajectory(si_);
+    const World &world = *validator_->getDetector().getWorld();
+    for (std::size_t k = 1; k < chain.size(); ++k)
+    {
+        std::optional<TrajectoryCollision> collision;
+        if (chain[k].collision)
+            collision = TrajectoryCollision{chain[k].time, chain[k].point, chain[k].normal, chain[k].state,
+                                            chain[k].post, world.getObstacle(chain[k].obstacle).getName()};
+        trajectory.append(chain[k - 1].time, TrajectoryRefiner::segment(chain, k), collision);
+    }
+    if (!trajectory.check())
+        return false;
+    // the nodes it shares with the best trajectory stay; the rest are new nodes, the last the new best
+    std::vector<Node *> old;
+    for (Node *n = best_; n != nullptr; n = n->parent)
+        old.push_back(n);
+    std::reverse(old.begin(), old.end());
+    std::size_t k = 1;
+    while (k + 1 < chain.size() && k + 1 < old.size() && old[k]->time == chain[k].time &&
+           sameState(old[k]->state, chain[k].state))
+        ++k;
+    Node *parent = old[k - 1];
+    for (; k < chain.size(); ++k)
+    {
+        const Waypoint &w = chain[k];
+        Node n;
+        n.state = w.state;
+        n.time = w.time;
+        n.constraint = w.constraint;
+        n.leaf = k + 1 == chain.size() && w.constraint != EndStateConstraint::PositionVelocityAcceleration;
+        n.collision = w.collision;
+        n.post = w.post;
+        n.obstacle = w.obstacle;
+        n.point = w.point;
+        n.normal = w.normal;
+        n.parent = parent;
+        n.edgeCost = TrajectoryRefiner::segment(chain, k).getCost();
+        n.cost = parent->cost + n.edgeCost;
+        n.goal = k + 1 == chain.size() || inGoal(n.state);
+        parent = addNode(n);
+    }
+    ++refinements_;
+    offerGoal(parent);
+    return true;
+}
+
 void cirrt::CIRRTstar::reportBest()
 {
     tEnd_ = best_->time - nodes_.front().time;
+    updatePruning();
     // reported at once, so that a termination condition on the solution (or a user watching the problem
     // definition) sees it; in place of our earlier one (addSolutionPath() appends: the problem definition would
     // otherwise hold every improvement)

@@ -29,6 +29,14 @@ namespace cirrt
             normal at the contact point is \e normal; empty when the vehicle does not survive the impact. */
         virtual std::optional<KinematicState> postCollisionState(const KinematicState &pre,
                                                                  const Eigen::Vector3d &normal) const = 0;
+
+        /** \brief Whether the post-collision state always has the position of the pre-collision state (x+ = x).
+            The planner's bounds on time (TimeBounds) hold only then; the default, false, switches them off for a
+            model that does not say so. */
+        virtual bool keepsPosition() const
+        {
+            return false;
+        }
     };
 
     /** \brief Shared pointer to a constant collision model. */

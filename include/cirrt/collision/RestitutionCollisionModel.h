@@ -42,6 +42,12 @@ namespace cirrt
         std::optional<KinematicState> postCollisionState(const KinematicState &pre,
                                                          const Eigen::Vector3d &normal) const override;
 
+        /** \brief True: the position is kept (x+ = x). */
+        bool keepsPosition() const override
+        {
+            return true;
+        }
+
         /** \brief Coefficient of restitution e. */
         double getRestitution() const
         {

@@ -9,6 +9,8 @@
 #include "cirrt/collision/MulticopterMotionValidator.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/planners/NeighbourIndex.h"
+#include "cirrt/planners/TimeBounds.h"
+#include "cirrt/planners/TrajectoryRefiner.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
@@ -207,6 +209,57 @@ namespace cirrt
             return contactTimeTolerance_;
         }
 
+        /** \brief The seed paper's algorithm exactly (true) or with the additions of issue 21 (false, the default):
+            true switches off setInformedFraction(), setPruning(), setArrivalSearch() and setRefinementShare(), which
+            then build, for a seed and a number of iterations, the tree of the paper's Alg. 1-4 as the planner built
+            it before them (tests/test_paper_mode.cpp keeps its fingerprint); false restores their defaults. */
+        void setPaper(bool paper);
+        /** \brief Whether every addition is off (setPaper()). */
+        bool getPaper() const;
+
+        /** \brief The fraction of the non-goal samples (uniform, free-end) whose time is drawn from the informed set
+            of their position, t0 + g(p) <= t < t0 + t*_end - h(p) (TimeBounds; a position with no such time is drawn
+            again, up to 8 times), rather than uniform in [t0, t0 + t*_end] (default 0.8: the rest, the paper's
+            uniform times, keep every time reachable as the paper's samples do). Goal samples take their time in
+            [g(goal), t*_end]. No effect without admissible bounds (a collision model that does not keep the
+            position). \throws std::invalid_argument unless \e fraction is in [0, 1]. */
+        void setInformedFraction(double fraction);
+        double getInformedFraction() const
+        {
+            return informedFraction_;
+        }
+
+        /** \brief Prune (default true): once a trajectory of time T* exists, nodes with t + h(p) >= t0 + T*, which
+            cannot lead to an earlier arrival (TimeBounds), leave every search (closest node, parents, rewiring), a
+            sample that cannot improve is discarded before it is connected, and the pre-screen's k counts the live
+            nodes. The nodes stay in the tree (and in getPlannerData()). */
+        void setPruning(bool pruning);
+        bool getPruning() const
+        {
+            return pruning_;
+        }
+
+        /** \brief Search the arrival time directly (default true): every new node that can still improve (t +
+            h(p) < t0 + T*, or before a first trajectory) is connected to the goal at the earliest feasible duration
+            that a scan from the lower bound h(p) to the best time finds (earliestFeasibleDuration(); the goal
+            position the point of the goal region closest to the node), which becomes a goal node. */
+        void setArrivalSearch(bool arrivalSearch);
+        bool getArrivalSearch() const
+        {
+            return arrivalSearch_;
+        }
+
+        /** \brief The share of the checked primitives spent on refining the best trajectory (TrajectoryRefiner:
+            retiming, shortcuts, perturbations with its contacts kept; default 0.3, 0: none). Counted in primitives,
+            not time, so that a run with a seed and an iteration budget is reproducible; a refined trajectory that
+            passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best.
+            \throws std::invalid_argument unless \e share is in [0, 0.9]. */
+        void setRefinementShare(double share);
+        double getRefinementShare() const
+        {
+            return refinementShare_;
+        }
+
         /** \brief Seed this planner's random number generator (by default it is seeded from OMPL's global seed,
             ompl::RNG::setSeed, like every OMPL planner). */
         void setSeed(std::uint_fast32_t seed)
@@ -287,6 +340,8 @@ namespace cirrt
         struct HotNode
         {
             double time;
+            /** t + h(p): the node is pruned once it is not below the best arrival (-infinity without pruning). */
+            double reach;
             double cost;
             bool leaf;
             EndStateConstraint constraint;
@@ -393,6 +448,50 @@ namespace cirrt
 
         bool feasible(const MinimumJerkPrimitive &primitive);
 
+        /** \brief Whether a node whose t + h(p) is \e reach can still lead to an earlier arrival (always without
+            pruning or before a trajectory exists). */
+        bool alive(double reach) const
+        {
+            return reach < pruneAt_;
+        }
+
+        /** \brief t + h(p) of a node at \e position and \e time, or -infinity when the bounds are off. */
+        double reachOf(const Eigen::Vector3d &position, double time) const;
+
+        /** \brief The time of a sample at \e position: informed (setInformedFraction()) or uniform in [0, t*_end];
+            false when the position has no informed time. */
+        bool sampleTime(Node &node);
+
+        /** \brief The arrival-time search from \e node (setArrivalSearch()): a goal node at the earliest feasible
+            arrival found, added, rewired and made the best when it is earlier; false if none was found. */
+        bool searchArrival(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** \brief Refinement of the best trajectory within the share of the checks (setRefinementShare()). */
+        void refineBest();
+
+        /** \brief The best trajectory's nodes as waypoints (intermediate ones with their full states fixed). */
+        std::vector<Waypoint> bestChain() const;
+
+        /** \brief A refined chain into the tree (the nodes it shares with the best trajectory's prefix kept), its
+            last node the new best; false (nothing changed) if its trajectory fails MulticopterTrajectory::check(). */
+        bool adoptChain(const std::vector<Waypoint> &chain);
+
+        /** \brief The bounds on time (TimeBounds) for the root's position and the goal, the refiner on them, and every
+            node's t + h(p). */
+        void setBounds();
+
+        /** \brief The pruning bound t0 + T* and the live count, for the best node and the bounds. */
+        void updatePruning();
+
+        /** \brief A node becomes the best goal node if it is earlier than the best. */
+        void offerGoal(Node *node);
+
+        /** \brief The live nodes (alive()): the count that the pre-screen's k uses; recounted when the best improves. */
+        std::size_t liveCount() const
+        {
+            return pruneAt_ == std::numeric_limits<double>::infinity() ? nodes_.size() : liveNodes_;
+        }
+
         Node *addNode(const Node &node);
 
         void freeMemory();
@@ -419,6 +518,19 @@ namespace cirrt
         double propagationFraction_{0.0};
         bool samplingSet_[2]{false, false};  // free_end_fraction, propagation_fraction set by the user
         double propagationPathBias_{0.5};
+        double informedFraction_{0.8};
+        bool pruning_{true};
+        bool arrivalSearch_{true};
+        double refinementShare_{0.3};
+        /** Whether TimeBounds hold (set up with the collision model): informed sampling, pruning and the lower
+            bounds of the duration scans use them only then. */
+        bool boundsHold_{false};
+        TimeBounds bounds_;
+        TrajectoryRefiner refiner_;
+        const Node *shortcutDone_{nullptr};  // the best node whose trajectory shortcut() has seen
+        double pruneAt_{std::numeric_limits<double>::infinity()};  // t0 + T* with pruning, else infinity
+        std::size_t liveNodes_{0};
+        std::uint64_t refinerChecks_{0}, refinements_{0};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         bool haveJerkBox_{false};
 

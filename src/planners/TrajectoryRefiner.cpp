@@ -1,0 +1,157 @@
+/*********************************************************************
+ * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
+ * BSD 3-Clause License.
+ *********************************************************************/
+
+#include "cirrt/planners/TrajectoryRefiner.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+    /** The base steps of perturb(): position (m), velocity (m/s), acceleration (m/s^2), times the step scale. */
+    constexpr double positionStep = 0.1, velocityStep = 0.2, accelerationStep = 0.5;
+
+    /** The 1/5 success rule: the scale grows by this on a success and shrinks on a failure, stationary at a success
+        rate of 1/5 (0.2 ln 1.5 + 0.8 ln 0.9 = 0). */
+    constexpr double grow = 1.5, shrink = 0.9, smallestScale = 1e-3, largestScale = 4.0;
+}  // namespace
+
+cirrt::TrajectoryRefiner::TrajectoryRefiner(const MulticopterMotionValidator *validator,
+                                            const ReachabilityTest &reachability, const TimeBounds &bounds,
+                                            unsigned int dimension, double minimumDuration,
+                                            DurationSearchSettings settings)
+  : validator_(validator)
+  , reachability_(reachability)
+  , bounds_(bounds)
+  , dimension_(dimension)
+  , minimumDuration_(minimumDuration)
+  , settings_(settings)
+{
+}
+
+cirrt::MinimumJerkPrimitive cirrt::TrajectoryRefiner::segment(const std::vector<Waypoint> &chain, std::size_t k)
+{
+    const KinematicState &from = chain[k - 1].departure(), &to = chain[k].state;
+    return MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position, to.velocity,
+                                to.acceleration, chain[k].time - chain[k - 1].time, chain[k].constraint);
+}
+
+bool cirrt::TrajectoryRefiner::feasible(const KinematicState &from, const KinematicState &to, double T,
+                                        EndStateConstraint constraint)
+{
+    if (!(T > minimumDuration_) || !reachability_.reachable(from, to, T, constraint))
+        return false;
+    ++checks_;
+    return validator_->isValid(MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position,
+                                                    to.velocity, to.acceleration, T, constraint));
+}
+
+std::optional<double> cirrt::TrajectoryRefiner::earliest(const KinematicState &from, const KinematicState &to,
+                                                         EndStateConstraint constraint, double high)
+{
+    const double low = std::max(minimumDuration_, bounds_.between(from.position, to.position));
+    return earliestFeasibleDuration(low, high, settings_,
+                                    [&](double T) { return feasible(from, to, T, constraint); });
+}
+
+void cirrt::TrajectoryRefiner::followFreeEnd(std::vector<Waypoint> &chain)
+{
+    Waypoint &last = chain.back();
+    if (chain.size() < 2 || last.constraint == EndStateConstraint::PositionVelocityAcceleration)
+        return;
+    const MinimumJerkPrimitive p = segment(chain, chain.size() - 1);
+    last.state.velocity = p.velocity(p.getDuration());
+    last.state.acceleration = p.acceleration(p.getDuration());
+}
+
+bool cirrt::TrajectoryRefiner::retime(std::vector<Waypoint> &chain)
+{
+    bool earlier = false;
+    for (std::size_t k = 1; k < chain.size(); ++k)
+    {
+        const double T = chain[k].time - chain[k - 1].time;
+        const std::optional<double> e =
+            earliest(chain[k - 1].departure(), chain[k].state, chain[k].constraint, T);
+        if (!e || !(*e < T))
+            continue;
+        for (std::size_t j = k; j < chain.size(); ++j)
+            chain[j].time += *e - T;
+        earlier = true;
+    }
+    if (earlier)
+        followFreeEnd(chain);
+    return earlier;
+}
+
+bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &rng)
+{
+    if (chain.size() < 3)
+        return false;
+    const std::size_t i = static_cast<std::size_t>(rng.uniformInt(1, static_cast<int>(chain.size()) - 2));
+    Waypoint w = chain[i];
+    for (unsigned int a = 0; a < dimension_; ++a)
+    {
+        if (!w.collision)
+            w.state.position[a] += positionStep * scale_ * rng.gaussian01();
+        w.state.velocity[a] += velocityStep * scale_ * rng.gaussian01();
+        w.state.acceleration[a] += accelerationStep * scale_ * rng.gaussian01();
+    }
+    bool kept = false;
+    // a collision node keeps its contact position and normal: the vehicle must still move into the surface, and
+    // the collision model gives the state after it
+    bool valid = true;
+    if (w.collision)
+    {
+        const auto &model = validator_->getCollisionModel();
+        const std::optional<KinematicState> post =
+            model && w.state.velocity.dot(w.normal) < 0.0 ? model->postCollisionState(w.state, w.normal)
+                                                           : std::nullopt;
+        valid = post.has_value();
+        if (valid)
+            w.post = *post;
+    }
+    if (valid)
+    {
+        const Waypoint &before = chain[i - 1], &after = chain[i + 1];
+        const double total = after.time - before.time;
+        const double lowAfter = std::max(minimumDuration_, bounds_.between(w.departure().position, after.state.position));
+        const std::optional<double> into = earliest(before.departure(), w.state, w.constraint, total - lowAfter);
+        const std::optional<double> out =
+            into ? earliest(w.departure(), after.state, after.constraint, total - *into) : std::nullopt;
+        if (out && *into + *out < total)
+        {
+            w.time = before.time + *into;
+            chain[i] = w;
+            const double shift = *into + *out - total;
+            for (std::size_t j = i + 1; j < chain.size(); ++j)
+                chain[j].time += shift;
+            if (i + 2 == chain.size())
+                followFreeEnd(chain);
+            kept = true;
+        }
+    }
+    scale_ = std::clamp(scale_ * (kept ? grow : shrink), smallestScale, largestScale);
+    return kept;
+}
+
+bool cirrt::TrajectoryRefiner::shortcut(std::vector<Waypoint> &chain)
+{
+    bool dropped = false;
+    for (std::size_t i = 0; i + 2 < chain.size(); ++i)
+        for (std::size_t j = chain.size() - 1; j >= i + 2; --j)
+        {
+            const double T = chain[j].time - chain[i].time;
+            const std::optional<double> e = earliest(chain[i].departure(), chain[j].state, chain[j].constraint, T);
+            if (!e || !(*e < T))
+                continue;
+            for (std::size_t k = j; k < chain.size(); ++k)
+                chain[k].time += *e - T;
+            chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i + 1), chain.begin() + static_cast<std::ptrdiff_t>(j));
+            followFreeEnd(chain);
+            dropped = true;
+            break;
+        }
+    return dropped;
+}

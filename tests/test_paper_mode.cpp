@@ -1,0 +1,123 @@
+// The paper's algorithm stays exact: with `paper = 1` CIRRTstar and CERRTstar build, for a seed and a fixed number
+// of iterations, the tree that the planner built before the additions of issue 21 (informed sampling, pruning, the
+// arrival-time search, refinement, restarts). The oracle is a fingerprint of that tree recorded from the code of
+// commit 64bed04 (before any of them existed): FNV-1a over every vertex of getPlannerData() (its state as reals, its
+// tag), every edge (ends and cost) and the best trajectory time, for three problems x three seeds.
+#include "cirrt/io/ProblemFile.h"
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/setup/PlannerSetup.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+    std::string config(const std::string &name)
+    {
+        return (std::filesystem::path(__FILE__).parent_path() / ".." / "benchmark_configs" / name).string();
+    }
+
+    /** FNV-1a, 64 bits, over raw bytes. */
+    struct Fnv
+    {
+        std::uint64_t h{1469598103934665603ull};
+        void bytes(const void *data, std::size_t n)
+        {
+            const auto *p = static_cast<const unsigned char *>(data);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                h ^= p[i];
+                h *= 1099511628211ull;
+            }
+        }
+        void real(double x)
+        {
+            bytes(&x, sizeof x);
+        }
+        void integer(std::uint64_t x)
+        {
+            bytes(&x, sizeof x);
+        }
+    };
+
+    /** The fingerprint of the tree \e planner of \e cfg builds in \e iterations iterations from \e seed. */
+    std::string fingerprint(const std::string &cfg, const std::string &planner, std::uint_fast32_t seed,
+                            std::uint64_t iterations, std::size_t &nodes, double &best)
+    {
+        const cirrt::Problem problem = cirrt::loadProblem(config(cfg));
+        cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, cirrt::findPlannerEntry(problem, planner));
+        auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+        EXPECT_NE(p, nullptr);
+        EXPECT_TRUE(p->params().setParam("paper", "1")) << "the planner has no 'paper' switch";
+        p->setSeed(seed);
+        p->solve(ompl::base::PlannerTerminationCondition([&] { return p->getIterationCount() >= iterations; }));
+        ompl::base::PlannerData data(setup.si);
+        p->getPlannerData(data);
+        Fnv f;
+        std::vector<double> reals;
+        for (unsigned int i = 0; i < data.numVertices(); ++i)
+        {
+            const ompl::base::PlannerDataVertex &v = data.getVertex(i);
+            setup.si->getStateSpace()->copyToReals(reals, v.getState());
+            for (double x : reals)
+                f.real(x);
+            f.integer(static_cast<std::uint64_t>(v.getTag()));
+            std::vector<unsigned int> out;
+            data.getEdges(i, out);
+            for (unsigned int j : out)
+            {
+                ompl::base::Cost c;
+                data.getEdgeWeight(i, j, &c);
+                f.integer(i);
+                f.integer(j);
+                f.real(c.value());
+            }
+        }
+        best = p->getBestTime();
+        f.real(best);
+        nodes = p->getNodeCount();
+        std::ostringstream s;
+        s << std::hex << std::setw(16) << std::setfill('0') << f.h;
+        return s.str();
+    }
+}  // namespace
+
+TEST(PaperMode, BuildsTheTreeOfThePapersAlgorithmBitForBit)
+{
+    struct Case
+    {
+        const char *cfg;
+        const char *planner;
+        std::uint_fast32_t seed;
+        std::uint64_t iterations;
+        const char *expected;
+    };
+    const std::vector<Case> cases = {
+        {"tunnel.cfg", "cirrtstar", 1, 1500, "9498fe661bce5287"},       {"tunnel.cfg", "cirrtstar", 2, 1500, "71c40c8a4df97ff0"},
+        {"tunnel.cfg", "cirrtstar", 3, 1500, "4fb76adf592995d2"},       {"gap.cfg", "cirrtstar", 1, 1500, "e90eaa18a5c84c80"},
+        {"gap.cfg", "cirrtstar", 2, 1500, "a29372cf472b4973"},          {"gap.cfg", "cirrtstar", 3, 1500, "32480371f4cdb7de"},
+        {"hysst_tunnel.cfg", "cirrtstar", 1, 1500, "b06db6a51a7fcd96"}, {"hysst_tunnel.cfg", "cirrtstar", 2, 1500, "be54f0be9cc9eb8b"},
+        {"hysst_tunnel.cfg", "cirrtstar", 3, 1500, "48fe2db2bb6d716a"}, {"tunnel.cfg", "cerrtstar", 1, 1500, "703f1039f262c484"},
+        {"corridor3d.cfg", "cirrtstar", 2, 1000, "da5025d551f6a7cb"},
+    };
+    for (const Case &c : cases)
+    {
+        std::size_t nodes = 0;
+        double best = 0.0;
+        const std::string f = fingerprint(c.cfg, c.planner, c.seed, c.iterations, nodes, best);
+        std::cout << "[ paper    ] {\"" << c.cfg << "\", \"" << c.planner << "\", " << c.seed << ", " << c.iterations
+                  << ", \"" << f << "\"},  // " << nodes << " nodes, best " << best << std::endl;
+        EXPECT_GT(nodes, 50u) << c.cfg;
+        EXPECT_EQ(f, c.expected) << c.cfg << " " << c.planner << " seed " << c.seed;
+    }
+}
