@@ -19,6 +19,7 @@ set(CIRRT_TEST_SOURCES
     test_goal_regions.cpp
     test_neighbour_index.cpp
     test_paper_mode.cpp
+    test_convergence.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

@@ -97,6 +97,7 @@ if(CIRRT_BUILD_TESTS)
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
             "bad_planner_value|${data}/bad_planner.cfg|parameter 'goal_bias' = '7': CIRRTstar: goal_bias must be in \\[0, 1\\], got 7"
+            "bad_refinement_share|${data}/bad_refinement_share.cfg|parameter 'refinement_share' = '0.95': CIRRTstar: refinement_share must be in \\[0, 0.9\\], got 0.95"
             "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter"
             "huge_horizon|${data}/huge_horizon.cfg|time_horizon.*out of range"
             "huge_time|${configs}/tunnel.cfg|--time|1e10|--time"

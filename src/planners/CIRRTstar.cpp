@@ -82,6 +82,7 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
     addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.size()); });
     addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(collisionNodes_); });
+    addPlannerProgressProperty("refinements INTEGER", [this] { return std::to_string(refinements_); });
 }
 
 cirrt::CIRRTstar::~CIRRTstar()
@@ -965,7 +966,10 @@ void cirrt::CIRRTstar::refineBest()
         // a new best trajectory from the tree: its segments at their earliest, then shortcuts
         refiner_.retime(chain);
         refiner_.shortcut(chain);
+        refiner_.resetStep();
     }
+    else if (refiner_.converged() && refiner_.subdivide(chain, 4 * chain.size() > 48 ? 48 : 4 * chain.size()))
+        refiner_.resetStep();  // more freedom for the perturbations
     for (int k = 0; k < 16 && static_cast<double>(refinerChecks_ + refiner_.getCheckCount() - start) < allowed; ++k)
         refiner_.perturb(chain, rng_);
     const std::uint64_t used = refiner_.getCheckCount() - start;
@@ -1129,4 +1133,5 @@ void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
     data.properties["collision nodes INTEGER"] = std::to_string(collisionNodes_);
     data.properties["primitives INTEGER"] = std::to_string(primitives_);
     data.properties["collision checks INTEGER"] = std::to_string(checks_);
+    data.properties["refinements INTEGER"] = std::to_string(refinements_);
 }

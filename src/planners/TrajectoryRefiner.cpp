@@ -155,3 +155,23 @@ bool cirrt::TrajectoryRefiner::shortcut(std::vector<Waypoint> &chain)
         }
     return dropped;
 }
+
+bool cirrt::TrajectoryRefiner::subdivide(std::vector<Waypoint> &chain, std::size_t most) const
+{
+    if (chain.size() < 2 || chain.size() >= most)
+        return false;
+    std::size_t longest = 1;
+    for (std::size_t k = 2; k < chain.size(); ++k)
+        if (chain[k].time - chain[k - 1].time > chain[longest].time - chain[longest - 1].time)
+            longest = k;
+    const MinimumJerkPrimitive p = segment(chain, longest);
+    const double half = p.getDuration() / 2;
+    Waypoint middle;
+    middle.state = {p.position(half), p.velocity(half), p.acceleration(half)};
+    middle.time = chain[longest - 1].time + half;
+    // the segment into the old end is the rest of the same primitive only if that end's state is fixed whole
+    if (chain[longest].constraint != EndStateConstraint::PositionVelocityAcceleration)
+        chain[longest].state = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
+    chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(longest), middle);
+    return true;
+}

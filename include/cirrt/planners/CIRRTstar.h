@@ -294,6 +294,12 @@ namespace cirrt
             return primitives_;
         }
 
+        /** \brief Refined trajectories taken into the tree (setRefinementShare()). */
+        std::uint64_t getRefinementCount() const
+        {
+            return refinements_;
+        }
+
         /** \brief Motions checked for input feasibility and collisions. */
         std::uint64_t getCollisionCheckCount() const
         {

@@ -71,7 +71,7 @@ namespace cirrt
             in \e dimension axes, no segment shorter than \e minimumDuration. */
         TrajectoryRefiner(const MulticopterMotionValidator *validator, const ReachabilityTest &reachability,
                           const TimeBounds &bounds, unsigned int dimension, double minimumDuration,
-                          DurationSearchSettings settings = {});
+                          DurationSearchSettings settings = {16, 10});
 
         /** \brief Every segment at its earliest feasible duration; true if the arrival is earlier. */
         bool retime(std::vector<Waypoint> &chain);
@@ -82,6 +82,22 @@ namespace cirrt
         /** \brief Drop waypoints that a direct feasible connection makes unnecessary, where that is earlier; true
             if any was dropped. */
         bool shortcut(std::vector<Waypoint> &chain);
+
+        /** \brief Split the longest segment at its middle (the trajectory stays the same; perturb() then has one more
+            waypoint to move), if the chain has fewer than \e most waypoints; true if it did. */
+        bool subdivide(std::vector<Waypoint> &chain, std::size_t most) const;
+
+        /** \brief Whether perturb() has converged: its step scale at its smallest. */
+        bool converged() const
+        {
+            return scale_ <= 1.0001e-3;
+        }
+
+        /** \brief Start perturb() again at its base step. */
+        void resetStep()
+        {
+            scale_ = 1.0;
+        }
 
         /** \brief The primitive into \e chain[k] from \e chain[k - 1] (the departure), over their time difference. */
         static MinimumJerkPrimitive segment(const std::vector<Waypoint> &chain, std::size_t k);
