@@ -424,6 +424,12 @@ namespace
             bool collision, goal;
         };
 
+        /** Whether the searches run on the index, holding every node (else on linear scans). */
+        bool indexed() const
+        {
+            return index_ != nullptr && index_->size() == nodes_.size();
+        }
+
         std::vector<NodeRecord> tree() const
         {
             std::vector<NodeRecord> out;
@@ -441,7 +447,8 @@ namespace
 
     std::vector<InspectedPlanner::NodeRecord> plan(const cirrt::Problem &problem, bool index, bool prescreen,
                                                    std::uint_fast32_t seed, std::uint64_t iterations,
-                                                   double &bestTime, unsigned int indexFrom = 0)
+                                                   double &bestTime, unsigned int indexFrom = 0,
+                                                   bool *indexed = nullptr)
     {
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, problem.planners.front());
         auto planner = std::make_shared<InspectedPlanner>(setup.si);
@@ -457,6 +464,8 @@ namespace
         planner->solve(ompl::base::PlannerTerminationCondition(
             [&] { return planner->getIterationCount() >= iterations; }));
         bestTime = planner->getBestTime();
+        if (indexed != nullptr)
+            *indexed = planner->indexed();
         return planner->tree();
     }
 }  // namespace
@@ -499,9 +508,20 @@ TEST(NeighbourIndex, CIRRTstarBuildsTheSameTreeAsWithLinearScans)
                 EXPECT_EQ(linearBest, indexBest) << where;
                 if (seed == 1 && prescreen)
                 {
-                    // the default: linear scans first, the index (built from every node) once the tree has 300
+                    // the default: linear scans first, the index (built from every node) once the tree is large
                     double switchedBest;
-                    const auto switched = plan(problem, true, prescreen, seed, iterations, switchedBest, 300);
+                    bool indexed = false;
+                    // from half the tree's final size on
+                    const auto from = static_cast<unsigned int>(linear.size() / 2);
+                    const auto switched =
+                        plan(problem, true, prescreen, seed, iterations, switchedBest, from, &indexed);
+                    // (the index served the searches from then on: the tree grew past it, and the index holds every
+                    // node at the end; the run with neighbour_index off never builds one)
+                    ASSERT_GT(switched.size(), from) << where;
+                    EXPECT_TRUE(indexed) << where;
+                    bool linearIndexed = true;
+                    plan(problem, false, prescreen, seed, 50, switchedBest, 0, &linearIndexed);
+                    EXPECT_FALSE(linearIndexed) << where;
                     ASSERT_EQ(switched.size(), linear.size()) << where;
                     for (std::size_t i = 0; i < linear.size(); ++i)
                     {

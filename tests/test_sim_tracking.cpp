@@ -122,6 +122,7 @@ TEST(SimTracking, TunnelPlanFliesThroughItsContact)
     auto planner = std::make_shared<cirrt::CIRRTstar>(setup.si);
     planner->setProblemDefinition(setup.pdef);
     planner->setSeed(1);
+    planner->setPaper(true);  // (the paper's plan bounces off a wall; the refined one flies clear of it)
     planner->setup();
     planner->solve(ompl::base::PlannerTerminationCondition([&] { return planner->getIterationCount() >= 3000; }));
     const auto plan = planner->getBestTrajectory();

@@ -130,7 +130,7 @@ if(CIRRT_BUILD_TESTS)
                     --rows "${out}/sim.json, *\"format\": \"cirrt.simulation.v1\",,=1"
                     --rows "${out}/sim.json, *\"planned_time\": [0-9.]+,,2"
                     --csv "${out}/sim.csv,${sim_header},4000" --png ${out}/sim.png
-                    -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 3000 --seed 1
+                    -- $<TARGET_FILE:cirrt_plan> ${data}/tunnel_paper.cfg --time 60 --iterations 3000 --seed 1
                     --json ${out}/sim-plan.json --quiet
                     --and $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg ${out}/sim-plan.json --runs 2
                     --json ${out}/sim.json --csv ${out}/sim.csv --plot ${out}/sim.png --quiet)

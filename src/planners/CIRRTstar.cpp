@@ -3,6 +3,16 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
+// The seed paper's algorithms (Zha and Mueller, ICRA 2021, Sec. III) in this file:
+//   Alg. 1  Connect(n1, n2)                      connect(), connectCost()
+//   Alg. 2  GetCollisionNode(n_s)                closestNode(), collisionNode()
+//   Alg. 3  ConnectMinCostPath(n_n), Rewire(n_n) connectMinCostPath(), rewire() (pre-screen of Sec. III-D)
+//   Alg. 4  Collision-inclusive RRT*             solve(): Sample() (sample(), Sec. III-C), Alg. 2, Alg. 3
+// and what issue 21 added, each off with paper = 1 (setPaper()):
+//   informed times            sampleTime(), with TimeBounds (math-reference Sec. 8)
+//   pruning                   alive(), reachOf(), updatePruning()
+//   the arrival-time search   searchArrival()
+//   refinement                refineBest(), bestChain(), adoptChain(), with TrajectoryRefiner
 #include "cirrt/planners/CIRRTstar.h"
 
 #include "cirrt/planners/DurationSearch.h"
@@ -811,7 +821,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
     updateIndex();
-    // until the termination condition, or a trajectory good enough for the objective (as RRTstar's isSatisfied())
+    // Alg. 4: until the termination condition, or a trajectory good enough for the objective (as RRTstar's
+    // isSatisfied())
     while (!ptc() && !objectiveSatisfied())
     {
         ++iterations_;

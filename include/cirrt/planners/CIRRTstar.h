@@ -40,6 +40,15 @@ namespace cirrt
         survivable discards the sample. The node is connected to its minimum-cost feasible earlier parent and the
         later nodes are rewired through it (Alg. 3), with the pre-screen of Sec. III-D. Connections leave a
         collision node from its post-collision state.
+        That loop is Alg. 4.
+
+        Additions of issue 21 (each not in the paper; paper = 1 switches all of them off and gives the paper's tree
+        bit for bit): times drawn from the informed set of bounds that hold through contacts (TimeBounds), pruning
+        of nodes that cannot lead to an earlier arrival, a direct search of the earliest feasible arrival from each
+        new node, and the refinement of the best trajectory with its contacts kept (TrajectoryRefiner). Measured on
+        the benchmark problems (1 s, one thread; benchmark_configs/README.md: Best known trajectory times), they
+        lower the median best time by 5-18 %, most of it from the refinement: the paper's samples refine a
+        trajectory only when a random sample happens to fall near it.
 
         With collision_inclusive = false, collision node generation is off and nothing else changes: the
         paper's collision-exclusive planner, also available under the name "cerrtstar" (CERRTstar).
