@@ -42,7 +42,7 @@ namespace
     constexpr cirrt::DurationSearchSettings arrivalScan{12, 5};
 
     /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
-    constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3;
+    constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3, defaultCollisionNodeFraction = 0.5;
 
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
@@ -83,6 +83,8 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<bool>("paper", this, &CIRRTstar::setPaper, &CIRRTstar::getPaper, "0,1");
     declareParam<double>("informed_fraction", this, &CIRRTstar::setInformedFraction, &CIRRTstar::getInformedFraction,
                          "0.:.05:1.");
+    declareParam<double>("collision_node_fraction", this, &CIRRTstar::setCollisionNodeFraction,
+                         &CIRRTstar::getCollisionNodeFraction, "0.:.05:1.");
     declareParam<bool>("pruning", this, &CIRRTstar::setPruning, &CIRRTstar::getPruning, "0,1");
     declareParam<bool>("arrival_search", this, &CIRRTstar::setArrivalSearch, &CIRRTstar::getArrivalSearch, "0,1");
     declareParam<double>("refinement_share", this, &CIRRTstar::setRefinementShare, &CIRRTstar::getRefinementShare,
@@ -123,16 +125,23 @@ void cirrt::CIRRTstar::setPaper(bool paper)
     pruning_ = !paper;
     arrivalSearch_ = !paper;
     refinementShare_ = paper ? 0.0 : defaultRefinementShare;
+    collisionNodeFraction_ = paper ? 1.0 : defaultCollisionNodeFraction;
 }
 
 bool cirrt::CIRRTstar::getPaper() const
 {
-    return informedFraction_ == 0.0 && !pruning_ && !arrivalSearch_ && refinementShare_ == 0.0;
+    return informedFraction_ == 0.0 && !pruning_ && !arrivalSearch_ && refinementShare_ == 0.0 &&
+           collisionNodeFraction_ == 1.0;
 }
 
 void cirrt::CIRRTstar::setInformedFraction(double fraction)
 {
     informedFraction_ = probability("informed_fraction", fraction);
+}
+
+void cirrt::CIRRTstar::setCollisionNodeFraction(double fraction)
+{
+    collisionNodeFraction_ = probability("collision_node_fraction", fraction);
 }
 
 void cirrt::CIRRTstar::setPruning(bool pruning)
@@ -586,6 +595,11 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled, std::vector<double> *costs, 
     }
     // Alg. 2: a collision node at the first contact (whatever else the primitive does: connections to the node
     // are checked in full), with the post-collision node of the collision model
+    if (collisionNodeFraction_ < 1.0 && !(rng_.uniform01() < collisionNodeFraction_))
+    {
+        unchanged = true;  // the sample itself, connected as the collision-exclusive planner would
+        return true;
+    }
     const Contact &contact = hit.contact;
     if (!(contact.time > minimumDuration))
         return false;  // in contact at once

@@ -91,27 +91,19 @@ bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &
         return false;
     const std::size_t i = static_cast<std::size_t>(rng.uniformInt(1, static_cast<int>(chain.size()) - 2));
     Waypoint w = chain[i];
+    Eigen::Vector3d move = Eigen::Vector3d::Zero();
     for (unsigned int a = 0; a < dimension_; ++a)
     {
-        if (!w.collision)
-            w.state.position[a] += positionStep * scale_ * rng.gaussian01();
+        move[a] = positionStep * scale_ * rng.gaussian01();
         w.state.velocity[a] += velocityStep * scale_ * rng.gaussian01();
         w.state.acceleration[a] += accelerationStep * scale_ * rng.gaussian01();
     }
     bool kept = false;
-    // a collision node keeps its contact position and normal: the vehicle must still move into the surface, and
-    // the collision model gives the state after it
     bool valid = true;
     if (w.collision)
-    {
-        const auto &model = validator_->getCollisionModel();
-        const std::optional<KinematicState> post =
-            model && w.state.velocity.dot(w.normal) < 0.0 ? model->postCollisionState(w.state, w.normal)
-                                                           : std::nullopt;
-        valid = post.has_value();
-        if (valid)
-            w.post = *post;
-    }
+        valid = slideContact(w, move);
+    else
+        w.state.position += move;
     if (valid)
     {
         const Waypoint &before = chain[i - 1], &after = chain[i + 1];
@@ -134,6 +126,27 @@ bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &
     }
     scale_ = std::clamp(scale_ * (kept ? grow : shrink), smallestScale, largestScale);
     return kept;
+}
+
+bool cirrt::TrajectoryRefiner::slideContact(Waypoint &w, const Eigen::Vector3d &move) const
+{
+    // along the face: the move without its normal component, the same face (normal) still the nearest, the vehicle
+    // still at contact distance (within what the detector's time tolerance allows at its speed) and moving into it
+    w.state.position += move - move.dot(w.normal) * w.normal;
+    const RapidCollisionDetector &detector = validator_->getDetector();
+    const ConvexObstacle::Proximity closest = detector.getWorld()->getObstacle(w.obstacle).closestPoint(w.state.position);
+    const double gap = closest.distance - detector.getVehicleRadius();
+    if (!(gap >= 0.0 && gap <= detector.getTimeTolerance() * w.state.velocity.norm()) ||
+        !((closest.normal - w.normal).norm() < 1e-9) || !(w.state.velocity.dot(w.normal) < 0.0))
+        return false;
+    w.point = closest.point;
+    // the collision model gives the state after it
+    const auto &model = validator_->getCollisionModel();
+    const std::optional<KinematicState> post = model ? model->postCollisionState(w.state, w.normal) : std::nullopt;
+    if (!post)
+        return false;
+    w.post = *post;
+    return true;
 }
 
 bool cirrt::TrajectoryRefiner::shortcut(std::vector<Waypoint> &chain)

@@ -238,6 +238,18 @@ namespace cirrt
             return informedFraction_;
         }
 
+        /** \brief The probability that a sample whose closest primitive hits an obstacle becomes a collision node
+            (Alg. 2; default 0.5, the paper's 1); otherwise the sample is kept as it is and connected to its cheapest
+            feasible parent, as the collision-exclusive planner does. Collision nodes slow the tree's expansion behind
+            obstacles (the seed paper's Fig. 6): on problems whose fastest trajectories do not touch a wall the
+            collision-inclusive planner then lagged the collision-exclusive one. No effect with collision_inclusive
+            false. \throws std::invalid_argument unless \e fraction is in [0, 1]. */
+        void setCollisionNodeFraction(double fraction);
+        double getCollisionNodeFraction() const
+        {
+            return collisionNodeFraction_;
+        }
+
         /** \brief Prune (default true): once a trajectory of time T* exists, nodes with t + h(p) >= t0 + T*, which
             cannot lead to an earlier arrival (TimeBounds), leave every search (closest node, parents, rewiring), a
             sample that cannot improve is discarded before it is connected, and the pre-screen's k counts the live
@@ -537,6 +549,7 @@ namespace cirrt
         bool pruning_{true};
         bool arrivalSearch_{true};
         double refinementShare_{0.3};
+        double collisionNodeFraction_{0.5};
         /** Whether TimeBounds hold (set up with the collision model): informed sampling, pruning and the lower
             bounds of the duration scans use them only then. */
         bool boundsHold_{false};

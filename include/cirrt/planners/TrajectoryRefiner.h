@@ -49,8 +49,9 @@ namespace cirrt
           arrival time, the sum of the durations, is least when each segment takes its earliest feasible duration
           (earliestFeasibleDuration(), from the TimeBounds lower bound up to its current duration);
         - perturb(): one waypoint between the ends moves (a regular one in position, velocity and acceleration; a
-          collision node keeps its contact position and normal, its velocity and acceleration move and its
-          post-collision state follows from the collision model), its two segments are retimed, and the change is
+          collision node keeps its face and normal, its velocity and acceleration move and its
+          post-collision state follows from the collision model; its contact point slides along its face), its two
+          segments are retimed, and the change is
           kept only when their durations add up to less (a (1+1) evolution strategy with the 1/5 success rule on
           the step size: the feasibility of a segment is not differentiable in the states, so a gradient-based
           optimiser, NLopt's included, has nothing to follow, and its derivative-free ones restart their simplex
@@ -121,6 +122,11 @@ namespace cirrt
         /** \brief The earliest feasible duration from \e from to \e to at most \e high (empty if none). */
         std::optional<double> earliest(const KinematicState &from, const KinematicState &to,
                                        EndStateConstraint constraint, double high);
+
+        /** \brief Move the collision waypoint \e w by \e move along its face (the normal component dropped), its
+            point and post-collision state following; false if it is then no contact of the same face (off the face,
+            too far from it for the detector's tolerance, moving away from it, or not survivable). */
+        bool slideContact(Waypoint &w, const Eigen::Vector3d &move) const;
 
         /** \brief Set the free components of the last waypoint from the segment into it. */
         static void followFreeEnd(std::vector<Waypoint> &chain);
