@@ -66,6 +66,8 @@ add_library(cirrt
     src/collision/MulticopterStateValidityChecker.cpp
     src/planners/MulticopterTrajectory.cpp
     src/planners/NeighbourIndex.cpp
+    src/planners/LinearNeighbourScan.cpp
+    src/planners/IndexedNeighbourSearch.cpp
     src/planners/TimeBounds.cpp
     src/planners/TrajectoryRefiner.cpp
     src/planners/CIRRTstar.cpp

@@ -427,7 +427,7 @@ namespace
         /** Whether the searches run on the index, holding every node (else on linear scans). */
         bool indexed() const
         {
-            return index_ != nullptr && index_->size() == nodes_.size();
+            return indexed_ && searches_->size() == nodes_.size();
         }
 
         std::vector<NodeRecord> tree() const

@@ -16,6 +16,7 @@
 #include "cirrt/planners/CIRRTstar.h"
 
 #include "cirrt/planners/DurationSearch.h"
+#include "cirrt/planners/IndexedNeighbourSearch.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
@@ -194,15 +195,15 @@ void cirrt::CIRRTstar::setPrescreen(bool prescreen)
 void cirrt::CIRRTstar::setNeighbourIndex(bool neighbourIndex)
 {
     neighbourIndex_ = neighbourIndex;
-    if (!neighbourIndex_)
-        index_.reset();
+    if (!neighbourIndex_ && indexed_)
+        useLinearScans();
 }
 
 void cirrt::CIRRTstar::setNeighbourIndexMinNodes(unsigned int nodes)
 {
     neighbourIndexMinNodes_ = nodes;
-    if (index_ && nodes_.size() < neighbourIndexMinNodes_)
-        index_.reset();
+    if (indexed_ && nodes_.size() < neighbourIndexMinNodes_)
+        useLinearScans();
 }
 
 void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
@@ -247,7 +248,8 @@ void cirrt::CIRRTstar::setup()
     reachability_ = ReachabilityTest(n, bounds(false), bounds(true),
                                      validator_->getInputFeasibilityChecker().getMinJerk(),
                                      validator_->getInputFeasibilityChecker().getMaxJerk());
-    index_.reset();  // (built by solve() on these bounds)
+    searches_.reset();  // (built by solve() on these bounds)
+    indexed_ = false;
     // Defaults derived from the problem: under jerk bounds almost no uniform full state is reachable (0.1 % joined
     // the tree on hysst_tunnel.cfg), so most samples come from the reachable set and half of the rest fix only a
     // position and a time (the settings the HySST problem was tuned with; without jerk bounds the paper's samples)
@@ -296,8 +298,8 @@ void cirrt::CIRRTstar::freeMemory()
             si_->freeState(n.omplPost);
     }
     nodes_.clear();
-    hot_.clear();
-    index_.reset();
+    searches_.reset();
+    indexed_ = false;
     if (scratch_ != nullptr)
     {
         si_->freeState(scratch_);
@@ -358,9 +360,8 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     nodes_.push_back(node);
     Node *n = &nodes_.back();
     n->id = static_cast<std::uint32_t>(nodes_.size() - 1);
-    const double reach = reachOf(n->state.position, n->time);
-    hot_.push_back({n->time, reach, n->cost, n->leaf, n->constraint, n->departure(), n->state});
-    if (alive(reach))
+    n->reach = reachOf(n->state.position, n->time);
+    if (alive(n->reach))
         ++liveNodes_;
     n->omplState = si_->allocState();
     auto *s = n->omplState->as<MulticopterStateSpace::StateType>();
@@ -376,54 +377,37 @@ cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
     }
     if (n->parent != nullptr)
         n->parent->children.push_back(n);
-    if (index_)
-        addToIndex(*n);
+    searches_->add(entryOf(*n));
     return n;
 }
 
-void cirrt::CIRRTstar::addToIndex(const Node &n)
+cirrt::NeighbourEntry cirrt::CIRRTstar::entryOf(const Node &n)
 {
     // a leaf is never a parent: connections into it leave its free components free
-    index_->add(n.id, n.time, n.departure(), n.state, n.cost,
-                n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration);
+    return {n.id,   n.time, n.departure(), n.state, n.cost,
+            n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration, n.reach};
+}
+
+void cirrt::CIRRTstar::useLinearScans()
+{
+    auto scans = std::make_unique<LinearNeighbourScan>(minimumDuration, reachability_);
+    for (const Node &n : nodes_)
+        scans->add(entryOf(n));
+    scans->setPruneBound(pruneAt_);
+    searches_ = std::move(scans);
+    indexed_ = false;
 }
 
 void cirrt::CIRRTstar::updateIndex()
 {
-    if (!neighbourIndex_ || nodes_.size() < neighbourIndexMinNodes_ || (index_ && index_->size() == nodes_.size()))
+    if (indexed_ || !neighbourIndex_ || nodes_.size() < neighbourIndexMinNodes_)
         return;
-    index_ = std::make_unique<NeighbourIndex>(space_->getSpatialDimension(), minimumDuration, reachability_);
-    for (const Node &n : nodes_)
-        addToIndex(n);
-}
-
-void cirrt::CIRRTstar::beginLinear()
-{
-    taken_ = selected_ = 0;
-}
-
-bool cirrt::CIRRTstar::nextCandidate(Candidate &candidate, double threshold)
-{
-    if (index_)
-        return index_->next(search_, candidate, threshold);
-    if (taken_ == selected_)
-    {
-        // the next chunk in order (partial selection: no heap over every node)
-        if (selected_ == candidates_.size())
-            return false;
-        const auto before = [](const Candidate &a, const Candidate &b) {
-            return a.key < b.key || (a.key == b.key && a.id < b.id);
-        };
-        const std::size_t end =
-            std::min(candidates_.size(), selected_ + std::max<std::size_t>(64, 2 * prescreenCount()));
-        const auto first = candidates_.begin() + static_cast<std::ptrdiff_t>(selected_);
-        const auto last = candidates_.begin() + static_cast<std::ptrdiff_t>(end);
-        std::nth_element(first, last - 1, candidates_.end(), before);
-        std::sort(first, last, before);
-        selected_ = end;
-    }
-    candidate = candidates_[taken_++];
-    return true;
+    // built from every node
+    const auto *scans = dynamic_cast<const LinearNeighbourScan *>(searches_.get());
+    searches_ = std::make_unique<IndexedNeighbourSearch>(space_->getSpatialDimension(), minimumDuration,
+                                                         reachability_, scans->getEntries());
+    searches_->setPruneBound(pruneAt_);
+    indexed_ = true;
 }
 
 void cirrt::CIRRTstar::sample(Node &node, bool &goal)
@@ -485,7 +469,7 @@ bool cirrt::CIRRTstar::sampleTime(Node &node)
 
 double cirrt::CIRRTstar::reachOf(const Eigen::Vector3d &position, double time) const
 {
-    return pruning_ && boundsHold_ ? time + bounds_.toGoal(position) : -std::numeric_limits<double>::infinity();
+    return boundsHold_ ? time + bounds_.toGoal(position) : -std::numeric_limits<double>::infinity();
 }
 
 bool cirrt::CIRRTstar::samplePropagated(Node &node)
@@ -542,46 +526,18 @@ bool cirrt::CIRRTstar::samplePropagated(Node &node)
     return true;
 }
 
-const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled, std::vector<double> *costs)
+const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled)
 {
-    if (index_)
-    {
-        Candidate c;
-        index_->beginParents(search_, sampled.state, sampled.time, sampled.constraint, false, false);
-        bool found = false;
-        while ((found = index_->next(search_, c)) && !alive(hot_[c.id].reach))
-            ;  // (pruned: every state it reaches is pruned too)
-        primitives_ += search_.getCostCount();
-        return found ? &nodes_[c.id] : nullptr;
-    }
-    const Node *closest = nullptr;
-    double lowest = std::numeric_limits<double>::infinity();
-    if (costs != nullptr)
-        costs->clear();
-    for (std::size_t i = 0; i < hot_.size(); ++i)
-    {
-        const HotNode &n = hot_[i];
-        double c = std::numeric_limits<double>::infinity();
-        if (sampled.time - n.time > minimumDuration && !n.leaf && alive(n.reach))
-        {
-            ++primitives_;
-            c = connectCost(n.departure, n.time, sampled.state, sampled.time, sampled.constraint);
-            if (c < lowest)
-            {
-                lowest = c;
-                closest = &nodes_[i];
-            }
-        }
-        if (costs != nullptr)
-            costs->push_back(c);
-    }
-    return closest;
+    Candidate c;
+    searches_->beginParents(sampled.state, sampled.time, sampled.constraint, false, false);
+    const bool found = searches_->next(c);
+    primitives_ += searches_->getCostCount();
+    return found ? &nodes_[c.id] : nullptr;
 }
 
-bool cirrt::CIRRTstar::collisionNode(Node &sampled, std::vector<double> *costs, bool &unchanged)
+bool cirrt::CIRRTstar::collisionNode(Node &sampled)
 {
-    unchanged = false;
-    const Node *closest = closestNode(sampled, costs);
+    const Node *closest = closestNode(sampled);
     if (closest == nullptr)
         return false;
     const MinimumJerkPrimitive p =
@@ -589,17 +545,11 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled, std::vector<double> *costs, 
     ++checks_;
     const CollisionResult hit = validator_->getDetector().firstContact(p);
     if (hit.status != CollisionStatus::Contact)
-    {
-        unchanged = true;  // the sample itself
-        return true;
-    }
+        return true;  // the sample itself
     // Alg. 2: a collision node at the first contact (whatever else the primitive does: connections to the node
     // are checked in full), with the post-collision node of the collision model
     if (collisionNodeFraction_ < 1.0 && !(rng_.uniform01() < collisionNodeFraction_))
-    {
-        unchanged = true;  // the sample itself, connected as the collision-exclusive planner would
-        return true;
-    }
+        return true;  // the sample itself, connected as the collision-exclusive planner would
     const Contact &contact = hit.contact;
     if (!(contact.time > minimumDuration))
         return false;  // in contact at once
@@ -628,46 +578,21 @@ bool cirrt::CIRRTstar::isValidNode(const Node &node)
     return si_->isValid(scratch_);
 }
 
-bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> *steerCosts,
-                                          const ompl::base::PlannerTerminationCondition &ptc)
+bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
 {
     // Candidates in increasing key: without the pre-screen the key is the path cost, so the first feasible one is
     // the minimum-cost parent of Alg. 3; with it, they come in increasing primitive cost and the search stops
-    // after k feasible ones (Sec. III-D).
-    if (index_)
-        index_->beginParents(search_, node.state, node.time, node.constraint, !prescreen_, true);
-    else
-    {
-        candidates_.clear();
-        for (std::uint32_t id = 0; id < hot_.size(); ++id)
-        {
-            const HotNode &n = hot_[id];
-            if (!(node.time - n.time > minimumDuration) || n.leaf || !alive(n.reach) ||
-                !reachable(n.departure, node.state, node.time - n.time, node.constraint))
-                continue;
-            double c;
-            if (steerCosts != nullptr)
-                c = (*steerCosts)[id];
-            else
-            {
-                ++primitives_;
-                c = connectCost(n.departure, n.time, node.state, node.time, node.constraint);
-            }
-            candidates_.push_back({id, c, prescreen_ ? c : n.cost + c});
-        }
-        beginLinear();
-    }
+    // after k feasible ones (Sec. III-D). (Those that cannot lower the cost are skipped by the search.)
+    searches_->beginParents(node.state, node.time, node.constraint, !prescreen_, true);
     const std::size_t k = prescreenCount();
     std::size_t feasibleCount = 0, checked = 0;
     node.parent = nullptr;
     node.cost = std::numeric_limits<double>::infinity();
     KinematicState arrival = node.state;  // the end state of the chosen primitive (for the free components)
     Candidate c;
-    while (nextCandidate(c, node.cost))
+    while (searches_->next(c, node.cost))
     {
         Node &parent = nodes_[c.id];
-        if (!(parent.cost + c.primitiveCost < node.cost) || !alive(hot_[c.id].reach))
-            continue;  // cannot improve (or pruned): skipped before any check
         if (++checked % terminationStride == 0 && ptc())
             break;
         const MinimumJerkPrimitive p = connect(parent.departure(), parent.time, node.state, node.time, node.constraint);
@@ -681,8 +606,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const std::vector<double> 
         if (!prescreen_ || ++feasibleCount >= k)
             break;
     }
-    if (index_)
-        primitives_ += search_.getCostCount();
+    primitives_ += searches_->getCostCount();
     if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
     {
         node.state.velocity = arrival.velocity;
@@ -695,36 +619,14 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 {
     if (node.leaf)
         return;  // never a parent
-    if (index_)
-        index_->beginChildren(search_, node.departure(), node.time, node.cost);
-    else
-    {
-        candidates_.clear();
-        const KinematicState &from = node.departure();
-        for (std::uint32_t id = 0; id < hot_.size(); ++id)
-        {
-            const HotNode &n = hot_[id];
-            if (!(n.time - node.time > minimumDuration) || !alive(n.reach))
-                continue;
-            // to a leaf with its free components free; to any other node's full state
-            const EndStateConstraint constraint =
-                n.leaf ? n.constraint : EndStateConstraint::PositionVelocityAcceleration;
-            ++primitives_;
-            const double c = connectCost(from, node.time, n.state, n.time, constraint);
-            // only those that would lower n's cost are candidates
-            if (node.cost + c < n.cost && reachable(from, n.state, n.time - node.time, constraint))
-                candidates_.push_back({id, c, c});
-        }
-        beginLinear();
-    }
+    // (the search skips those whose cost an earlier rewiring lowered below what this one would give)
+    searches_->beginChildren(node.departure(), node.time, node.cost);
     const std::size_t k = prescreen_ ? prescreenCount() : std::numeric_limits<std::size_t>::max();
     std::size_t feasibleCount = 0, checked = 0;
     Candidate c;
-    while (feasibleCount < k && nextCandidate(c))
+    while (feasibleCount < k && searches_->next(c))
     {
         Node *n = &nodes_[c.id];
-        if (!(node.cost + c.primitiveCost < n->cost) || !alive(hot_[c.id].reach))
-            continue;  // an earlier rewiring lowered its cost (or pruned)
         if (++checked % terminationStride == 0 && ptc())
             break;
         const EndStateConstraint constraint =
@@ -741,9 +643,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             n->state.acceleration = p.acceleration(p.getDuration());
             n->omplState->as<MulticopterStateSpace::StateType>()->setFromVectors(n->state.position, n->state.velocity,
                                                                                  n->state.acceleration);
-            hot_[n->id].state = hot_[n->id].departure = n->state;
-            if (index_)
-                index_->setArrival(n->id, n->state);
+            searches_->setArrival(n->id, n->state);
         }
         // re-parent n under node and update the costs of its descendants
         auto &siblings = n->parent->children;
@@ -758,14 +658,11 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
             Node *d = stack_.back();
             stack_.pop_back();
             d->cost += delta;
-            hot_[d->id].cost = d->cost;
-            if (index_)
-                index_->setCost(d->id, d->cost);
+            searches_->setCost(d->id, d->cost);
             stack_.insert(stack_.end(), d->children.begin(), d->children.end());
         }
     }
-    if (index_)
-        primitives_ += search_.getCostCount();
+    primitives_ += searches_->getCostCount();
 }
 
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
@@ -807,6 +704,8 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         if (best_ != nullptr)
             reportBest();
     }
+    // the bounds on time are those of this goal and start (and of this validator: setup() drops the searches)
+    const bool rebuild = !searches_ || !haveGoal_ || !(goal_ == previousGoal_);
     previousGoal_ = goal_;
     haveGoal_ = true;
     if (scratch_ == nullptr)
@@ -822,9 +721,11 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         Node root;
         root.state = start->as<MulticopterStateSpace::StateType>()->kinematicState();
         root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
+        setBounds(root.state.position);
         addNode(root);
     }
-    setBounds();  // (for this goal, start and validator)
+    else if (rebuild)
+        setBounds(nodes_.front().state.position);
     if (best_ == nullptr)
     {
         // the time_horizon overestimate, within the state space's time bound
@@ -834,7 +735,6 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     const double startTime = nodes_.front().time;
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
-    updateIndex();
     // Alg. 4: until the termination condition, or a trajectory good enough for the objective (as RRTstar's
     // isSatisfied())
     while (!ptc() && !objectiveSatisfied())
@@ -844,27 +744,18 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         bool goalSample = false;
         sample(n, goalSample);
         n.time += startTime;
-        // the linear scan's steering costs, when they hold for the node to connect
-        const std::vector<double> *steerCosts = nullptr;
-        if (!goalSample && collisionInclusive_)
-        {
-            bool unchanged = false;
-            if (!collisionNode(n, index_ ? nullptr : &steerCosts_, unchanged))
-                continue;
-            if (unchanged && !index_)
-                steerCosts = &steerCosts_;
-        }
+        if (!goalSample && collisionInclusive_ && !collisionNode(n))
+            continue;
         if (!goalSample && !isValidNode(n))
             continue;
         if (!alive(reachOf(n.state.position, n.time)))
             continue;  // (pruning: it cannot lead to an earlier arrival)
-        if (!connectMinCostPath(n, steerCosts, ptc))
+        if (!connectMinCostPath(n, ptc))
             continue;
         // the best end node is the earliest node in the goal region, goal sample or not
         n.goal = goalSample || inGoal(n.state);
         Node *added = addNode(n);
-        if (!index_)
-            updateIndex();  // (once the tree is large enough for it)
+        updateIndex();  // (once the tree is large enough for it)
         rewire(*added, ptc);
         offerGoal(added);
         if (arrivalSearch_ && !added->goal && !added->leaf)
@@ -893,7 +784,7 @@ void cirrt::CIRRTstar::offerGoal(Node *node)
     }
 }
 
-void cirrt::CIRRTstar::setBounds()
+void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
 {
     const unsigned int d = space_->getSpatialDimension();
     Eigen::Vector3d low = Eigen::Vector3d::Zero(), high = Eigen::Vector3d::Zero();
@@ -902,25 +793,27 @@ void cirrt::CIRRTstar::setBounds()
         low[i] = space_->getVelocityBounds().low[i];
         high[i] = space_->getVelocityBounds().high[i];
     }
-    bounds_ = boundsHold_ ? TimeBounds(d, nodes_.front().state.position, goal_.state.position, goal_.tolerance, low,
-                                       high)
-                          : TimeBounds();
+    bounds_ = boundsHold_ ? TimeBounds(d, start, goal_.state.position, goal_.tolerance, low, high) : TimeBounds();
     refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
-    for (HotNode &n : hot_)
+    for (Node &n : nodes_)
         n.reach = reachOf(n.state.position, n.time);
     updatePruning();
+    useLinearScans();
+    updateIndex();
 }
 
 void cirrt::CIRRTstar::updatePruning()
 {
     pruneAt_ = pruning_ && boundsHold_ && best_ != nullptr ? best_->time : std::numeric_limits<double>::infinity();
     liveNodes_ = static_cast<std::size_t>(
-        std::count_if(hot_.begin(), hot_.end(), [this](const HotNode &n) { return alive(n.reach); }));
+        std::count_if(nodes_.begin(), nodes_.end(), [this](const Node &n) { return alive(n.reach); }));
+    if (searches_)
+        searches_->setPruneBound(pruneAt_);
 }
 
 bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTerminationCondition &ptc)
 {
-    if (!alive(hot_[node.id].reach))
+    if (!alive(node.reach))
         return false;
     const KinematicState &from = node.departure();
     // the goal state, at the point of the goal region closest to the node

@@ -8,7 +8,8 @@
 
 #include "cirrt/collision/MulticopterMotionValidator.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
-#include "cirrt/planners/NeighbourIndex.h"
+#include "cirrt/planners/LinearNeighbourScan.h"
+#include "cirrt/planners/NeighbourSearch.h"
 #include "cirrt/planners/TimeBounds.h"
 #include "cirrt/planners/TrajectoryRefiner.h"
 #include "cirrt/primitive/KinematicState.h"
@@ -344,6 +345,7 @@ namespace cirrt
                 never a parent itself. */
             bool leaf{false};
             Node *parent{nullptr};
+            double reach{0.0};     // t + h(p) (TimeBounds; -infinity without bounds): pruned once not below t0 + T*
             double cost{0.0};      // Cost(n): accumulated jerk cost from the start
             double edgeCost{0.0};  // C of the primitive from the parent
             std::vector<Node *> children;
@@ -362,22 +364,8 @@ namespace cirrt
             }
         };
 
-        /** \brief What the linear scans read of a node, contiguous (hot_[id] is nodes_[id]; a Node is about 370
-            bytes, most of them cold: children, contact, OMPL states). */
-        struct HotNode
-        {
-            double time;
-            /** t + h(p): the node is pruned once it is not below the best arrival (-infinity without pruning). */
-            double reach;
-            double cost;
-            bool leaf;
-            EndStateConstraint constraint;
-            KinematicState departure;
-            KinematicState state;
-        };
-
         /** \brief A candidate connection (its primitive is rebuilt when checked). */
-        using Candidate = NeighbourIndex::Candidate;
+        using Candidate = NeighbourSearch::Candidate;
 
         /** \brief Connect(n1, n2) of Alg. 1: the primitive from n1 (its post-collision state if a collision
             node) to n2 over their time difference, with the end components \e constraint leaves free. */
@@ -404,18 +392,14 @@ namespace cirrt
         void sample(Node &node, bool &goal);
 
         /** \brief The closest node of Alg. 2: the earlier node (not a leaf) with the lowest primitive cost to the
-            sample, the first in node order among equal costs; null if there is none. With \e costs (linear scans
-            only), every node's cost, infinity for those that cannot be parents. */
-        const Node *closestNode(const Node &sampled, std::vector<double> *costs);
+            sample, the first in node order among equal costs (pruned nodes excluded); null if there is none. */
+        const Node *closestNode(const Node &sampled);
 
-        /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. \e unchanged tells whether the
-            sample is kept as it is (the costs of closestNode() then hold for it). */
-        bool collisionNode(Node &sampled, std::vector<double> *costs, bool &unchanged);
+        /** \brief GetCollisionNode of Alg. 2; false when the sample is discarded. */
+        bool collisionNode(Node &sampled);
 
-        /** \brief ConnectMinCostPath of Alg. 3; false when no feasible parent exists. \e steerCosts: the costs of
-            closestNode() to this node, or null. */
-        bool connectMinCostPath(Node &node, const std::vector<double> *steerCosts,
-                                const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief ConnectMinCostPath of Alg. 3; false when no feasible parent exists. */
+        bool connectMinCostPath(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
 
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
@@ -453,19 +437,15 @@ namespace cirrt
             return reachability_.reachable(from, to, T, constraint);
         }
 
-        /** \brief Start taking the linear scan's candidates_ in increasing (key, id). */
-        void beginLinear();
-
-        /** \brief The next candidate of the current search, from the index or the linear scan (which leaves the
-            skipping to its caller); false when there is none. */
-        bool nextCandidate(Candidate &candidate, double threshold = std::numeric_limits<double>::infinity());
-
-        /** \brief The index holds every node once it is on and the tree has neighbour_index_min_nodes nodes (built
-            from every node when that happens). */
+        /** \brief The searches run on the index once it is on and the tree has neighbour_index_min_nodes nodes
+            (built from every node when that happens). */
         void updateIndex();
 
-        /** \brief Add a node to the index. */
-        void addToIndex(const Node &node);
+        /** \brief The searches on linear scans, built from every node. */
+        void useLinearScans();
+
+        /** \brief What the searches hold of a node. */
+        static NeighbourEntry entryOf(const Node &node);
 
         /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
         bool samplePropagated(Node &node);
@@ -503,9 +483,9 @@ namespace cirrt
             last node the new best; false (nothing changed) if its trajectory fails MulticopterTrajectory::check(). */
         bool adoptChain(const std::vector<Waypoint> &chain);
 
-        /** \brief The bounds on time (TimeBounds) for the root's position and the goal, the refiner on them, and every
-            node's t + h(p). */
-        void setBounds();
+        /** \brief The bounds on time (TimeBounds) from \e start to the goal, the refiner on them, every node's t +
+            h(p), and the searches built anew with them. */
+        void setBounds(const Eigen::Vector3d &start);
 
         /** \brief The pruning bound t0 + T* and the live count, for the best node and the bounds. */
         void updatePruning();
@@ -567,7 +547,6 @@ namespace cirrt
         const MulticopterStateSpace *space_{nullptr};
 
         std::deque<Node> nodes_;
-        std::vector<HotNode> hot_;
         Node *best_{nullptr};
         double tEnd_{0.0};
         std::size_t collisionNodes_{0};
@@ -577,13 +556,9 @@ namespace cirrt
 
         bool neighbourIndex_{true};
         unsigned int neighbourIndexMinNodes_{10000};
-        std::unique_ptr<NeighbourIndex> index_;
-        NeighbourIndex::Search search_;
-
-        // the linear scans (buffers reused every iteration: no allocation per candidate)
-        std::vector<Candidate> candidates_;  // of the current search; those before selected_ in order
-        std::size_t taken_{0}, selected_{0};
-        std::vector<double> steerCosts_;
+        /** The searches of Alg. 2 and 3: LinearNeighbourScan, then IndexedNeighbourSearch once the tree is large. */
+        std::unique_ptr<NeighbourSearch> searches_;
+        bool indexed_{false};
         std::vector<Node *> stack_;
         ompl::base::State *scratch_{nullptr};
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
