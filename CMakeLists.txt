@@ -69,6 +69,7 @@ add_library(cirrt
     src/planners/LinearNeighbourScan.cpp
     src/planners/IndexedNeighbourSearch.cpp
     src/planners/TimeBounds.cpp
+    src/planners/NodeSampler.cpp
     src/planners/TrajectoryRefiner.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFileEntries.cpp

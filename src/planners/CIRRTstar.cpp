@@ -7,9 +7,10 @@
 //   Alg. 1  Connect(n1, n2)                      connect(), connectCost()
 //   Alg. 2  GetCollisionNode(n_s)                closestNode(), collisionNode()
 //   Alg. 3  ConnectMinCostPath(n_n), Rewire(n_n) connectMinCostPath(), rewire() (pre-screen of Sec. III-D)
-//   Alg. 4  Collision-inclusive RRT*             solve(): Sample() (sample(), Sec. III-C), Alg. 2, Alg. 3
+//   Alg. 4  Collision-inclusive RRT*             solve(), one iteration in iterate(): Sample() (Sec. III-C,
+//                                                NodeSampler), Alg. 2, Alg. 3
 // and what issue 21 added, each off with paper = 1 (setPaper()):
-//   informed times            sampleTime(), with TimeBounds (math-reference Sec. 8)
+//   informed times            NodeSampler, with TimeBounds (math-reference Sec. 8)
 //   pruning                   alive(), reachOf(), updatePruning()
 //   the arrival-time search   searchArrival()
 //   refinement                refineBest(), bestChain(), adoptChain(), with TrajectoryRefiner
@@ -234,7 +235,6 @@ void cirrt::CIRRTstar::setup()
     const auto box = validator_->getInputFeasibilityChecker().getJerkBox(n);
     jerkLow_ = box.first;
     jerkHigh_ = box.second;
-    haveJerkBox_ = jerkLow_.head(n).allFinite() && jerkHigh_.head(n).allFinite();
     const auto bounds = [&](bool high) {
         const ompl::base::RealVectorBounds *b[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
                                                     &space_->getAccelerationBounds()};
@@ -325,6 +325,42 @@ void cirrt::CIRRTstar::clear()
     refinements_ = 0;
 }
 
+std::size_t cirrt::CIRRTstar::SampledTree::bestDepth() const
+{
+    std::size_t depth = 0;  // nodes before the goal node (at least the root)
+    if (planner_.best_ != nullptr)
+        for (const Node *k = planner_.best_->parent; k != nullptr; k = k->parent)
+            ++depth;
+    return depth;
+}
+
+cirrt::NodeSampler::Origin cirrt::CIRRTstar::SampledTree::bestAncestor(std::size_t k) const
+{
+    const Node *n = planner_.best_->parent;
+    while (k-- > 0)
+        n = n->parent;
+    return {&n->departure(), n->time};
+}
+
+std::size_t cirrt::CIRRTstar::SampledTree::size() const
+{
+    return planner_.nodes_.size();
+}
+
+double cirrt::CIRRTstar::SampledTree::startTime() const
+{
+    return planner_.nodes_.front().time;
+}
+
+bool cirrt::CIRRTstar::SampledTree::origin(std::size_t i, NodeSampler::Origin &origin) const
+{
+    const Node &n = planner_.nodes_[i];
+    if (n.leaf)
+        return false;
+    origin = {&n.departure(), n.time};
+    return true;
+}
+
 cirrt::MinimumJerkPrimitive cirrt::CIRRTstar::connect(const KinematicState &from, double t1, const KinematicState &to,
                                                       double t2, EndStateConstraint constraint)
 {
@@ -410,120 +446,9 @@ void cirrt::CIRRTstar::updateIndex()
     indexed_ = true;
 }
 
-void cirrt::CIRRTstar::sample(Node &node, bool &goal)
-{
-    KinematicState &state = node.state;
-    goal = rng_.uniform01() < goalBias_;
-    node.time = rng_.uniformReal(0.0, tEnd_);
-    const unsigned int d = space_->getSpatialDimension();
-    if (goal)
-    {
-        // a goal position uniform in the ball of the tolerance (the free components follow the parent)
-        state = goal_.state;
-        if (goal_.tolerance > 0.0)
-            state.position += MulticopterGoalRegion::sampleBall(rng_, d, goal_.tolerance);
-        node.constraint = goal_.constraint;
-        node.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
-        if (informedFraction_ > 0.0 && boundsHold_ && rng_.uniform01() < informedFraction_)
-            node.time = rng_.uniformReal(std::min(bounds_.fromStart(state.position), tEnd_), tEnd_);
-        return;
-    }
-    if (propagationFraction_ > 0.0 && haveJerkBox_ && rng_.uniform01() < propagationFraction_)
-    {
-        // (out of the bounds: a uniform sample instead, so that the mix of samples stays as set)
-        if (samplePropagated(node))
-            return;
-    }
-    const bool freeEnd = freeEndFraction_ > 0.0 && rng_.uniform01() < freeEndFraction_;
-    // (drawn only with informed sampling on: the paper's samples draw exactly what they drew before it)
-    const bool informed = informedFraction_ > 0.0 && boundsHold_ && rng_.uniform01() < informedFraction_;
-    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
-                                                     &space_->getAccelerationBounds()};
-    Eigen::Vector3d *out[3] = {&state.position, &state.velocity, &state.acceleration};
-    for (int attempt = 0;; ++attempt)
-    {
-        // a position and a time (free end: the velocity and acceleration, placeholders 0, follow the parent), or a
-        // full state
-        for (int c = 0; c < 3; ++c)
-        {
-            out[c]->setZero();
-            if (c == 0 || !freeEnd)
-                for (unsigned int i = 0; i < d; ++i)
-                    (*out[c])[i] = rng_.uniformReal(bounds[c]->low[i], bounds[c]->high[i]);
-        }
-        if (!informed || sampleTime(node) || attempt == 7)
-            break;
-    }
-    if (freeEnd)
-        node.constraint = EndStateConstraint::Position;
-}
-
-bool cirrt::CIRRTstar::sampleTime(Node &node)
-{
-    const double low = bounds_.fromStart(node.state.position), high = tEnd_ - bounds_.toGoal(node.state.position);
-    if (!(high > low))
-        return false;
-    node.time = rng_.uniformReal(low, high);
-    return true;
-}
-
 double cirrt::CIRRTstar::reachOf(const Eigen::Vector3d &position, double time) const
 {
     return boundsHold_ ? time + bounds_.toGoal(position) : -std::numeric_limits<double>::infinity();
-}
-
-bool cirrt::CIRRTstar::samplePropagated(Node &node)
-{
-    const unsigned int d = space_->getSpatialDimension();
-    const double startTime = nodes_.front().time;
-    const Node *from = nullptr;
-    if (best_ != nullptr && rng_.uniform01() < propagationPathBias_)
-    {
-        // a node of the best trajectory (not its goal node): refines the best trajectory's neighbourhood
-        int depth = 0;  // nodes before the goal node (at least the root)
-        for (const Node *k = best_->parent; k != nullptr; k = k->parent)
-            ++depth;
-        if (depth > 0)
-        {
-            int pick = rng_.uniformInt(0, depth - 1);
-            from = best_->parent;
-            while (pick-- > 0)
-                from = from->parent;
-        }
-    }
-    for (int attempt = 0; attempt < 8 && from == nullptr; ++attempt)
-    {
-        const Node &n = nodes_[rng_.uniformInt(0, static_cast<int>(nodes_.size()) - 1)];
-        if (!n.leaf && n.time - startTime < tEnd_)
-            from = &n;
-    }
-    if (from == nullptr)
-        return false;
-    Eigen::Vector3d jerk = Eigen::Vector3d::Zero();
-    for (unsigned int i = 0; i < d; ++i)
-    {
-        // inside the box by a hair, so that rounding keeps the arc within the bounds
-        const double low = jerkLow_[i] * (1 - 1e-6), high = jerkHigh_[i] * (1 - 1e-6);
-        jerk[i] = rng_.uniform01() < 0.5 ? (rng_.uniform01() < 0.5 ? low : high) : rng_.uniformReal(low, high);
-    }
-    const double tau = rng_.uniformReal(0.0, tEnd_ / 2);
-    if (!(tau > minimumDuration))
-        return false;
-    const KinematicState &s = from->departure();
-    node.state.position = s.position + tau * (s.velocity + tau * (s.acceleration / 2 + tau * jerk / 6));
-    node.state.velocity = s.velocity + tau * (s.acceleration + tau * jerk / 2);
-    node.state.acceleration = s.acceleration + tau * jerk;
-    node.time = from->time + tau - startTime;  // (solve() adds the start time)
-    if (!(node.time <= tEnd_))
-        return false;  // too late to improve the best trajectory
-    const ompl::base::RealVectorBounds *bounds[3] = {&space_->getPositionSamplingBounds(), &space_->getVelocityBounds(),
-                                                     &space_->getAccelerationBounds()};
-    const Eigen::Vector3d *values[3] = {&node.state.position, &node.state.velocity, &node.state.acceleration};
-    for (int c = 0; c < 3; ++c)
-        for (unsigned int i = 0; i < d; ++i)
-            if (!((*values[c])[i] >= bounds[c]->low[i] && (*values[c])[i] <= bounds[c]->high[i]))
-                return false;
-    return true;
 }
 
 const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled)
@@ -665,103 +590,132 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
     primitives_ += searches_->getCostCount();
 }
 
-ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+bool cirrt::CIRRTstar::readGoal(GoalSpecification &goal) const
 {
-    checkValidity();
-    if (!opt_ || pdef_->getOptimizationObjective() != opt_)
-        useObjective();  // (a problem definition or objective set after setup())
-    GoalSpecification goal;
     if (const auto *state = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
+    {
         goal.state = state->getState()->as<MulticopterStateSpace::StateType>()->kinematicState();
-    else if (const auto *region = dynamic_cast<const MulticopterGoalRegion *>(pdef_->getGoal().get()))
+        return true;
+    }
+    if (const auto *region = dynamic_cast<const MulticopterGoalRegion *>(pdef_->getGoal().get()))
     {
         // the region itself, reached exactly (its threshold is for planners that cannot)
         goal.state = region->getGoalState();
         goal.tolerance = region->getPositionTolerance();
         goal.constraint = region->getEndStateConstraint();
+        return true;
     }
-    else
+    return false;
+}
+
+void cirrt::CIRRTstar::retarget()
+{
+    // the goal nodes are those in the new region
+    best_ = nullptr;
+    shortcutDone_ = nullptr;
+    pruneAt_ = std::numeric_limits<double>::infinity();
+    withdrawSolution();  // our trajectory to the old goal solves nothing now
+    for (Node &n : nodes_)
+    {
+        // (never the root: a trajectory has a positive duration, as in the first solve())
+        n.goal = n.parent != nullptr && inGoal(n.state);
+        if (n.goal && (best_ == nullptr || n.time < best_->time))
+            best_ = &n;
+    }
+    if (best_ != nullptr)
+        reportBest();
+}
+
+bool cirrt::CIRRTstar::addRoot()
+{
+    const ompl::base::State *start = pis_.nextStart();
+    if (start == nullptr)
+        return false;
+    Node root;
+    root.state = start->as<MulticopterStateSpace::StateType>()->kinematicState();
+    root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
+    setBounds(root.state.position);
+    addNode(root);
+    return true;
+}
+
+void cirrt::CIRRTstar::iterate(const NodeSampler::Settings &settings, const ompl::base::PlannerTerminationCondition &ptc)
+{
+    // Sample() (Sec. III-C)
+    const NodeSampler::Sample sampled = sampler_.sample(rng_, settings, tEnd_, SampledTree(*this));
+    const bool goalSample = sampled.goal;
+    Node n;
+    n.state = sampled.state;
+    n.time = sampled.time + nodes_.front().time;
+    n.constraint = sampled.constraint;
+    n.leaf = sampled.leaf;
+    // GetCollisionNode (Alg. 2), for samples that are not the goal
+    if (!goalSample && collisionInclusive_ && !collisionNode(n))
+        return;
+    if (!goalSample && !isValidNode(n))
+        return;
+    if (!alive(reachOf(n.state.position, n.time)))
+        return;  // (pruning: it cannot lead to an earlier arrival)
+    // ConnectMinCostPath and Rewire (Alg. 3)
+    if (!connectMinCostPath(n, ptc))
+        return;
+    // the best end node is the earliest node in the goal region, goal sample or not
+    n.goal = goalSample || inGoal(n.state);
+    Node *added = addNode(n);
+    updateIndex();  // (once the tree is large enough for it)
+    rewire(*added, ptc);
+    offerGoal(added);
+    // what issue 21 added: the earliest arrival from the new node, and the refinement of the best trajectory
+    if (arrivalSearch_ && !added->goal && !added->leaf)
+        searchArrival(*added, ptc);
+    if (refinementShare_ > 0.0 && best_ != nullptr)
+        refineBest();
+}
+
+ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    if (!opt_ || pdef_->getOptimizationObjective() != opt_)
+        useObjective();  // (a problem definition or objective set after setup())
+    if (!readGoal(goal_))
     {
         OMPL_ERROR("%s: the goal must be an ompl::base::GoalState or a cirrt::MulticopterGoalRegion",
                    getName().c_str());
         return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
-    goal_ = goal;
-    if (haveGoal_ && !(goal_ == previousGoal_))
-    {
-        // a new goal: the goal nodes are those in the new region, and the bounds on time change with it
-        best_ = nullptr;
-        shortcutDone_ = nullptr;
-        pruneAt_ = std::numeric_limits<double>::infinity();
-        withdrawSolution();  // our trajectory to the old goal solves nothing now
-        for (Node &n : nodes_)
-        {
-            // (never the root: a trajectory has a positive duration, as in the first solve())
-            n.goal = n.parent != nullptr && inGoal(n.state);
-            if (n.goal && (best_ == nullptr || n.time < best_->time))
-                best_ = &n;
-        }
-        if (best_ != nullptr)
-            reportBest();
-    }
-    // the bounds on time are those of this goal and start (and of this validator: setup() drops the searches)
-    const bool rebuild = !searches_ || !haveGoal_ || !(goal_ == previousGoal_);
+    const bool newGoal = haveGoal_ && !(goal_ == previousGoal_);
+    if (newGoal)
+        retarget();
     previousGoal_ = goal_;
     haveGoal_ = true;
     if (scratch_ == nullptr)
         scratch_ = si_->allocState();
     if (nodes_.empty())
     {
-        const ompl::base::State *start = pis_.nextStart();
-        if (start == nullptr)
+        if (!addRoot())
         {
             OMPL_ERROR("%s: there is no valid start state", getName().c_str());
             return ompl::base::PlannerStatus::INVALID_START;
         }
-        Node root;
-        root.state = start->as<MulticopterStateSpace::StateType>()->kinematicState();
-        root.time = start->as<MulticopterStateSpace::StateType>()->getTime();
-        setBounds(root.state.position);
-        addNode(root);
     }
-    else if (rebuild)
-        setBounds(nodes_.front().state.position);
+    else if (newGoal || !searches_)
+        setBounds(nodes_.front().state.position);  // (for this goal; setup() drops the searches with the validator)
     if (best_ == nullptr)
     {
         // the time_horizon overestimate, within the state space's time bound
         const double bound = space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
         tEnd_ = timeHorizon_ > 0.0 ? std::min(timeHorizon_, bound) : bound;
     }
-    const double startTime = nodes_.front().time;
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
     // Alg. 4: until the termination condition, or a trajectory good enough for the objective (as RRTstar's
     // isSatisfied())
+    const NodeSampler::Settings settings{goalBias_, freeEndFraction_, propagationFraction_, propagationPathBias_,
+                                         informedFraction_};
     while (!ptc() && !objectiveSatisfied())
     {
         ++iterations_;
-        Node n;
-        bool goalSample = false;
-        sample(n, goalSample);
-        n.time += startTime;
-        if (!goalSample && collisionInclusive_ && !collisionNode(n))
-            continue;
-        if (!goalSample && !isValidNode(n))
-            continue;
-        if (!alive(reachOf(n.state.position, n.time)))
-            continue;  // (pruning: it cannot lead to an earlier arrival)
-        if (!connectMinCostPath(n, ptc))
-            continue;
-        // the best end node is the earliest node in the goal region, goal sample or not
-        n.goal = goalSample || inGoal(n.state);
-        Node *added = addNode(n);
-        updateIndex();  // (once the tree is large enough for it)
-        rewire(*added, ptc);
-        offerGoal(added);
-        if (arrivalSearch_ && !added->goal && !added->leaf)
-            searchArrival(*added, ptc);
-        if (refinementShare_ > 0.0 && best_ != nullptr)
-            refineBest();
+        iterate(settings, ptc);
     }
 
     // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
@@ -795,6 +749,8 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
     }
     bounds_ = boundsHold_ ? TimeBounds(d, start, goal_.state.position, goal_.tolerance, low, high) : TimeBounds();
     refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
+    sampler_ = NodeSampler(space_, goal_.state, goal_.tolerance, goal_.constraint, bounds_, boundsHold_, jerkLow_,
+                           jerkHigh_);
     for (Node &n : nodes_)
         n.reach = reachOf(n.state.position, n.time);
     updatePruning();

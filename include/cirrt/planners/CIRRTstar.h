@@ -10,6 +10,7 @@
 #include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/planners/LinearNeighbourScan.h"
 #include "cirrt/planners/NeighbourSearch.h"
+#include "cirrt/planners/NodeSampler.h"
 #include "cirrt/planners/TimeBounds.h"
 #include "cirrt/planners/TrajectoryRefiner.h"
 #include "cirrt/primitive/KinematicState.h"
@@ -364,6 +365,32 @@ namespace cirrt
             }
         };
 
+        /** \brief The goal: its state, position tolerance and the end constraint of primitives into it. */
+        struct GoalSpecification
+        {
+            KinematicState state;
+            double tolerance{0.0};
+            EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
+            bool operator==(const GoalSpecification &other) const;
+        };
+
+        /** \brief The tree as NodeSampler's propagated samples see it. */
+        class SampledTree : public NodeSampler::Tree
+        {
+        public:
+            explicit SampledTree(const CIRRTstar &planner) : planner_(planner)
+            {
+            }
+            std::size_t bestDepth() const override;
+            NodeSampler::Origin bestAncestor(std::size_t k) const override;
+            std::size_t size() const override;
+            double startTime() const override;
+            bool origin(std::size_t i, NodeSampler::Origin &origin) const override;
+
+        private:
+            const CIRRTstar &planner_;
+        };
+
         /** \brief A candidate connection (its primitive is rebuilt when checked). */
         using Candidate = NeighbourSearch::Candidate;
 
@@ -380,16 +407,24 @@ namespace cirrt
             return MinimumJerkPrimitive::cost(from, to, t2 - t1, constraint);
         }
 
+        /** \brief The goal of the problem definition into \e goal; false for a goal type the planner cannot reach. */
+        bool readGoal(GoalSpecification &goal) const;
+
+        /** \brief A new goal: the goal nodes and the best become those of its region. */
+        void retarget();
+
+        /** \brief The root, at the problem definition's start; false if it has none. */
+        bool addRoot();
+
+        /** \brief One iteration of Alg. 4 (with the additions of issue 21). */
+        void iterate(const NodeSampler::Settings &settings, const ompl::base::PlannerTerminationCondition &ptc);
+
         /** \brief Whether \e state is in the goal region (the goal state itself for an ompl::base::GoalState). */
         bool inGoal(const KinematicState &state) const;
 
         /** \brief Whether the node's state is valid (si's state validity checker); connections to an invalid
             one would all fail. */
         bool isValidNode(const Node &node);
-
-        /** \brief Sample() of Sec. III-C, into the state, time and constraint of \e node; \e goal tells a goal
-            sample. */
-        void sample(Node &node, bool &goal);
 
         /** \brief The closest node of Alg. 2: the earlier node (not a leaf) with the lowest primitive cost to the
             sample, the first in node order among equal costs (pruned nodes excluded); null if there is none. */
@@ -447,9 +482,6 @@ namespace cirrt
         /** \brief What the searches hold of a node. */
         static NeighbourEntry entryOf(const Node &node);
 
-        /** \brief A sample of setPropagationFraction() into \e node; false if it fell outside the bounds. */
-        bool samplePropagated(Node &node);
-
         /** \brief k = 2 e log|T| of Sec. III-D (at least 1). */
         std::size_t prescreenCount() const;
 
@@ -464,10 +496,6 @@ namespace cirrt
 
         /** \brief t + h(p) of a node at \e position and \e time, or -infinity when the bounds are off. */
         double reachOf(const Eigen::Vector3d &position, double time) const;
-
-        /** \brief The time of a sample at \e position: informed (setInformedFraction()) or uniform in [0, t*_end];
-            false when the position has no informed time. */
-        bool sampleTime(Node &node);
 
         /** \brief The arrival-time search from \e node (setArrivalSearch()): a goal node at the earliest feasible
             arrival found, added, rewired and made the best when it is earlier; false if none was found. */
@@ -503,14 +531,6 @@ namespace cirrt
 
         void freeMemory();
 
-        /** \brief The goal: its state, position tolerance and the end constraint of primitives into it. */
-        struct GoalSpecification
-        {
-            KinematicState state;
-            double tolerance{0.0};
-            EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
-            bool operator==(const GoalSpecification &other) const;
-        };
         GoalSpecification goal_;
         GoalSpecification previousGoal_;
         bool haveGoal_{false};
@@ -535,12 +555,12 @@ namespace cirrt
         bool boundsHold_{false};
         TimeBounds bounds_;
         TrajectoryRefiner refiner_;
+        NodeSampler sampler_;  // Sample() of Sec. III-C (built by setBounds())
         const Node *shortcutDone_{nullptr};  // the best node whose trajectory shortcut() has seen
         double pruneAt_{std::numeric_limits<double>::infinity()};  // t0 + T* with pruning, else infinity
         std::size_t liveNodes_{0};
         std::uint64_t refinerChecks_{0}, refinements_{0};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
-        bool haveJerkBox_{false};
 
         std::shared_ptr<MulticopterMotionValidator> validator_;
         ReachabilityTest reachability_;
