@@ -310,3 +310,23 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_THROW(p->setRefinementShare(1.0), std::invalid_argument);
     EXPECT_THROW(p->setInformedFraction(-1.0), std::invalid_argument);
 }
+
+TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)
+{
+    // the pillar hall (20 m x 20 m x 4 m, 98 pillars): every seed finds a checked trajectory within what one second
+    // allows on this machine kind (CIRRTstar: 1500 iterations of about 6000 in one second; CERRTstar, whose
+    // iterations are cheaper: 6000 of about 11000)
+    for (const auto &[name, iterations] : std::vector<std::pair<std::string, std::uint64_t>>{{"cirrtstar", 1500},
+                                                                                            {"cerrtstar", 6000}})
+        for (std::uint_fast32_t seed = 1; seed <= 8; ++seed)
+        {
+            cirrt::PlannerSetup setup = planner("pillars.cfg", name, seed);
+            auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+            const std::uint64_t n = iterations;
+            p->solve(ompl::base::PlannerTerminationCondition([&] { return p->getIterationCount() >= n; }));
+            ASSERT_TRUE(p->getBestTrajectory() != nullptr) << name << " seed " << seed;
+            EXPECT_TRUE(p->getBestTrajectory()->check()) << name << " seed " << seed;
+            // (at least the straight-line bound: 18 m along x and y at 5 m/s)
+            EXPECT_GE(p->getBestTime(), 18.0 / 5.0) << name << " seed " << seed;
+        }
+}

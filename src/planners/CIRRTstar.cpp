@@ -128,6 +128,8 @@ void cirrt::CIRRTstar::setPaper(bool paper)
     arrivalSearch_ = !paper;
     refinementShare_ = paper ? 0.0 : defaultRefinementShare;
     collisionNodeFraction_ = paper ? 1.0 : defaultCollisionNodeFraction;
+    if (validator_)
+        setup_ = false;  // (setup() derives the sampling defaults from it)
 }
 
 bool cirrt::CIRRTstar::getPaper() const
@@ -254,8 +256,10 @@ void cirrt::CIRRTstar::setup()
     // the tree on hysst_tunnel.cfg), so most samples come from the reachable set and half of the rest fix only a
     // position and a time (the settings the HySST problem was tuned with; without jerk bounds the paper's samples)
     const bool jerkBounded = validator_->getInputFeasibilityChecker().hasJerkBounds();
+    // (and free-end samples everywhere but in the paper's algorithm: they join the tree with gentle primitives where
+    // a random full state's would hit the floor or a wall, 1 s medians 1-3 % lower on every problem)
     if (!samplingSet_[0])
-        freeEndFraction_ = jerkBounded ? 0.5 : 0.0;
+        freeEndFraction_ = jerkBounded || !getPaper() ? 0.5 : 0.0;
     if (!samplingSet_[1])
         propagationFraction_ = jerkBounded ? 0.8 : 0.0;
     if (collisionInclusive_ && !validator_->getCollisionModel())

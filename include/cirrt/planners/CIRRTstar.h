@@ -150,9 +150,9 @@ namespace cirrt
         }
 
         /** \brief The fraction of the non-goal samples that fix only a position and a time (default: derived from
-            the problem by setup(), 0.5 under explicit per-axis jerk bounds
-            (InputFeasibilityChecker::hasJerkBounds()), else 0, the paper's full-state samples; a value set here is
-            kept): they are connected with the primitive that leaves the end velocity and acceleration free
+            the problem by setup(): 0.5, except in the paper's algorithm (getPaper()) without explicit per-axis jerk
+            bounds (InputFeasibilityChecker::hasJerkBounds()), which takes 0, the paper's full-state samples; a value
+            set here is kept): they are connected with the primitive that leaves the end velocity and acceleration free
             (EndStateConstraint::Position), which gives them those of their parent's cheapest continuation. Under tight input limits (the jerk bounds of hysst_tunnel.cfg) most random
             full states are out of reach, and these samples keep the tree growing. The validity pre-check of such
             a sample sees it at rest (velocity and acceleration 0): a position where the vehicle cannot hover
