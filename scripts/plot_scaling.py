@@ -15,7 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-COLUMNS = ["problem", "index", "seed", "time", "nodes", "iterations", "primitives", "best_time"]
+COLUMNS = ["problem", "index", "seed", "time", "nodes", "iterations", "primitives", "best_time", "planner", "parameters"]
 CHECKPOINTS = [0.01, 0.1, 1.0, 10.0, 30.0]
 MODES = {"on": ("-", "neighbour index"), "off": ("--", "linear scans"), "default": (":", "default (index from 10000 nodes)")}
 

@@ -64,14 +64,14 @@ if(CIRRT_BUILD_TESTS)
     # iteration ends late) and the last.
     add_test(NAME CirrtScaling.WritesTheCsv
         COMMAND ${run_and_check} --remove ${out}/scaling.csv
-                --csv "${out}/scaling.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,30"
+                --csv "${out}/scaling.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,30"
                 --rows "${out}/scaling.csv,problem,.*,=1" --rows "${out}/scaling.csv,tunnel,on,1,.*,15"
                 --rows "${out}/scaling.csv,tunnel,off,1,.*,15"
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.2 --index on --csv ${out}/scaling.csv
                 --and $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.2 --index off --csv ${out}/scaling.csv)
     add_test(NAME CirrtScaling.ChecksTheTrajectory
         COMMAND ${run_and_check} --remove ${out}/scaling2.csv --output "checked valid"
-                --csv "${out}/scaling2.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,20"
+                --csv "${out}/scaling2.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,20"
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 1 --csv ${out}/scaling2.csv)
     cirrt_bad_input_tests(PREFIX CirrtScaling FILES ${out}/scaling4.csv
         COMMAND $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling4.csv
@@ -79,6 +79,10 @@ if(CIRRT_BUILD_TESTS)
             "index|--index|maybe|--index: expected on, off or default, got 'maybe'"
             "seed|--seed|1.5|--seed: expected a non-negative integer, got '1.5'"
             "option|--bogus|--bogus: unknown option"
+            "set_without_value|--set|paper|--set: expected PARAM=VALUE, got 'paper'"
+            "set_bad_value|--set|refinement_share=3|parameter 'refinement_share' = '3': CIRRTstar: refinement_share must be in \\[0, 0.9\\], got 3"
+            "set_unknown|--set|bogus=1|unknown parameter"
+            "stock_planner|--planner|geometric_rrt|--planner: geometric_rrt is not CIRRTstar or CERRTstar"
             "second_file|${configs}/gap.cfg|gap.cfg: only one problem file is accepted")
     # exit status 1: not solved in time (at any speed: the goal is unreachable); the plan file is still written
     add_test(NAME CirrtPlan.UnreachableGoalExits1

@@ -3,11 +3,14 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-// cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]
+// cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default] [--planner NAME]
+//               [--set PARAM=VALUE ...]
 //
-// Runs the problem's first CIRRTstar entry once for --time seconds (one thread) and appends to the CSV, at
+// Runs the problem's first CIRRTstar entry (or the entry --planner names, cirrtstar or cerrtstar, with every --set
+// parameter applied after the file's) once for --time seconds (one thread) and appends to the CSV, at
 // log-spaced computation times from 0.01 s (10 per decade), the tree size, the iterations, the primitives whose
-// cost was computed and the best trajectory time: what `make bench-scaling` plots (docs/scaling.png). --index on
+// cost was computed and the best trajectory time, with the planner's name and the --set parameters: what
+// `make bench-scaling` (docs/scaling.png) and `make bench-convergence` (docs/convergence.png) plot. --index on
 // searches with the neighbour index from the first node, off with linear scans, default as the planner's defaults
 // (linear scans up to neighbour_index_min_nodes). The best trajectory is checked (MulticopterTrajectory::check())
 // at the end. Exit status: 0 done (and valid), 1 the best trajectory failed its check, 2 bad input.
@@ -20,18 +23,23 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
     const char *usage =
-        "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]\n";
+        "usage: cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default]\n"
+        "                     [--planner cirrtstar|cerrtstar|NAME] [--set PARAM=VALUE ...]\n";
 
     using cirrt_tools::BadInput;
 }  // namespace
@@ -42,6 +50,8 @@ int main(int argc, char **argv)
     double time = 30.0;
     unsigned long seed = 1;
     std::string index = "on";
+    std::string plannerName;
+    std::vector<std::pair<std::string, std::string>> settings;
     cirrt::Problem problem;
     try
     {
@@ -60,6 +70,16 @@ int main(int argc, char **argv)
                 if (index != "on" && index != "off" && index != "default")
                     throw BadInput("--index: expected on, off or default, got '" + index + "'");
             }
+            else if (arg == "--planner")
+                plannerName = args.value();
+            else if (arg == "--set")
+            {
+                const std::string setting = args.value();
+                const std::size_t equals = setting.find('=');
+                if (equals == std::string::npos || equals == 0 || equals + 1 == setting.size())
+                    throw BadInput("--set: expected PARAM=VALUE, got '" + setting + "'");
+                settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+            }
             else if (args.isOption())
                 throw args.unknownOption();
             else if (problemPath.empty())
@@ -76,13 +96,52 @@ int main(int argc, char **argv)
         std::cerr << "cirrt_scaling: " << e.what() << "\n" << usage;
         return 2;
     }
-    const cirrt::PlannerEntry *entry = nullptr;
-    for (const auto &p : problem.planners)
-        if (p.type == "cirrtstar" && entry == nullptr)
-            entry = &p;
-    if (entry == nullptr)
+    cirrt::PlannerEntry entry;
+    if (plannerName.empty())
     {
-        std::cerr << "cirrt_scaling: " << problemPath << ": no cirrtstar entry in [planner]\n";
+        const auto first = std::find_if(problem.planners.begin(), problem.planners.end(),
+                                        [](const cirrt::PlannerEntry &p) { return p.type == "cirrtstar"; });
+        if (first == problem.planners.end())
+        {
+            std::cerr << "cirrt_scaling: " << problemPath << ": no cirrtstar entry in [planner]\n";
+            return 2;
+        }
+        entry = *first;
+    }
+    else
+        try
+        {
+            entry = cirrt::findPlannerEntry(problem, plannerName);
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "cirrt_scaling: " << e.what() << "\n";
+            return 2;
+        }
+    std::string parameters;  // as the CSV names them
+    for (const auto &[key, value] : settings)
+    {
+        entry.parameters.emplace_back(key, value);
+        entry.parameterLines.push_back(0);
+        parameters += (parameters.empty() ? "" : ";") + key + "=" + value;
+    }
+    if (parameters.empty())
+        parameters = "-";
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::optional<cirrt::PlannerSetup> setup;
+    try
+    {
+        setup.emplace(cirrt::makePlannerSetup(problem, entry));
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "cirrt_scaling: " << e.what() << "\n";
+        return 2;
+    }
+    auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup->planner.get());
+    if (planner == nullptr)
+    {
+        std::cerr << "cirrt_scaling: --planner: " << plannerName << " is not CIRRTstar or CERRTstar\n";
         return 2;
     }
     const bool exists = std::filesystem::exists(csvPath);
@@ -93,10 +152,7 @@ int main(int argc, char **argv)
         return 2;
     }
     if (!exists)
-        csv << "problem,index,seed,time,nodes,iterations,primitives,best_time\n";
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, *entry);
-    auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+        csv << "problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters\n";
     planner->setNeighbourIndex(index != "off");
     if (index == "on")
         planner->setNeighbourIndexMinNodes(0);
@@ -108,7 +164,7 @@ int main(int argc, char **argv)
     const auto snapshot = [&](double t) {
         csv << name << ',' << index << ',' << seed << ',' << t << ',' << planner->getNodeCount() << ','
             << planner->getIterationCount() << ',' << planner->getPrimitiveCount() << ',' << planner->getBestTime()
-            << '\n';
+            << ',' << planner->getName() << ',' << parameters << '\n';
     };
     planner->solve(ompl::base::PlannerTerminationCondition([&] {
         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -122,8 +178,10 @@ int main(int argc, char **argv)
     snapshot(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const auto best = planner->getBestTrajectory();
     const bool valid = best && best->check();
-    std::printf("%s index=%s seed=%lu: %zu nodes, %llu iterations, best %.6f s, %s\n", name.c_str(), index.c_str(),
-                seed, planner->getNodeCount(), static_cast<unsigned long long>(planner->getIterationCount()),
-                planner->getBestTime(), best ? (valid ? "checked valid" : "INVALID") : "no trajectory");
+    std::printf("%s %s%s%s index=%s seed=%lu: %zu nodes, %llu iterations, best %.6f s, %s\n", name.c_str(),
+                planner->getName().c_str(), parameters == "-" ? "" : " ", parameters == "-" ? "" : parameters.c_str(),
+                index.c_str(), seed, planner->getNodeCount(),
+                static_cast<unsigned long long>(planner->getIterationCount()), planner->getBestTime(),
+                best ? (valid ? "checked valid" : "INVALID") : "no trajectory");
     return best && !valid ? 1 : 0;
 }
