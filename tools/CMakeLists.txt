@@ -73,6 +73,24 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --remove ${out}/scaling2.csv --output "checked valid"
                 --csv "${out}/scaling2.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,20"
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 1 --csv ${out}/scaling2.csv)
+    # the convergence benchmark's pieces: CERRTstar in paper mode and CIRRTstar with its defaults, then the plot, the
+    # aggregate (every checkpoint both runs reached, one row per planner and mode) and the table on standard output
+    add_test(NAME CirrtScaling.ConvergencePlot
+        COMMAND ${run_and_check} --remove ${out}/convergence.csv --remove ${out}/convergence.png
+                --remove ${out}/convergence-summary.csv --output "CERRTstar paper=1 index=default seed=2: .* checked valid"
+                --output "\\| tunnel \\| CERRTstar \\| paper=1 \\| 1 \\| [0-9.]+ \\([0-9.]+\\) \\|"
+                --output "\\| tunnel \\| CIRRTstar \\| defaults \\| 1 \\|"
+                --csv "${out}/convergence.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,30"
+                --rows "${out}/convergence.csv,tunnel,default,2,.*,CERRTstar,paper=1,15"
+                --rows "${out}/convergence.csv,tunnel,default,1,.*,CIRRTstar,-,15"
+                --csv "${out}/convergence-summary.csv,problem,planner,mode,time,runs,solved,q1,median,q3,20"
+                --png ${out}/convergence.png
+                -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.3 --planner cerrtstar --set paper=1
+                   --seed 2 --index default --csv ${out}/convergence.csv
+                --and $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 0.3 --seed 1 --index default
+                   --csv ${out}/convergence.csv
+                --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_convergence.py ${out}/convergence.csv
+                   ${configs}/best_known.csv ${out}/convergence.png --aggregate ${out}/convergence-summary.csv)
     cirrt_bad_input_tests(PREFIX CirrtScaling FILES ${out}/scaling4.csv
         COMMAND $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --csv ${out}/scaling4.csv
         CASES
