@@ -299,6 +299,8 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_FALSE(p->getPruning());
     EXPECT_FALSE(p->getArrivalSearch());
     EXPECT_EQ(p->getRefinementShare(), 0.0);
+    EXPECT_EQ(p->getCollisionNodeFraction(), 1.0);
+    EXPECT_EQ(p->getRestartAfter(), 0u);
     EXPECT_TRUE(p->params().setParam("paper", "0"));
     EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.3);
     EXPECT_TRUE(p->params().setParam("pruning", "0"));
@@ -329,4 +331,38 @@ TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)
             // (at least the straight-line bound: 18 m along x and y at 5 m/s)
             EXPECT_GE(p->getBestTime(), 18.0 / 5.0) << name << " seed " << seed;
         }
+}
+
+TEST(Convergence, RestartsKeepTheBestTrajectoryAndBuildANewTree)
+{
+    // restart after 100 iterations without improvement: the tree shrinks to the root and the best trajectory (the
+    // node count falls), the best time never rises across a restart, and every best trajectory passes its check
+    cirrt::PlannerSetup setup = planner("tunnel.cfg", "cirrtstar", 3, {{"restart_after", "100"}});
+    auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t nodes = 0, shrinks = 0;
+    std::uint64_t restarts = 0;
+    p->solve(ompl::base::PlannerTerminationCondition([&] {
+        if (p->getRestartCount() != restarts)
+        {
+            restarts = p->getRestartCount();
+            EXPECT_LT(p->getNodeCount(), nodes);
+            // the root and the best trajectory's nodes only
+            EXPECT_EQ(p->getNodeCount(), p->getBestTrajectory()->getSegments().size() + 1);
+            ++shrinks;
+        }
+        nodes = p->getNodeCount();
+        const double t = p->getBestTime();
+        EXPECT_LE(t, best);
+        if (t < best)
+        {
+            EXPECT_TRUE(p->getBestTrajectory()->check()) << "at " << t << " s";
+            best = t;
+        }
+        return p->getIterationCount() >= 3000;
+    }));
+    EXPECT_GE(shrinks, 1u);
+    EXPECT_EQ(p->getRestartCount(), shrinks);
+    EXPECT_TRUE(p->getBestTrajectory()->check());
+    EXPECT_LT(p->getBestTime(), 3.31);  // (the 1 s target of issue 21 for this problem, here in 3000 iterations)
 }

@@ -45,6 +45,7 @@ namespace
 
     /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
     constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3, defaultCollisionNodeFraction = 0.5;
+    constexpr unsigned int defaultRestartAfter = 0;
 
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
@@ -87,6 +88,8 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
                          "0.:.05:1.");
     declareParam<double>("collision_node_fraction", this, &CIRRTstar::setCollisionNodeFraction,
                          &CIRRTstar::getCollisionNodeFraction, "0.:.05:1.");
+    declareParam<unsigned int>("restart_after", this, &CIRRTstar::setRestartAfter, &CIRRTstar::getRestartAfter,
+                               "0:100:100000");
     declareParam<bool>("pruning", this, &CIRRTstar::setPruning, &CIRRTstar::getPruning, "0,1");
     declareParam<bool>("arrival_search", this, &CIRRTstar::setArrivalSearch, &CIRRTstar::getArrivalSearch, "0,1");
     declareParam<double>("refinement_share", this, &CIRRTstar::setRefinementShare, &CIRRTstar::getRefinementShare,
@@ -97,6 +100,7 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.size()); });
     addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(collisionNodes_); });
     addPlannerProgressProperty("refinements INTEGER", [this] { return std::to_string(refinements_); });
+    addPlannerProgressProperty("restarts INTEGER", [this] { return std::to_string(restarts_); });
 }
 
 cirrt::CIRRTstar::~CIRRTstar()
@@ -128,6 +132,7 @@ void cirrt::CIRRTstar::setPaper(bool paper)
     arrivalSearch_ = !paper;
     refinementShare_ = paper ? 0.0 : defaultRefinementShare;
     collisionNodeFraction_ = paper ? 1.0 : defaultCollisionNodeFraction;
+    restartAfter_ = paper ? 0 : defaultRestartAfter;
     if (validator_)
         setup_ = false;  // (setup() derives the sampling defaults from it)
 }
@@ -135,7 +140,7 @@ void cirrt::CIRRTstar::setPaper(bool paper)
 bool cirrt::CIRRTstar::getPaper() const
 {
     return informedFraction_ == 0.0 && !pruning_ && !arrivalSearch_ && refinementShare_ == 0.0 &&
-           collisionNodeFraction_ == 1.0;
+           collisionNodeFraction_ == 1.0 && restartAfter_ == 0;
 }
 
 void cirrt::CIRRTstar::setInformedFraction(double fraction)
@@ -327,6 +332,9 @@ void cirrt::CIRRTstar::clear()
     liveNodes_ = 0;
     refinerChecks_ = 0;
     refinements_ = 0;
+    restarts_ = 0;
+    lastRestart_ = lastImprovement_ = 0;
+    lastBestTime_ = std::numeric_limits<double>::infinity();
 }
 
 std::size_t cirrt::CIRRTstar::SampledTree::bestDepth() const
@@ -676,6 +684,18 @@ void cirrt::CIRRTstar::iterate(const NodeSampler::Settings &settings, const ompl
         refineBest();
 }
 
+void cirrt::CIRRTstar::noteProgress()
+{
+    if (best_ != nullptr && best_->time != lastBestTime_)
+    {
+        lastBestTime_ = best_->time;
+        lastImprovement_ = iterations_;
+    }
+    if (restartAfter_ > 0 && best_ != nullptr && iterations_ - lastImprovement_ >= restartAfter_ &&
+        iterations_ - lastRestart_ >= restartAfter_)
+        restart();
+}
+
 ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
@@ -720,6 +740,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     {
         ++iterations_;
         iterate(settings, ptc);
+        noteProgress();
     }
 
     // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
@@ -882,8 +903,16 @@ bool cirrt::CIRRTstar::adoptChain(const std::vector<Waypoint> &chain)
     while (k + 1 < chain.size() && k + 1 < old.size() && old[k]->time == chain[k].time &&
            sameState(old[k]->state, chain[k].state))
         ++k;
-    Node *parent = old[k - 1];
-    for (; k < chain.size(); ++k)
+    Node *last = insertChain(chain, k, old[k - 1]);
+    ++refinements_;
+    offerGoal(last);
+    return true;
+}
+
+cirrt::CIRRTstar::Node *cirrt::CIRRTstar::insertChain(const std::vector<Waypoint> &chain, std::size_t from,
+                                                      Node *parent)
+{
+    for (std::size_t k = from; k < chain.size(); ++k)
     {
         const Waypoint &w = chain[k];
         Node n;
@@ -902,9 +931,34 @@ bool cirrt::CIRRTstar::adoptChain(const std::vector<Waypoint> &chain)
         n.goal = k + 1 == chain.size() || inGoal(n.state);
         parent = addNode(n);
     }
-    ++refinements_;
-    offerGoal(parent);
-    return true;
+    return parent;
+}
+
+void cirrt::CIRRTstar::restart()
+{
+    // a new tree that holds the root and the best trajectory (already refined), the pruning bound its time: the
+    // samples explore again, now only where an earlier arrival may be (CForest's trees share the best cost; here
+    // they follow each other)
+    const std::vector<Waypoint> chain = bestChain();
+    for (Node &n : nodes_)
+    {
+        si_->freeState(n.omplState);
+        if (n.omplPost != nullptr)
+            si_->freeState(n.omplPost);
+    }
+    nodes_.clear();
+    collisionNodes_ = 0;
+    liveNodes_ = 0;
+    best_ = nullptr;
+    useLinearScans();
+    Node root;
+    root.state = chain.front().state;
+    root.time = chain.front().time;
+    best_ = insertChain(chain, 1, addNode(root));
+    shortcutDone_ = best_;
+    updatePruning();
+    ++restarts_;
+    lastRestart_ = iterations_;
 }
 
 void cirrt::CIRRTstar::reportBest()
@@ -1012,4 +1066,5 @@ void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
     data.properties["primitives INTEGER"] = std::to_string(primitives_);
     data.properties["collision checks INTEGER"] = std::to_string(checks_);
     data.properties["refinements INTEGER"] = std::to_string(refinements_);
+    data.properties["restarts INTEGER"] = std::to_string(restarts_);
 }

@@ -252,6 +252,18 @@ namespace cirrt
             return collisionNodeFraction_;
         }
 
+        /** \brief Restart after this many iterations without a better trajectory (default 0: never): a new tree
+            with the root and the best trajectory only, so that the samples explore other sequences of contacts, now
+            where an earlier arrival may be (the pruning bound is the best time); the iterations are counted on. */
+        void setRestartAfter(unsigned int iterations)
+        {
+            restartAfter_ = iterations;
+        }
+        unsigned int getRestartAfter() const
+        {
+            return restartAfter_;
+        }
+
         /** \brief Prune (default true): once a trajectory of time T* exists, nodes with t + h(p) >= t0 + T*, which
             cannot lead to an earlier arrival (TimeBounds), leave every search (closest node, parents, rewiring), a
             sample that cannot improve is discarded before it is connected, and the pre-screen's k counts the live
@@ -321,6 +333,12 @@ namespace cirrt
         std::uint64_t getRefinementCount() const
         {
             return refinements_;
+        }
+
+        /** \brief Restarts so far (setRestartAfter()). */
+        std::uint64_t getRestartCount() const
+        {
+            return restarts_;
         }
 
         /** \brief Motions checked for input feasibility and collisions. */
@@ -518,6 +536,15 @@ namespace cirrt
         /** \brief The pruning bound t0 + T* and the live count, for the best node and the bounds. */
         void updatePruning();
 
+        /** \brief The waypoints \e chain[from...] as new nodes below \e parent; the last node. */
+        Node *insertChain(const std::vector<Waypoint> &chain, std::size_t from, Node *parent);
+
+        /** \brief A new tree of the root and the best trajectory (setRestartAfter()). */
+        void restart();
+
+        /** \brief After an iteration: the iteration of the last improvement, and a restart when it is due. */
+        void noteProgress();
+
         /** \brief A node becomes the best goal node if it is earlier than the best. */
         void offerGoal(Node *node);
 
@@ -560,6 +587,9 @@ namespace cirrt
         double pruneAt_{std::numeric_limits<double>::infinity()};  // t0 + T* with pruning, else infinity
         std::size_t liveNodes_{0};
         std::uint64_t refinerChecks_{0}, refinements_{0};
+        unsigned int restartAfter_{0};
+        std::uint64_t restarts_{0}, lastRestart_{0}, lastImprovement_{0};
+        double lastBestTime_{std::numeric_limits<double>::infinity()};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
 
         std::shared_ptr<MulticopterMotionValidator> validator_;
