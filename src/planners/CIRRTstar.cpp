@@ -45,7 +45,10 @@ namespace
 
     /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
     constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3, defaultCollisionNodeFraction = 0.5;
-    constexpr unsigned int defaultRestartAfter = 0;
+    constexpr unsigned int defaultRestartAfter = 300;
+
+    /** The refiner splits segments (TrajectoryRefiner::subdivide()) up to this many waypoints. */
+    constexpr std::size_t mostWaypoints = 32;
 
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
@@ -691,8 +694,10 @@ void cirrt::CIRRTstar::noteProgress()
         lastBestTime_ = best_->time;
         lastImprovement_ = iterations_;
     }
-    if (restartAfter_ > 0 && best_ != nullptr && iterations_ - lastImprovement_ >= restartAfter_ &&
-        iterations_ - lastRestart_ >= restartAfter_)
+    // the k-th restart after restart_after x 2^k iterations without improvement: runs of any length restart a few
+    // times, and a tree that the pruning bound keeps small (every sample cut) is not restarted again and again
+    const std::uint64_t patience = static_cast<std::uint64_t>(restartAfter_) << std::min<std::uint64_t>(restarts_, 20);
+    if (restartAfter_ > 0 && best_ != nullptr && iterations_ - std::max(lastImprovement_, lastRestart_) >= patience)
         restart();
 }
 
@@ -748,6 +753,10 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     // in place: solve() is over)
     if (best_ != nullptr && published_ != nullptr)
         published_->assign(*getBestTrajectory());
+    OMPL_DEBUG("%s: %llu refined trajectories taken (%llu of %llu checks), %llu restarts, %zu live nodes",
+               getName().c_str(), static_cast<unsigned long long>(refinements_),
+               static_cast<unsigned long long>(refinerChecks_), static_cast<unsigned long long>(checks_),
+               static_cast<unsigned long long>(restarts_), liveCount());
     OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
                 getName().c_str(), nodes_.size(), collisionNodes_, static_cast<unsigned long long>(iterations_),
                 getBestTime());
@@ -857,25 +866,27 @@ void cirrt::CIRRTstar::refineBest()
     const double allowed = refinementShare_ / (1.0 - refinementShare_) * static_cast<double>(checks_ - refinerChecks_);
     if (static_cast<double>(refinerChecks_) >= allowed)
         return;
-    std::vector<Waypoint> chain = bestChain();
-    const double before = chain.back().time;
     const std::uint64_t start = refiner_.getCheckCount();
     if (shortcutDone_ != best_)
     {
         // a new best trajectory from the tree: its segments at their earliest, then shortcuts
-        refiner_.retime(chain);
-        refiner_.shortcut(chain);
+        refined_ = bestChain();
+        refiner_.retime(refined_);
+        refiner_.shortcut(refined_);
         refiner_.resetStep();
     }
-    else if (refiner_.converged() && refiner_.subdivide(chain, 4 * chain.size() > 48 ? 48 : 4 * chain.size()))
+    else if (refiner_.converged() && refiner_.subdivide(refined_, mostWaypoints))
         refiner_.resetStep();  // more freedom for the perturbations
     for (int k = 0; k < 16 && static_cast<double>(refinerChecks_ + refiner_.getCheckCount() - start) < allowed; ++k)
-        refiner_.perturb(chain, rng_);
+        refiner_.perturb(refined_, rng_);
     const std::uint64_t used = refiner_.getCheckCount() - start;
     refinerChecks_ += used;
     checks_ += used;
-    if (chain.back().time < before)
-        adoptChain(chain);
+    if (refined_.back().time < best_->time && !adoptChain(refined_))
+    {
+        shortcutDone_ = nullptr;  // refused by the check: start again from the tree's best
+        return;
+    }
     shortcutDone_ = best_;
 }
 

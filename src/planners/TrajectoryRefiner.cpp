@@ -125,6 +125,7 @@ bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &
         }
     }
     scale_ = std::clamp(scale_ * (kept ? grow : shrink), smallestScale, largestScale);
+    failures_ = kept ? 0 : failures_ + 1;
     return kept;
 }
 

@@ -252,9 +252,12 @@ namespace cirrt
             return collisionNodeFraction_;
         }
 
-        /** \brief Restart after this many iterations without a better trajectory (default 0: never): a new tree
+        /** \brief Restart after this many iterations without a better trajectory, twice as many after each restart
+            (default 300; 0: never): a new tree
             with the root and the best trajectory only, so that the samples explore other sequences of contacts, now
-            where an earlier arrival may be (the pruning bound is the best time); the iterations are counted on. */
+            where an earlier arrival may be (the pruning bound is the best time); the iterations are counted on.
+            Measured at 1 s (30 seeds): forest 5.15 -> 4.99 s, hysst_tunnel 4.77 -> 4.70 s, the gap and the pillars
+            unchanged; 1000 iterations gained less. */
         void setRestartAfter(unsigned int iterations)
         {
             restartAfter_ = iterations;
@@ -583,11 +586,12 @@ namespace cirrt
         TimeBounds bounds_;
         TrajectoryRefiner refiner_;
         NodeSampler sampler_;  // Sample() of Sec. III-C (built by setBounds())
-        const Node *shortcutDone_{nullptr};  // the best node whose trajectory shortcut() has seen
+        const Node *shortcutDone_{nullptr};  // the best node whose trajectory refined_ started from (or adopted)
+        std::vector<Waypoint> refined_;      // the trajectory the refiner works on, kept from one iteration to the next
         double pruneAt_{std::numeric_limits<double>::infinity()};  // t0 + T* with pruning, else infinity
         std::size_t liveNodes_{0};
         std::uint64_t refinerChecks_{0}, refinements_{0};
-        unsigned int restartAfter_{0};
+        unsigned int restartAfter_{300};
         std::uint64_t restarts_{0}, lastRestart_{0}, lastImprovement_{0};
         double lastBestTime_{std::numeric_limits<double>::infinity()};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};

@@ -88,16 +88,17 @@ namespace cirrt
             waypoint to move), if the chain has fewer than \e most waypoints; true if it did. */
         bool subdivide(std::vector<Waypoint> &chain, std::size_t most) const;
 
-        /** \brief Whether perturb() has converged: its step scale at its smallest. */
+        /** \brief Whether perturb() has converged: its step scale at its smallest, or 64 moves in a row refused. */
         bool converged() const
         {
-            return scale_ <= 1.0001e-3;
+            return scale_ <= 1.0001e-3 || failures_ >= 64;
         }
 
         /** \brief Start perturb() again at its base step. */
         void resetStep()
         {
             scale_ = 1.0;
+            failures_ = 0;
         }
 
         /** \brief The primitive into \e chain[k] from \e chain[k - 1] (the departure), over their time difference. */
@@ -138,6 +139,7 @@ namespace cirrt
         double minimumDuration_{1e-6};
         DurationSearchSettings settings_;
         double scale_{1.0};
+        unsigned int failures_{0};  // moves refused in a row
         std::uint64_t checks_{0};
     };
 }  // namespace cirrt
