@@ -459,6 +459,7 @@ namespace
         planner->setNeighbourIndex(index);
         planner->setNeighbourIndexMinNodes(indexFrom);
         planner->setPrescreen(prescreen);
+        planner->setRestartAfter(0);  // (a restart leaves a tree of the best trajectory only: less to compare)
         planner->setSeed(seed);
         planner->setup();
         planner->solve(ompl::base::PlannerTerminationCondition(
