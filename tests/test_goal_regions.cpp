@@ -286,6 +286,7 @@ TEST(GoalRegion, FreeEndLeavesFollowTheirParentWhenRewired)
     auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
     planner->setSeed(11);
     planner->setGoalBias(0.3);
+    planner->setRestartAfter(0);  // (a restart would leave a tree of the best trajectory only)
     planner->solve(ompl::base::PlannerTerminationCondition([&] { return planner->getIterationCount() >= 3000; }));
     const auto trajectory = planner->getBestTrajectory();
     ASSERT_TRUE(trajectory);
@@ -377,8 +378,8 @@ TEST(GoalRegion, ANewRegionAroundTheStartDoesNotMakeTheRootTheGoal)
 TEST(GoalRegion, SamplingDefaultsAreDerivedFromTheProblem)
 {
     // the HySST problem written without planner settings gets the sampling its file sets (explicit jerk bounds:
-    // 0.8 from the reachable set, 0.5 of the rest with free ends); the tunnel (no jerk bounds) the paper's; a value
-    // set by the user is kept
+    // 0.8 from the reachable set, 0.5 of the rest with free ends); the tunnel (no jerk bounds) free ends only, and
+    // in the paper's algorithm the paper's samples; a value set by the user is kept
     cirrt::Problem plain = cirrt::loadProblem(hysstConfig());
     plain.planners.front().parameters.clear();
     plain.planners.front().parameterLines.clear();
@@ -394,7 +395,11 @@ TEST(GoalRegion, SamplingDefaultsAreDerivedFromTheProblem)
     auto *paper = dynamic_cast<cirrt::CIRRTstar *>(tunnelSetup.planner.get());
     ASSERT_NE(paper, nullptr);
     EXPECT_EQ(paper->getPropagationFraction(), 0.0);
-    EXPECT_EQ(paper->getFreeEndFraction(), 0.0);
+    EXPECT_EQ(paper->getFreeEndFraction(), 0.5);  // (free-end samples outside the paper's algorithm)
+    ASSERT_TRUE(paper->params().setParam("paper", "1"));
+    paper->setup();
+    EXPECT_EQ(paper->getPropagationFraction(), 0.0);
+    EXPECT_EQ(paper->getFreeEndFraction(), 0.0);  // the paper's full-state samples
 
     cirrt::CIRRTstar chosen(setup.si);
     chosen.setProblemDefinition(setup.pdef);
