@@ -292,7 +292,7 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_DOUBLE_EQ(p->getInformedFraction(), 0.8);
     EXPECT_TRUE(p->getPruning());
     EXPECT_TRUE(p->getArrivalSearch());
-    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.3);
+    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.5);
     EXPECT_TRUE(p->params().setParam("paper", "1"));
     EXPECT_TRUE(p->getPaper());
     EXPECT_EQ(p->getInformedFraction(), 0.0);
@@ -302,13 +302,13 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_EQ(p->getCollisionNodeFraction(), 1.0);
     EXPECT_EQ(p->getRestartAfter(), 0u);
     EXPECT_TRUE(p->params().setParam("paper", "0"));
-    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.3);
+    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.5);
     EXPECT_TRUE(p->params().setParam("pruning", "0"));
     EXPECT_FALSE(p->getPaper());  // (not every addition is off)
     for (const auto &[key, value] : std::vector<std::pair<std::string, std::string>>{
              {"refinement_share", "0.95"}, {"refinement_share", "-0.1"}, {"informed_fraction", "1.5"}})
         EXPECT_FALSE(p->params().setParam(key, value)) << key << " = " << value;
-    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.3);
+    EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.5);
     EXPECT_THROW(p->setRefinementShare(1.0), std::invalid_argument);
     EXPECT_THROW(p->setInformedFraction(-1.0), std::invalid_argument);
 }

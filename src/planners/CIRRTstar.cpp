@@ -44,7 +44,7 @@ namespace
     constexpr cirrt::DurationSearchSettings arrivalScan{12, 5};
 
     /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
-    constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.3, defaultCollisionNodeFraction = 0.5;
+    constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.5, defaultCollisionNodeFraction = 0.5;
     constexpr unsigned int defaultRestartAfter = 300;
 
     /** The refiner splits segments (TrajectoryRefiner::subdivide()) up to this many waypoints. */

@@ -288,10 +288,12 @@ namespace cirrt
         }
 
         /** \brief The share of the checked primitives spent on refining the best trajectory (TrajectoryRefiner:
-            retiming, shortcuts, perturbations with its contacts kept; default 0.3, 0: none). Counted in primitives,
+            retiming, shortcuts, perturbations with its contacts kept; default 0.5, 0: none). Counted in primitives,
             not time, so that a run with a seed and an iteration budget is reproducible; a refined trajectory that
-            passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best.
-            \throws std::invalid_argument unless \e share is in [0, 0.9]. */
+            passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best. The share
+            trades the tree's exploration for the refinement: at 1 s (24 seeds), 0.3 / 0.5 / 0.7 gave medians of
+            2.876 / 2.876 / 2.858 s on the tunnel, 5.03 / 4.76 / 4.92 s on the forest and 6.36 / 6.53 / 6.46 s on
+            the pillars. \throws std::invalid_argument unless \e share is in [0, 0.9]. */
         void setRefinementShare(double share);
         double getRefinementShare() const
         {
@@ -578,7 +580,7 @@ namespace cirrt
         double informedFraction_{0.8};
         bool pruning_{true};
         bool arrivalSearch_{true};
-        double refinementShare_{0.3};
+        double refinementShare_{0.5};
         double collisionNodeFraction_{0.5};
         /** Whether TimeBounds hold (set up with the collision model): informed sampling, pruning and the lower
             bounds of the duration scans use them only then. */
