@@ -335,8 +335,9 @@ TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)
 
 TEST(Convergence, RestartsKeepTheBestTrajectoryAndBuildANewTree)
 {
-    // restart after 40 iterations without improvement (80, 160, ... after the first): the tree shrinks to the root and the best trajectory (the
-    // node count falls), the best time never rises across a restart, and every best trajectory passes its check
+    // restart after 40 iterations without improvement (80, 160, ... after the first): the tree shrinks to the root
+    // and the best trajectory (the node count falls), the best time never rises across a restart, and every best
+    // trajectory passes its check
     cirrt::PlannerSetup setup = planner("tunnel.cfg", "cirrtstar", 3, {{"restart_after", "40"}});
     auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
     double best = std::numeric_limits<double>::infinity();
