@@ -14,18 +14,11 @@ import argparse
 import random
 import sys
 
+from make_forest import number, vector  # (the same number format as the forest world)
+
 PROG = "make_pillars.py"
 SIZE, HEIGHT, CELL, PILLAR, SLAB = 20.0, 4.0, 2.0, 0.5, 0.2
 START, GOAL, CLEARANCE = (1.0, 1.0), (19.0, 19.0), 1.0
-
-
-def number(x):
-    text = f"{x:.4f}".rstrip("0").rstrip(".")
-    return "0" if text in ("-0", "") else text
-
-
-def vector(v):
-    return "[" + ", ".join(number(x) for x in v) + "]"
 
 
 def box(name, center, size):
