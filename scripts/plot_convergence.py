@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Draws the convergence benchmark (make bench-convergence) from cirrt_scaling's CSV: per problem, the median and
 quartiles of the best trajectory time against computation time, for each planner and parameter set (CIRRTstar and
-CERRTstar, defaults and paper = 1); writes the aggregate as CSV and prints the README's table (medians at 1 s and
-at the longest budget common to the runs, as ratios to the best known times).
+CERRTstar, defaults and paper = 1); writes the aggregate as CSV and prints the README's table (the median time of the
+first solution, as the snapshots resolve it, and the medians of the best time at 0.1, 1, 10 and 30 s where the runs
+reach them, as ratios to the best known times).
 
 Usage: plot_convergence.py CONVERGENCE.csv BEST_KNOWN.csv OUT.png [--aggregate OUT.csv]
 A run that has no trajectory yet counts as infinitely slow (so the median is infinite while half the runs have
@@ -119,11 +120,12 @@ def draw(stats, best, out_path):
             if not data:
                 continue
             colour, line = style(key[1], key[2])
-            t = [r[0] for r in data]
-            ax.plot(t, [r[4] for r in data], line, color=colour, label=f"{key[1]} ({key[2]})")
-            ax.fill_between(t, [r[3] for r in data], [min(r[5], 1e9) for r in data], color=colour, alpha=0.12)
+            ax.plot([r[0] for r in data], [r[4] for r in data], line, color=colour, label=f"{key[1]} ({key[2]})")
+            band = [r for r in data if math.isfinite(r[5])]  # (the quartiles where three quarters have one)
+            ax.fill_between([r[0] for r in band], [r[3] for r in band], [r[5] for r in band], color=colour,
+                            alpha=0.12)
         if problem in best:
-            ax.axhline(best[problem], color="grey", lw=0.8, ls=":", label="best known before issue 21")
+            ax.axhline(best[problem], color="grey", lw=0.8, ls=":", label="best known")
         ax.set_xscale("log")
         ax.set_title(problem)
         ax.set_xlabel("computation time (s)")
@@ -137,11 +139,21 @@ def draw(stats, best, out_path):
     fig.savefig(out_path, dpi=110)
 
 
-def table(stats, best):
+def first_solutions(runs):
+    """{key: median over the runs of the first snapshot time with a trajectory (infinity for a run without one)}."""
+    out = {}
+    for key, seeds in runs.items():
+        firsts = [next((t for t, b in samples if math.isfinite(b)), math.inf) for samples in seeds.values()]
+        out[key] = quantile(firsts, 0.5)
+    return out
+
+
+def table(stats, best, firsts):
     times = sorted({round(r[0], 6) for rows in stats.values() for r in rows})
     shown = [t for t in TABLE_TIMES if any(abs(t - x) / t < 0.02 for x in times)]
-    header = "| problem | planner | mode | runs | " + " | ".join(f"median at {t:g} s" for t in shown) + " |"
-    lines = [header, "|" + "---|" * (4 + len(shown))]
+    header = ("| problem | planner | mode | runs | first solution (median, s) | " +
+              " | ".join(f"median at {t:g} s" for t in shown) + " |")
+    lines = [header, "|" + "---|" * (5 + len(shown))]
     for key in sorted(stats):
         cells = []
         for t in shown:
@@ -156,7 +168,8 @@ def table(stats, best):
                 text += f", {row[2]}/{row[1]} solved"
             cells.append(text)
         runs = stats[key][0][1] if stats[key] else 0
-        lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {runs} | " + " | ".join(cells) + " |")
+        first = f"{firsts[key]:.3g}" if math.isfinite(firsts[key]) else "none"
+        lines.append(f"| {key[0]} | {key[1]} | {key[2]} | {runs} | {first} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -177,7 +190,7 @@ def main(argv):
                         w.writerow([*key, f"{r[0]:.6g}", r[1], r[2], f"{r[3]:.6g}", f"{r[4]:.6g}", f"{r[5]:.6g}"])
         except OSError as e:
             fail(f"{argv[4]}: {e.strerror}")
-    print(table(stats, best))
+    print(table(stats, best, first_solutions(runs)))
     return 0
 
 
