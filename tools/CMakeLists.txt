@@ -78,7 +78,7 @@ if(CIRRT_BUILD_TESTS)
     add_test(NAME CirrtScaling.ConvergencePlot
         COMMAND ${run_and_check} --remove ${out}/convergence.csv --remove ${out}/convergence.png
                 --remove ${out}/convergence-summary.csv --output "CERRTstar paper=1 index=default seed=2: .* checked valid"
-                --output "\\| tunnel \\| CERRTstar \\| paper=1 \\| 1 \\| [0-9.]+ \\([0-9.]+\\) \\|"
+                --output "\\| tunnel \\| CERRTstar \\| paper=1 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\([0-9.]+\\) \\|"
                 --output "\\| tunnel \\| CIRRTstar \\| defaults \\| 1 \\|"
                 --csv "${out}/convergence.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,30"
                 --rows "${out}/convergence.csv,tunnel,default,2,.*,CERRTstar,paper=1,15"
