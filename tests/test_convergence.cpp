@@ -10,6 +10,7 @@
 #include "cirrt/planners/TimeBounds.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 #include "cirrt/setup/PlannerSetup.h"
+#include "cirrt/spaces/MulticopterGoalRegion.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -366,4 +367,32 @@ TEST(Convergence, RestartsKeepTheBestTrajectoryAndBuildANewTree)
     EXPECT_EQ(p->getRestartCount(), shrinks);
     EXPECT_TRUE(p->getBestTrajectory()->check());
     EXPECT_LT(p->getBestTime(), 3.31);  // (the 1 s target of issue 21 for this problem, here in 3000 iterations)
+}
+
+TEST(Convergence, AGoalStateAfterAGoalRegionAtTheSameCentreIsReachedExactly)
+{
+    // a region (0.3 m, any velocity) first, then the goal state at its centre: the trajectories of the second solve
+    // end at the goal state itself, not in the old region (the goal is read whole each time)
+    cirrt::PlannerSetup setup = planner("tunnel.cfg", "cirrtstar", 2);
+    auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    const ompl::base::GoalPtr state = setup.pdef->getGoal();
+    const KinematicState centre{Vector3(4, 5, 0), Vector3::Zero(), Vector3::Zero()};
+    auto region = std::make_shared<cirrt::MulticopterGoalRegion>(setup.si, centre, 0.0);
+    region->setPositionTolerance(0.3);
+    region->setVelocityFree(true);
+    region->setAccelerationFree(true);
+    setup.pdef->setGoal(region);
+    p->solve(ompl::base::PlannerTerminationCondition([&] { return p->getIterationCount() >= 800; }));
+    ASSERT_TRUE(p->getBestTrajectory() != nullptr);
+    const double regionTime = p->getBestTime();
+    setup.pdef->setGoal(state);
+    p->solve(ompl::base::PlannerTerminationCondition([&] { return p->getIterationCount() >= 2000; }));
+    const cirrt::MulticopterTrajectoryPtr t = p->getBestTrajectory();
+    ASSERT_TRUE(t != nullptr);
+    const KinematicState end = t->stateAt(t->getEndTime());
+    EXPECT_LT((end.position - centre.position).norm(), 1e-9);
+    EXPECT_LT(end.velocity.norm(), 1e-9);
+    EXPECT_LT(end.acceleration.norm(), 1e-9);
+    EXPECT_GE(p->getBestTime(), regionTime - 1e-9);  // (the region is the easier goal)
+    EXPECT_TRUE(t->check());
 }

@@ -159,6 +159,7 @@ void cirrt::CIRRTstar::setCollisionNodeFraction(double fraction)
 void cirrt::CIRRTstar::setPruning(bool pruning)
 {
     pruning_ = pruning;
+    updatePruning();  // (the bound of the tree there is)
 }
 
 void cirrt::CIRRTstar::setArrivalSearch(bool arrivalSearch)
@@ -188,6 +189,8 @@ double cirrt::CIRRTstar::probability(const char *parameter, double value) const
 void cirrt::CIRRTstar::setCollisionInclusive(bool collisionInclusive)
 {
     collisionInclusive_ = collisionInclusive;
+    if (validator_)
+        setup_ = false;  // (setup() decides from it whether the bounds on time hold)
 }
 
 void cirrt::CIRRTstar::setTimeHorizon(double timeHorizon)
@@ -330,7 +333,7 @@ void cirrt::CIRRTstar::clear()
     checks_ = 0;
     haveGoal_ = false;
     published_ = nullptr;
-    shortcutDone_ = nullptr;
+    shortcutDone_ = refused_ = nullptr;
     pruneAt_ = std::numeric_limits<double>::infinity();
     liveNodes_ = 0;
     refinerChecks_ = 0;
@@ -607,6 +610,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
 
 bool cirrt::CIRRTstar::readGoal(GoalSpecification &goal) const
 {
+    goal = GoalSpecification{};  // (a goal state has no tolerance and fixes the whole end state)
     if (const auto *state = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get()))
     {
         goal.state = state->getState()->as<MulticopterStateSpace::StateType>()->kinematicState();
@@ -627,7 +631,7 @@ void cirrt::CIRRTstar::retarget()
 {
     // the goal nodes are those in the new region
     best_ = nullptr;
-    shortcutDone_ = nullptr;
+    shortcutDone_ = refused_ = nullptr;
     pruneAt_ = std::numeric_limits<double>::infinity();
     withdrawSolution();  // our trajectory to the old goal solves nothing now
     for (Node &n : nodes_)
@@ -864,8 +868,8 @@ void cirrt::CIRRTstar::refineBest()
 {
     // within the share of the checks: refinement checks <= share / (1 - share) x the tree's checks
     const double allowed = refinementShare_ / (1.0 - refinementShare_) * static_cast<double>(checks_ - refinerChecks_);
-    if (static_cast<double>(refinerChecks_) >= allowed)
-        return;
+    if (static_cast<double>(refinerChecks_) >= allowed || best_ == refused_)
+        return;  // (the check refused what the refiner made of this best: wait for a new one)
     const std::uint64_t start = refiner_.getCheckCount();
     if (shortcutDone_ != best_)
     {
@@ -875,8 +879,8 @@ void cirrt::CIRRTstar::refineBest()
         refiner_.shortcut(refined_);
         refiner_.resetStep();
     }
-    else if (refiner_.converged() && refiner_.subdivide(refined_, mostWaypoints))
-        refiner_.resetStep();  // more freedom for the perturbations
+    else if ((refiner_.converged() || refined_.size() < 3) && refiner_.subdivide(refined_, mostWaypoints))
+        refiner_.resetStep();  // more freedom for the perturbations (a single segment has none to move)
     for (int k = 0; k < 16 && static_cast<double>(refinerChecks_ + refiner_.getCheckCount() - start) < allowed; ++k)
         refiner_.perturb(refined_, rng_);
     const std::uint64_t used = refiner_.getCheckCount() - start;
@@ -884,7 +888,8 @@ void cirrt::CIRRTstar::refineBest()
     checks_ += used;
     if (refined_.back().time < best_->time && !adoptChain(refined_))
     {
-        shortcutDone_ = nullptr;  // refused by the check: start again from the tree's best
+        refused_ = best_;  // refused by the check: retiming the same best again would give the same
+        shortcutDone_ = nullptr;
         return;
     }
     shortcutDone_ = best_;
@@ -916,7 +921,9 @@ bool cirrt::CIRRTstar::adoptChain(const std::vector<Waypoint> &chain)
         ++k;
     Node *last = insertChain(chain, k, old[k - 1]);
     ++refinements_;
-    offerGoal(last);
+    // the earliest of the new nodes in the goal region becomes the best (a moved waypoint may have entered it)
+    for (Node *n = last; n != old[k - 1]; n = n->parent)
+        offerGoal(n);
     return true;
 }
 
@@ -951,6 +958,7 @@ void cirrt::CIRRTstar::restart()
     // samples explore again, now only where an earlier arrival may be (CForest's trees share the best cost; here
     // they follow each other)
     const std::vector<Waypoint> chain = bestChain();
+    const bool refining = shortcutDone_ == best_;  // (refined_ belongs to this best)
     for (Node &n : nodes_)
     {
         si_->freeState(n.omplState);
@@ -966,7 +974,8 @@ void cirrt::CIRRTstar::restart()
     root.state = chain.front().state;
     root.time = chain.front().time;
     best_ = insertChain(chain, 1, addNode(root));
-    shortcutDone_ = best_;
+    shortcutDone_ = refining ? best_ : nullptr;
+    refused_ = nullptr;
     updatePruning();
     ++restarts_;
     lastRestart_ = iterations_;

@@ -45,12 +45,13 @@ namespace cirrt
         That loop is Alg. 4.
 
         Additions of issue 21 (each not in the paper; paper = 1 switches all of them off and gives the paper's tree
-        bit for bit): times drawn from the informed set of bounds that hold through contacts (TimeBounds), pruning
-        of nodes that cannot lead to an earlier arrival, a direct search of the earliest feasible arrival from each
-        new node, and the refinement of the best trajectory with its contacts kept (TrajectoryRefiner). Measured on
-        the benchmark problems (1 s, one thread; benchmark_configs/README.md: Best known trajectory times), they
-        lower the median best time by 5-18 %, most of it from the refinement: the paper's samples refine a
-        trajectory only when a random sample happens to fall near it.
+        bit for bit): times drawn from the informed set of bounds that hold through contacts (TimeBounds), pruning of
+        nodes that cannot lead to an earlier arrival, a direct search of the earliest feasible arrival from each new
+        node, the refinement of the best trajectory with its contacts kept (TrajectoryRefiner), restarts from the
+        best trajectory, colliding samples kept as samples half of the time, and free-end samples everywhere.
+        Measured on the benchmark problems (1 s, one thread, 100 runs; benchmark_configs/README.md: Best known
+        trajectory times), they lower the median best time by 2-24 %, most of it from the refinement: the paper's
+        samples refine a trajectory only when a random sample happens to fall near it.
 
         With collision_inclusive = false, collision node generation is off and nothing else changes: the
         paper's collision-exclusive planner, also available under the name "cerrtstar" (CERRTstar).
@@ -65,9 +66,9 @@ namespace cirrt
         trajectory then ends at the pre-contact state, in the region, just before the contact); the best is the
         earliest.
 
-        Two sampling extensions help under tight input limits, on by default only under explicit jerk bounds (else
-        the paper's uniform full-state samples): setPropagationFraction() (samples from the reachable set) and
-        setFreeEndFraction() (samples of a position and a time only).
+        Two sampling extensions help under tight input limits: setPropagationFraction() (samples from the reachable
+        set; on by default only under explicit jerk bounds) and setFreeEndFraction() (samples of a position and a
+        time only; on by default except in the paper's algorithm without jerk bounds).
 
         The searches of Alg. 2 and 3 (closest node, parents, rewiring) run on the exact NeighbourIndex once the tree
         is large (setNeighbourIndexMinNodes()), else as linear scans; both give the same tree. Every candidate first
@@ -221,9 +222,11 @@ namespace cirrt
         }
 
         /** \brief The seed paper's algorithm exactly (true) or with the additions of issue 21 (false, the default):
-            true switches off setInformedFraction(), setPruning(), setArrivalSearch() and setRefinementShare(), which
-            then build, for a seed and a number of iterations, the tree of the paper's Alg. 1-4 as the planner built
-            it before them (tests/test_paper_mode.cpp keeps its fingerprint); false restores their defaults. */
+            true switches off setInformedFraction(), setPruning(), setArrivalSearch(), setRefinementShare() and
+            setRestartAfter(), sets setCollisionNodeFraction() to 1 and (through setup(), unless set) the free-end
+            fraction to the paper's 0 without jerk bounds, which then build, for a seed and a number of iterations,
+            the tree of the paper's Alg. 1-4 as the planner built it before them (tests/test_paper_mode.cpp keeps its
+            fingerprint); false restores their defaults. */
         void setPaper(bool paper);
         /** \brief Whether every addition is off (setPaper()). */
         bool getPaper() const;
@@ -280,7 +283,8 @@ namespace cirrt
         /** \brief Search the arrival time directly (default true): every new node that can still improve (t +
             h(p) < t0 + T*, or before a first trajectory) is connected to the goal at the earliest feasible duration
             that a scan from the lower bound h(p) to the best time finds (earliestFeasibleDuration(); the goal
-            position the point of the goal region closest to the node), which becomes a goal node. */
+            position the point of the goal region closest to the node, or its centre for a node inside it), which
+            becomes a goal node. */
         void setArrivalSearch(bool arrivalSearch);
         bool getArrivalSearch() const
         {
@@ -589,6 +593,7 @@ namespace cirrt
         TrajectoryRefiner refiner_;
         NodeSampler sampler_;  // Sample() of Sec. III-C (built by setBounds())
         const Node *shortcutDone_{nullptr};  // the best node whose trajectory refined_ started from (or adopted)
+        const Node *refused_{nullptr};       // the best node whose refinement the trajectory check refused
         std::vector<Waypoint> refined_;      // the trajectory the refiner works on, kept from one iteration to the next
         double pruneAt_{std::numeric_limits<double>::infinity()};  // t0 + T* with pruning, else infinity
         std::size_t liveNodes_{0};

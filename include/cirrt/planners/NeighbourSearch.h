@@ -76,7 +76,7 @@ namespace cirrt
         /** \brief Primitive costs computed since the current search began. */
         virtual std::uint64_t getCostCount() const = 0;
 
-        /** \brief Entries with t + h(p) at or above \e bound leave every search (the bound may only decrease). */
+        /** \brief Entries with t + h(p) at or above \e bound leave every search begun after this call. */
         void setPruneBound(double bound)
         {
             pruneBound_ = bound;
