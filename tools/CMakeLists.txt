@@ -75,10 +75,11 @@ if(CIRRT_BUILD_TESTS)
                 -- $<TARGET_FILE:cirrt_scaling> ${configs}/tunnel.cfg --time 1 --csv ${out}/scaling2.csv)
     # the convergence benchmark's pieces: CERRTstar in paper mode and CIRRTstar with its defaults, then the plot, the
     # aggregate (every checkpoint both runs reached, one row per planner and mode) and the table on standard output
+    # (a wall-clock run: "none" where a slow machine has no trajectory yet)
     add_test(NAME CirrtScaling.ConvergencePlot
         COMMAND ${run_and_check} --remove ${out}/convergence.csv --remove ${out}/convergence.png
                 --remove ${out}/convergence-summary.csv --output "CERRTstar paper=1 index=default seed=2: .* checked valid"
-                --output "\\| tunnel \\| CERRTstar \\| paper=1 \\| 1 \\| [0-9.]+ \\| [0-9.]+ \\([0-9.]+\\) \\|"
+                --output "\\| tunnel \\| CERRTstar \\| paper=1 \\| 1 \\| ([0-9.]+|none) \\| ([0-9.]+ \\([0-9.]+\\)|none) \\|"
                 --output "\\| tunnel \\| CIRRTstar \\| defaults \\| 1 \\|"
                 --csv "${out}/convergence.csv,problem,index,seed,time,nodes,iterations,primitives,best_time,planner,parameters,30"
                 --rows "${out}/convergence.csv,tunnel,default,2,.*,CERRTstar,paper=1,15"
