@@ -53,10 +53,6 @@ namespace
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
 
-    bool sameState(const cirrt::KinematicState &a, const cirrt::KinematicState &b)
-    {
-        return a.position == b.position && a.velocity == b.velocity && a.acceleration == b.acceleration;
-    }
 
 }  // namespace
 
@@ -788,7 +784,7 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
     bounds_ = boundsHold_ ? TimeBounds(d, start, goal_.state.position, goal_.tolerance, low, high) : TimeBounds();
     refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
     sampler_ = NodeSampler(space_, goal_.state, goal_.tolerance, goal_.constraint, bounds_, boundsHold_, jerkLow_,
-                           jerkHigh_);
+                           jerkHigh_, minimumDuration);
     for (Node &n : nodes_)
         n.reach = reachOf(n.state.position, n.time);
     updatePruning();

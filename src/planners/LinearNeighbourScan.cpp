@@ -9,10 +9,6 @@
 
 namespace
 {
-    bool sameState(const cirrt::KinematicState &a, const cirrt::KinematicState &b)
-    {
-        return a.position == b.position && a.velocity == b.velocity && a.acceleration == b.acceleration;
-    }
 
     /** The first chunk of candidates sorted; each next one twice as large. */
     constexpr std::size_t firstChunk = 64;

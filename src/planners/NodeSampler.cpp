@@ -9,15 +9,10 @@
 
 #include <algorithm>
 
-namespace
-{
-    /** Connections shorter than this are not primitives (as CIRRTstar's). */
-    constexpr double minimumDuration = 1e-6;
-}  // namespace
-
 cirrt::NodeSampler::NodeSampler(const MulticopterStateSpace *space, const KinematicState &goal, double tolerance,
                                 EndStateConstraint constraint, const TimeBounds &bounds, bool boundsHold,
-                                const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh)
+                                const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,
+                                double minimumDuration)
   : space_(space)
   , goal_(goal)
   , tolerance_(tolerance)
@@ -26,6 +21,7 @@ cirrt::NodeSampler::NodeSampler(const MulticopterStateSpace *space, const Kinema
   , boundsHold_(boundsHold)
   , jerkLow_(jerkLow)
   , jerkHigh_(jerkHigh)
+  , minimumDuration_(minimumDuration)
 {
     const unsigned int n = space_->getSpatialDimension();
     haveJerkBox_ = jerkLow_.head(n).allFinite() && jerkHigh_.head(n).allFinite();
@@ -118,7 +114,7 @@ bool cirrt::NodeSampler::propagated(ompl::RNG &rng, const Settings &settings, do
         jerk[i] = rng.uniform01() < 0.5 ? (rng.uniform01() < 0.5 ? low : high) : rng.uniformReal(low, high);
     }
     const double tau = rng.uniformReal(0.0, tEnd / 2);
-    if (!(tau > minimumDuration))
+    if (!(tau > minimumDuration_))
         return false;
     // the constant-jerk arc from the node
     const KinematicState &s = *from.departure;

@@ -85,10 +85,11 @@ namespace cirrt
 
         /** \brief Samples in \e space (not owned: it must outlive the sampler) for the goal \e goal with position
             tolerance \e tolerance and end constraint \e constraint, with \e bounds (no informed times unless \e
-            boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples unless it is finite). */
+            boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples unless it is finite); a
+            propagated arc must last longer than \e minimumDuration (the planner's shortest primitive). */
         NodeSampler(const MulticopterStateSpace *space, const KinematicState &goal, double tolerance,
                     EndStateConstraint constraint, const TimeBounds &bounds, bool boundsHold,
-                    const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh);
+                    const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh, double minimumDuration);
 
         /** \brief The next sample, times in [0, \e tEnd] from the start. */
         Sample sample(ompl::RNG &rng, const Settings &settings, double tEnd, const Tree &tree) const;
@@ -109,6 +110,7 @@ namespace cirrt
         bool boundsHold_{false};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         bool haveJerkBox_{false};
+        double minimumDuration_{1e-6};
     };
 }  // namespace cirrt
 

@@ -19,6 +19,12 @@ namespace cirrt
         Eigen::Vector3d velocity{Eigen::Vector3d::Zero()};
         Eigen::Vector3d acceleration{Eigen::Vector3d::Zero()};
     };
+
+    /** \brief Whether \e a and \e b hold the same numbers, bit for bit (no tolerance). */
+    inline bool sameState(const KinematicState &a, const KinematicState &b)
+    {
+        return a.position == b.position && a.velocity == b.velocity && a.acceleration == b.acceleration;
+    }
 }  // namespace cirrt
 
 #endif
