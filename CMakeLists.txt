@@ -70,6 +70,7 @@ add_library(cirrt
     src/planners/IndexedNeighbourSearch.cpp
     src/planners/TimeBounds.cpp
     src/planners/NodeSampler.cpp
+    src/planners/JerkProfileRefiner.cpp
     src/planners/TrajectoryRefiner.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFileEntries.cpp

@@ -20,6 +20,7 @@ set(CIRRT_TEST_SOURCES
     test_neighbour_index.cpp
     test_paper_mode.cpp
     test_convergence.cpp
+    test_jerk_profile_refiner.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})

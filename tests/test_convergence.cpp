@@ -222,7 +222,8 @@ TEST(DurationSearch, FindsTheFirstFeasibleDurationOfTheGrid)
 
 TEST(Refinement, EveryRefinedTrajectoryPassesTheCheckAndTheBestTimeNeverRises)
 {
-    for (const std::string cfg : {"tunnel.cfg", "gap.cfg", "corridor3d.cfg"})
+    // (hysst_tunnel.cfg: under its jerk box the refinement is JerkProfileRefiner's)
+    for (const std::string cfg : {"tunnel.cfg", "gap.cfg", "corridor3d.cfg", "hysst_tunnel.cfg"})
         for (std::uint_fast32_t seed = 1; seed <= 2; ++seed)
         {
             cirrt::PlannerSetup setup = planner(cfg, "cirrtstar", seed);

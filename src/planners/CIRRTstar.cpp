@@ -13,7 +13,8 @@
 //   informed times            NodeSampler, with TimeBounds (math-reference Sec. 8)
 //   pruning                   alive(), reachOf(), updatePruning()
 //   the arrival-time search   searchArrival()
-//   refinement                refineBest(), bestChain(), adoptChain(), with TrajectoryRefiner
+//   refinement                refineBest(), bestChain(), adoptChain(), with TrajectoryRefiner (JerkProfileRefiner
+//                             under explicit jerk bounds)
 #include "cirrt/planners/CIRRTstar.h"
 
 #include "cirrt/planners/DurationSearch.h"
@@ -45,7 +46,12 @@ namespace
 
     /** The defaults of the additions to the paper's algorithm (setPaper(false)). */
     constexpr double defaultInformedFraction = 0.8, defaultRefinementShare = 0.5, defaultCollisionNodeFraction = 0.5;
+    constexpr double jerkBoxRefinementShare = 0.8;
     constexpr unsigned int defaultRestartAfter = 300;
+
+    /** The profile of a new best trajectory for JerkProfileRefiner: about this many pieces (of constant jerk). 4-8
+        pieces gave 1 s medians of 4.38-4.44 s on hysst_tunnel (30 seeds), 16 gave 4.56 and 32 4.66. */
+    constexpr std::size_t profilePieces = 6;
 
     /** The refiner splits segments (TrajectoryRefiner::subdivide()) up to this many waypoints. */
     constexpr std::size_t mostWaypoints = 32;
@@ -130,6 +136,7 @@ void cirrt::CIRRTstar::setPaper(bool paper)
     pruning_ = !paper;
     arrivalSearch_ = !paper;
     refinementShare_ = paper ? 0.0 : defaultRefinementShare;
+    shareSet_ = false;
     collisionNodeFraction_ = paper ? 1.0 : defaultCollisionNodeFraction;
     restartAfter_ = paper ? 0 : defaultRestartAfter;
     if (validator_)
@@ -168,6 +175,7 @@ void cirrt::CIRRTstar::setRefinementShare(double share)
     if (!(share >= 0.0 && share <= 0.9))
         throw std::invalid_argument(getName() + ": refinement_share must be in [0, 0.9], got " + formatNumber(share));
     refinementShare_ = share;
+    shareSet_ = true;
 }
 
 void cirrt::CIRRTstar::setPropagationPathBias(double bias)
@@ -269,6 +277,10 @@ void cirrt::CIRRTstar::setup()
         freeEndFraction_ = jerkBounded || !getPaper() ? 0.5 : 0.0;
     if (!samplingSet_[1])
         propagationFraction_ = jerkBounded ? 0.8 : 0.0;
+    // (and under a jerk box the refinement of the inputs, JerkProfileRefiner, is worth more of the checks: 1 s
+    // medians on hysst_tunnel 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at shares 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds)
+    if (!shareSet_ && !getPaper())
+        refinementShare_ = jerkBounded ? jerkBoxRefinementShare : defaultRefinementShare;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
     // The bounds on time hold through contacts only when the collision model keeps the position
@@ -730,11 +742,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     else if (newGoal || !searches_)
         setBounds(nodes_.front().state.position);  // (for this goal; setup() drops the searches with the validator)
     if (best_ == nullptr)
-    {
-        // the time_horizon overestimate, within the state space's time bound
-        const double bound = space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
-        tEnd_ = timeHorizon_ > 0.0 ? std::min(timeHorizon_, bound) : bound;
-    }
+        tEnd_ = horizon();
     OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
 
     // Alg. 4: until the termination condition, or a trajectory good enough for the objective (as RRTstar's
@@ -783,6 +791,13 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
     }
     bounds_ = boundsHold_ ? TimeBounds(d, start, goal_.state.position, goal_.tolerance, low, high) : TimeBounds();
     refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
+    // (the refinement of the inputs under explicit jerk bounds; the box thrust and body rates imply is too loose for
+    // bang-bang profiles to be near the fastest: on the tunnel they made the 1 s median 19 % longer)
+    profiling_ = validator_->getInputFeasibilityChecker().hasJerkBounds() && jerkLow_.head(d).allFinite() &&
+                 jerkHigh_.head(d).allFinite();
+    profileRefiner_ = JerkProfileRefiner(validator_.get(), reachability_, bounds_, jerkLow_, jerkHigh_, d,
+                                         {goal_.state, goal_.tolerance, goal_.constraint}, collisionInclusive_,
+                                         horizon(), minimumDuration);
     sampler_ = NodeSampler(space_, goal_.state, goal_.tolerance, goal_.constraint, bounds_, boundsHold_, jerkLow_,
                            jerkHigh_, minimumDuration);
     for (Node &n : nodes_)
@@ -790,6 +805,13 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
     updatePruning();
     useLinearScans();
     updateIndex();
+}
+
+double cirrt::CIRRTstar::horizon() const
+{
+    // the time_horizon overestimate, within the state space's time bound
+    const double bound = space_->getSubspace(3)->as<ompl::base::TimeStateSpace>()->getMaxTimeBound();
+    return timeHorizon_ > 0.0 ? std::min(timeHorizon_, bound) : bound;
 }
 
 void cirrt::CIRRTstar::updatePruning()
@@ -841,14 +863,19 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
 
 std::vector<cirrt::Waypoint> cirrt::CIRRTstar::bestChain() const
 {
+    return chainTo(best_);
+}
+
+std::vector<cirrt::Waypoint> cirrt::CIRRTstar::chainTo(const Node *end) const
+{
     std::vector<Waypoint> chain;
-    for (const Node *n = best_; n != nullptr; n = n->parent)
+    for (const Node *n = end; n != nullptr; n = n->parent)
     {
         Waypoint w;
         w.state = n->state;
         w.time = n->time;
         // the intermediate states are fixed whole (their free components were taken from their primitives)
-        w.constraint = n == best_ ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
+        w.constraint = n == end ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
         w.collision = n->collision;
         w.post = n->post;
         w.obstacle = n->obstacle;
@@ -866,7 +893,11 @@ void cirrt::CIRRTstar::refineBest()
     const double allowed = refinementShare_ / (1.0 - refinementShare_) * static_cast<double>(checks_ - refinerChecks_);
     if (static_cast<double>(refinerChecks_) >= allowed || best_ == refused_)
         return;  // (the check refused what the refiner made of this best: wait for a new one)
-    const std::uint64_t start = refiner_.getCheckCount();
+    const auto spent = [this] {
+        return refiner_.getCheckCount() + profileRefiner_.getCheckCount();
+    };
+    const std::uint64_t start = spent();
+    const auto within = [&] { return static_cast<double>(refinerChecks_ + spent() - start) < allowed; };
     if (shortcutDone_ != best_)
     {
         // a new best trajectory from the tree: its segments at their earliest, then shortcuts
@@ -874,19 +905,40 @@ void cirrt::CIRRTstar::refineBest()
         refiner_.retime(refined_);
         refiner_.shortcut(refined_);
         refiner_.resetStep();
+        if (profiling_)
+        {
+            // its input, from which the profile's moves start
+            profile_ = profileRefiner_.profileOf(refined_, profilePieces);
+            profileRefiner_.simulate(refined_.front(), profile_, profileScore_);
+            profileRefiner_.resetStep();
+        }
     }
-    else if ((refiner_.converged() || refined_.size() < 3) && refiner_.subdivide(refined_, mostWaypoints))
+    else if (!profiling_ && (refiner_.converged() || refined_.size() < 3) &&
+             refiner_.subdivide(refined_, mostWaypoints))
         refiner_.resetStep();  // more freedom for the perturbations (a single segment has none to move)
-    for (int k = 0; k < 16 && static_cast<double>(refinerChecks_ + refiner_.getCheckCount() - start) < allowed; ++k)
-        refiner_.perturb(refined_, rng_);
-    const std::uint64_t used = refiner_.getCheckCount() - start;
+    bool improved = false;
+    for (int k = 0; k < 16 && within(); ++k)
+        improved = (profiling_ ? profileRefiner_.improve(refined_.front(), profile_, profileScore_, rng_)
+                               : refiner_.perturb(refined_, rng_)) ||
+                   improved;
+    std::vector<Waypoint> candidate;
+    if (!profiling_)
+        candidate = refined_;
+    else if (improved && profileScore_ < best_->time)
+        candidate = profileRefiner_.simulate(refined_.front(), profile_, profileScore_);
+    const std::uint64_t used = spent() - start;
     refinerChecks_ += used;
     checks_ += used;
-    if (refined_.back().time < best_->time && !adoptChain(refined_))
+    if (candidate.size() >= 2 && candidate.back().time < best_->time)
     {
-        refused_ = best_;  // refused by the check: retiming the same best again would give the same
-        shortcutDone_ = nullptr;
-        return;
+        if (!adoptChain(candidate))
+        {
+            refused_ = best_;  // refused by the check: refining the same best again would give the same
+            shortcutDone_ = nullptr;
+            return;
+        }
+        if (profiling_)
+            refined_ = std::move(candidate);  // (the best's own chain, for restart())
     }
     shortcutDone_ = best_;
 }

@@ -8,6 +8,7 @@
 
 #include "cirrt/collision/MulticopterMotionValidator.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
+#include "cirrt/planners/JerkProfileRefiner.h"
 #include "cirrt/planners/LinearNeighbourScan.h"
 #include "cirrt/planners/NeighbourSearch.h"
 #include "cirrt/planners/NodeSampler.h"
@@ -291,8 +292,12 @@ namespace cirrt
             return arrivalSearch_;
         }
 
-        /** \brief The share of the checked primitives spent on refining the best trajectory (TrajectoryRefiner:
-            retiming, shortcuts, perturbations with its contacts kept; default 0.5, 0: none). Counted in primitives,
+        /** \brief The share of the checked primitives spent on refining the best trajectory (default 0.5, 0: none):
+            TrajectoryRefiner's retiming and shortcuts, then its perturbations with its contacts kept, or, under
+            explicit jerk bounds (InputFeasibilityChecker::hasJerkBounds()), JerkProfileRefiner's moves of its input,
+            a piecewise-constant jerk whose contacts come and go (default share 0.8 there: 1 s medians on hysst_tunnel
+            of 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds each, against 4.81 s with
+            the perturbations of TrajectoryRefiner at 0.5). Counted in primitives,
             not time, so that a run with a seed and an iteration budget is reproducible; a refined trajectory that
             passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best. The share
             trades the tree's exploration for the refinement: at 1 s (24 seeds), 0.3 / 0.5 / 0.7 gave medians of
@@ -530,9 +535,13 @@ namespace cirrt
 
         /** \brief Refinement of the best trajectory within the share of the checks (setRefinementShare()). */
         void refineBest();
+        /** \brief The time horizon t*_end before a first trajectory: time_horizon within the state space's time bound. */
+        double horizon() const;
 
         /** \brief The best trajectory's nodes as waypoints (intermediate ones with their full states fixed). */
         std::vector<Waypoint> bestChain() const;
+        /** \brief The nodes from the root to \e end as waypoints (as bestChain()). */
+        std::vector<Waypoint> chainTo(const Node *end) const;
 
         /** \brief A refined chain into the tree (the nodes it shares with the best trajectory's prefix kept), its
             last node the new best; false (nothing changed) if its trajectory fails MulticopterTrajectory::check(). */
@@ -579,6 +588,7 @@ namespace cirrt
         double contactTimeTolerance_{1e-3};
         double freeEndFraction_{0.0};
         double propagationFraction_{0.0};
+        bool shareSet_{false};  // refinement_share set by the user
         bool samplingSet_[2]{false, false};  // free_end_fraction, propagation_fraction set by the user
         double propagationPathBias_{0.5};
         double informedFraction_{0.8};
@@ -591,6 +601,11 @@ namespace cirrt
         bool boundsHold_{false};
         TimeBounds bounds_;
         TrajectoryRefiner refiner_;
+        /** Under an explicit jerk box: the refinement of the inputs (JerkProfileRefiner), its profile and score. */
+        bool profiling_{false};
+        JerkProfileRefiner profileRefiner_;
+        JerkProfile profile_;
+        double profileScore_{std::numeric_limits<double>::infinity()};
         NodeSampler sampler_;  // Sample() of Sec. III-C (built by setBounds())
         const Node *shortcutDone_{nullptr};  // the best node whose trajectory refined_ started from (or adopted)
         const Node *refused_{nullptr};       // the best node whose refinement the trajectory check refused
