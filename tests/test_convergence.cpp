@@ -313,6 +313,23 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.5);
     EXPECT_THROW(p->setRefinementShare(1.0), std::invalid_argument);
     EXPECT_THROW(p->setInformedFraction(-1.0), std::invalid_argument);
+
+    // the share's default follows the problem at setup(): 0.8 under hysst_tunnel's jerk box, where the refinement
+    // moves the input (JerkProfileRefiner); paper mode's 0 stays when one addition is then switched back on
+    cirrt::PlannerSetup jerk = planner("hysst_tunnel.cfg", "cirrtstar", 1);
+    auto *q = dynamic_cast<cirrt::CIRRTstar *>(jerk.planner.get());
+    EXPECT_DOUBLE_EQ(q->getRefinementShare(), 0.8);
+    EXPECT_TRUE(q->params().setParam("paper", "1"));
+    EXPECT_TRUE(q->params().setParam("restart_after", "300"));
+    q->setup();
+    EXPECT_FALSE(q->getPaper());
+    EXPECT_EQ(q->getRefinementShare(), 0.0);
+    EXPECT_TRUE(q->params().setParam("paper", "0"));
+    q->setup();
+    EXPECT_DOUBLE_EQ(q->getRefinementShare(), 0.8);
+    EXPECT_TRUE(q->params().setParam("refinement_share", "0.3"));
+    q->setup();
+    EXPECT_DOUBLE_EQ(q->getRefinementShare(), 0.3);
 }
 
 TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)

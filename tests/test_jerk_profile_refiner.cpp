@@ -115,7 +115,7 @@ TEST(JerkProfileRefiner, AProfileInFreeSpaceFliesAsTheIntegratedTripleIntegrator
     const Fixture f;
     JerkProfileRefiner refiner = f.refiner();
     // out of the tunnel's open end and up to the goal: the right half of the tunnel is free (the walls end at x =
-    // 4.5), so start at rest at (4.6, 2) and rise
+    // 4.5), so start at rest at (4.7, 2) and rise
     Waypoint start;
     start.state.position = {4.7, 2.0, 0.0};
     const JerkProfile profile{{Vector3(0.3, 0.9, 0), Vector3(-0.45, 0.6, 0), Vector3(0, -0.9, 0)}, {1.2, 1.0, 3.0}};
@@ -136,11 +136,17 @@ TEST(JerkProfileRefiner, AProfileInFreeSpaceFliesAsTheIntegratedTripleIntegrator
     EXPECT_LE((chain.back().state.position - goal).norm(), f.goal.tolerance);
     cirrt::KinematicState t = start.state;
     double time = 0.0;
-    for (std::size_t k = 0; k < profile.jerk.size() && time + 1e-3 < chain.back().time - 1e-6; ++k)
+    std::size_t samples = 0;
+    for (std::size_t k = 0; k < profile.jerk.size() && time < chain.back().time; ++k)
+    {
         for (double tau = 1e-3; tau <= profile.duration[k] + 1e-12 && time + tau < chain.back().time - 1e-6;
-             tau += 1e-3)
+             tau += 1e-3, ++samples)
             EXPECT_GT((integrate(t, profile.jerk[k], tau).position - goal).norm(), f.goal.tolerance * (1 - 1e-6))
                 << "inside at " << time + tau << " s, entry " << chain.back().time;
+        t = integrate(t, profile.jerk[k], profile.duration[k]);
+        time += profile.duration[k];
+    }
+    EXPECT_GT(samples, 2000u);  // (the flight up to the entry, 2.2 s and more)
     EXPECT_TRUE(f.check(chain));
 }
 

@@ -136,7 +136,7 @@ void cirrt::CIRRTstar::setPaper(bool paper)
     pruning_ = !paper;
     arrivalSearch_ = !paper;
     refinementShare_ = paper ? 0.0 : defaultRefinementShare;
-    shareSet_ = false;
+    shareSet_ = paper;  // (paper mode's 0 stays when another addition is then switched on)
     collisionNodeFraction_ = paper ? 1.0 : defaultCollisionNodeFraction;
     restartAfter_ = paper ? 0 : defaultRestartAfter;
     if (validator_)
@@ -252,6 +252,11 @@ void cirrt::CIRRTstar::setup()
     const auto box = validator_->getInputFeasibilityChecker().getJerkBox(n);
     jerkLow_ = box.first;
     jerkHigh_ = box.second;
+    // the refinement of the inputs under explicit jerk bounds that make a finite box (the box that thrust and body
+    // rates imply is too loose for bang-bang profiles to be near the fastest: on the tunnel they made the 1 s median
+    // 19 % longer)
+    profiling_ = validator_->getInputFeasibilityChecker().hasJerkBounds() && jerkLow_.head(n).allFinite() &&
+                 jerkHigh_.head(n).allFinite();
     const auto bounds = [&](bool high) {
         const ompl::base::RealVectorBounds *b[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
                                                     &space_->getAccelerationBounds()};
@@ -280,7 +285,7 @@ void cirrt::CIRRTstar::setup()
     // (and under a jerk box the refinement of the inputs, JerkProfileRefiner, is worth more of the checks: 1 s
     // medians on hysst_tunnel 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at shares 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds)
     if (!shareSet_ && !getPaper())
-        refinementShare_ = jerkBounded ? jerkBoxRefinementShare : defaultRefinementShare;
+        refinementShare_ = profiling_ ? jerkBoxRefinementShare : defaultRefinementShare;
     if (collisionInclusive_ && !validator_->getCollisionModel())
         throw ompl::Exception(getName() + ": collision_inclusive needs a collision model in the motion validator");
     // The bounds on time hold through contacts only when the collision model keeps the position
@@ -791,10 +796,6 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
     }
     bounds_ = boundsHold_ ? TimeBounds(d, start, goal_.state.position, goal_.tolerance, low, high) : TimeBounds();
     refiner_ = TrajectoryRefiner(validator_.get(), reachability_, bounds_, d, minimumDuration);
-    // (the refinement of the inputs under explicit jerk bounds; the box thrust and body rates imply is too loose for
-    // bang-bang profiles to be near the fastest: on the tunnel they made the 1 s median 19 % longer)
-    profiling_ = validator_->getInputFeasibilityChecker().hasJerkBounds() && jerkLow_.head(d).allFinite() &&
-                 jerkHigh_.head(d).allFinite();
     profileRefiner_ = JerkProfileRefiner(validator_.get(), reachability_, bounds_, jerkLow_, jerkHigh_, d,
                                          {goal_.state, goal_.tolerance, goal_.constraint}, collisionInclusive_,
                                          horizon(), minimumDuration);
@@ -921,11 +922,14 @@ void cirrt::CIRRTstar::refineBest()
         improved = (profiling_ ? profileRefiner_.improve(refined_.front(), profile_, profileScore_, rng_)
                                : refiner_.perturb(refined_, rng_)) ||
                    improved;
-    std::vector<Waypoint> candidate;
-    if (!profiling_)
-        candidate = refined_;
-    else if (improved && profileScore_ < best_->time)
+    // the refined chain, or under a jerk box the earlier of the retimed chain and the profile's flight
+    std::vector<Waypoint> candidate = refined_;
+    bool fromProfile = false;
+    if (profiling_ && improved && profileScore_ < std::min(best_->time, refined_.back().time))
+    {
         candidate = profileRefiner_.simulate(refined_.front(), profile_, profileScore_);
+        fromProfile = true;
+    }
     const std::uint64_t used = spent() - start;
     refinerChecks_ += used;
     checks_ += used;
@@ -933,12 +937,15 @@ void cirrt::CIRRTstar::refineBest()
     {
         if (!adoptChain(candidate))
         {
-            refused_ = best_;  // refused by the check: refining the same best again would give the same
+            // refused by the check: refining the same best again would give the same (the profile's moves would
+            // not: they start again from the best)
+            if (!fromProfile)
+                refused_ = best_;
             shortcutDone_ = nullptr;
             return;
         }
-        if (profiling_)
-            refined_ = std::move(candidate);  // (the best's own chain, for restart())
+        if (fromProfile)
+            refined_ = std::move(candidate);  // (the chain of the new nodes, as the refiner's chain after an adoption)
     }
     shortcutDone_ = best_;
 }

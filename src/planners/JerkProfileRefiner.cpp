@@ -44,8 +44,8 @@ cirrt::JerkProfileRefiner::JerkProfileRefiner(const MulticopterMotionValidator *
   : validator_(validator)
   , reachability_(reachability)
   , bounds_(bounds)
-  , jerkLow_(jerkLow * (1 - 1e-6))
-  , jerkHigh_(jerkHigh * (1 - 1e-6))
+  , jerkLow_(jerkLow + 1e-6 * (jerkHigh - jerkLow))
+  , jerkHigh_(jerkHigh - 1e-6 * (jerkHigh - jerkLow))
   , dimension_(dimension)
   , goal_(goal)
   , freeEnd_(goal.tolerance > 0.0 && goal.constraint == EndStateConstraint::Position)
@@ -92,10 +92,17 @@ cirrt::JerkProfile cirrt::JerkProfileRefiner::profileOf(const std::vector<Waypoi
 double cirrt::JerkProfileRefiner::goalEntry(const MinimumJerkPrimitive &p, double &closest) const
 {
     const double T = p.getDuration();
-    const double radius = goal_.tolerance * (1 - 1e-6);
     auto distance = [&](double t) { return (p.position(t) - goal_.state.position).norm(); };
+    if (!freeEnd_)
+    {
+        // (a goal state is reached by the connection after the last piece: only the distance matters here)
+        closest = std::min({closest, distance(T / 2), distance(T)});
+        return -1.0;
+    }
+    const double radius = goal_.tolerance * (1 - 1e-6);
     // samples no farther apart than half the tolerance (a bound of the speed over the piece: |v0| + |a0| T +
-    // |j| T^2 / 2), so that no pass through the region is missed
+    // |j| T^2 / 2), up to mostEntrySamples: a pass through the region shorter than that may still fall between
+    // them; the bisection then finds an entry, the earliest one unless the pass leaves and enters again in between
     const double speed = p.velocity(0).norm() + p.acceleration(0).norm() * T + p.gamma().norm() * T * T / 2;
     const int samples = static_cast<int>(
         std::clamp(std::ceil(T * speed / (goal_.tolerance / 2)), double(entrySamples), double(mostEntrySamples)));
@@ -105,7 +112,7 @@ double cirrt::JerkProfileRefiner::goalEntry(const MinimumJerkPrimitive &p, doubl
         const double t = T * i / samples;
         const double d = distance(t);
         closest = std::min(closest, d);
-        if (freeEnd_ && d <= radius)
+        if (d <= radius)
         {
             // the entry lies in (before, t]: bisection keeps t inside
             double low = before, high = t;
@@ -175,6 +182,8 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
                 return {};
             push(piece, t + reach);
             remaining -= reach;
+            if (remaining < shortestPiece)
+                remaining = 0.0;  // (a sliver after a contact: its cubic, rebuilt from its end states, is too inexact)
             if (hit.status == CollisionStatus::Contact)
             {
                 Waypoint &w = chain.back();

@@ -39,11 +39,13 @@ namespace cirrt
           primitive between its own end states, Alg. 1, so the result is an ordinary chain of waypoints). A piece
           that meets an obstacle ends at the first contact (RapidCollisionDetector, Sec. II-B); the collision model
           gives the state after it and the piece goes on from there: contacts come and go with the profile, so the
-          contact sequence is not fixed. The trajectory ends where it first enters the goal region (a region that
-          leaves velocity and acceleration free), or with the earliest feasible connection to the goal state from
-          the end of the last piece. Every piece passes the motion validator's isValid().
+          contact sequence is not fixed (the rest of a piece shorter than 0.02 s after a contact is dropped). The
+          trajectory ends where it enters the goal region (a region that leaves velocity and acceleration free;
+          sampled at half its tolerance), or with the earliest feasible connection to the goal (the closest point of
+          the region) from the end of the last piece. Every piece passes the motion validator's isValid().
         - improve(): a (1+1) evolution strategy with the 1/5 success rule on a window of pieces (their jerks and
-          durations); kept when the arrival is earlier.
+          durations); kept when the score is lower: an earlier arrival, or, for a profile that does not arrive, a
+          closer approach to the goal.
 
         The caller checks the chain with MulticopterTrajectory::check() before using it. Not thread-safe (counters,
         step size); one per planner. */
