@@ -296,8 +296,8 @@ namespace cirrt
             TrajectoryRefiner's retiming and shortcuts, then its perturbations with its contacts kept, or, under
             explicit jerk bounds (InputFeasibilityChecker::hasJerkBounds()), JerkProfileRefiner's moves of its input,
             a piecewise-constant jerk whose contacts come and go (default share 0.8 there: 1 s medians on hysst_tunnel
-            of 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds each, against 4.81 s with
-            the perturbations of TrajectoryRefiner at 0.5). Counted in primitives,
+            of 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds each, before its reflection
+            moves, against 4.81 s with the perturbations of TrajectoryRefiner at 0.5; 4.157 s with them, 100 seeds). Counted in primitives,
             not time, so that a run with a seed and an iteration budget is reproducible; a refined trajectory that
             passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best. The share
             trades the tree's exploration for the refinement: at 1 s (24 seeds), 0.3 / 0.5 / 0.7 gave medians of

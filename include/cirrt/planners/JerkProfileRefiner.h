@@ -44,7 +44,8 @@ namespace cirrt
           sampled at half its tolerance), or with the earliest feasible connection to the goal (the closest point of
           the region) from the end of the last piece. Every piece passes the motion validator's isValid().
         - improve(): a (1+1) evolution strategy with the 1/5 success rule on a window of pieces (their jerks and
-          durations); kept when the score is lower: an earlier arrival, or, for a profile that does not arrive, a
+          durations, or, in a quarter of the moves, one axis's jerk reflected about the middle of its bounds, which
+          turns a bang-bang profile over and so reaches other sequences of contacts); kept when the score is lower: an earlier arrival, or, for a profile that does not arrive, a
           closer approach to the goal.
 
         The caller checks the chain with MulticopterTrajectory::check() before using it. Not thread-safe (counters,
