@@ -45,8 +45,10 @@ namespace cirrt
           the region) from the end of the last piece. Every piece passes the motion validator's isValid().
         - improve(): a (1+1) evolution strategy with the 1/5 success rule on a window of pieces (their jerks and
           durations, or, in a quarter of the moves, one axis's jerk reflected about the middle of its bounds, which
-          turns a bang-bang profile over and so reaches other sequences of contacts); kept when the score is lower: an earlier arrival, or, for a profile that does not arrive, a
-          closer approach to the goal.
+          turns a bang-bang profile over and so reaches other sequences of contacts); kept when the score is lower:
+          an earlier arrival, or, for a profile that does not arrive, a closer approach to the goal. As in
+          TrajectoryRefiner, no NLopt: the arrival jumps where a contact appears or goes, so there is no gradient,
+          and a derivative-free method that restarts its simplex on every call loses what the step size keeps.
 
         The caller checks the chain with MulticopterTrajectory::check() before using it. Not thread-safe (counters,
         step size); one per planner. */
