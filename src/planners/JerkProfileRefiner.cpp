@@ -171,20 +171,23 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
             const MinimumJerkPrimitive piece = hit.status == CollisionStatus::Contact
                                                    ? cubic(from, profile.jerk[k], reach)
                                                    : whole;
+            // the rest of isValid(): the first-contact search has shown the piece collision-free (up to its contact)
+            const auto keepsLimits = [&](const MinimumJerkPrimitive &q) {
+                return validator_->getInputFeasibilityChecker().check(q) == InputFeasibility::Feasible &&
+                       validator_->staysInBounds(q);
+            };
             const double entry = goalEntry(piece, closest);
             score = missed + closest;
             if (entry > 0.0)
             {
                 const MinimumJerkPrimitive last = cubic(from, profile.jerk[k], entry);
-                ++checks_;
-                if (!validator_->isValid(last))
+                if (!keepsLimits(last))
                     return {};
                 push(last, t + entry);
                 score = chain.back().time;
                 return chain;
             }
-            ++checks_;
-            if (!validator_->isValid(piece))
+            if (!keepsLimits(piece))
                 return {};
             push(piece, t + reach);
             remaining -= reach;

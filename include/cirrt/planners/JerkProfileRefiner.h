@@ -42,7 +42,8 @@ namespace cirrt
           contact sequence is not fixed (the rest of a piece shorter than 0.02 s after a contact is dropped). The
           trajectory ends where it enters the goal region (a region that leaves velocity and acceleration free;
           sampled at half its tolerance), or with the earliest feasible connection to the goal (the closest point of
-          the region) from the end of the last piece. Every piece passes the motion validator's isValid().
+          the region) from the end of the last piece. Every piece passes the tests of the motion validator's
+          isValid(), the first-contact search being its collision test (one check per piece).
         - improve(): a (1+1) evolution strategy with the 1/5 success rule on a window of pieces (their jerks and
           durations, or, in a quarter of the moves, one axis's jerk reflected about the middle of its bounds, which
           turns a bang-bang profile over and so reaches other sequences of contacts); kept when the score is lower:
