@@ -55,8 +55,8 @@ namespace
 
         JerkProfileRefiner refiner(bool contacts = true) const
         {
-            return JerkProfileRefiner(validator.get(), cirrt::ReachabilityTest(), cirrt::TimeBounds(), jerkLow, jerkHigh,
-                                      2, goal, contacts, 20.0, 1e-6);
+            return JerkProfileRefiner(validator.get(), cirrt::ReachabilityTest(), cirrt::TimeBounds(), jerkLow,
+                                      jerkHigh, 2, goal, contacts, 20.0, 1e-6);
         }
 
         /** The chain as a trajectory, checked as the planner checks a refined one. */
@@ -88,7 +88,9 @@ namespace
         D x{s.position, s.velocity, s.acceleration};
         for (int i = 0; i < steps; ++i)
         {
-            const auto add = [](const D &a, const D &b, double c) { return D{a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]}; };
+            const auto add = [](const D &a, const D &b, double c) {
+                return D{a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]};
+            };
             const D k1 = f(x), k2 = f(add(x, k1, h / 2)), k3 = f(add(x, k2, h / 2)), k4 = f(add(x, k3, h));
             for (int c = 0; c < 3; ++c)
                 x[c] += h / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);

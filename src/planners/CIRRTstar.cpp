@@ -864,19 +864,14 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
 
 std::vector<cirrt::Waypoint> cirrt::CIRRTstar::bestChain() const
 {
-    return chainTo(best_);
-}
-
-std::vector<cirrt::Waypoint> cirrt::CIRRTstar::chainTo(const Node *end) const
-{
     std::vector<Waypoint> chain;
-    for (const Node *n = end; n != nullptr; n = n->parent)
+    for (const Node *n = best_; n != nullptr; n = n->parent)
     {
         Waypoint w;
         w.state = n->state;
         w.time = n->time;
         // the intermediate states are fixed whole (their free components were taken from their primitives)
-        w.constraint = n == end ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
+        w.constraint = n == best_ ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
         w.collision = n->collision;
         w.post = n->post;
         w.obstacle = n->obstacle;

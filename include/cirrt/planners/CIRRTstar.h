@@ -297,12 +297,12 @@ namespace cirrt
             explicit jerk bounds (InputFeasibilityChecker::hasJerkBounds()), JerkProfileRefiner's moves of its input,
             a piecewise-constant jerk whose contacts come and go (default share 0.8 there: 1 s medians on hysst_tunnel
             of 4.49 / 4.38 / 4.23 / 4.36 / 4.20 s at 0.3 / 0.5 / 0.7 / 0.8 / 0.9, 30 seeds each, before its reflection
-            moves, against 4.81 s with the perturbations of TrajectoryRefiner at 0.5; 4.157 s with them, 100 seeds). Counted in primitives,
-            not time, so that a run with a seed and an iteration budget is reproducible; a refined trajectory that
-            passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal node the best. The share
-            trades the tree's exploration for the refinement: at 1 s (24 seeds), 0.3 / 0.5 / 0.7 gave medians of
-            2.876 / 2.876 / 2.858 s on the tunnel, 5.03 / 4.76 / 4.92 s on the forest and 6.36 / 6.53 / 6.46 s on
-            the pillars. \throws std::invalid_argument unless \e share is in [0, 0.9]. */
+            moves, against 4.81 s with the perturbations of TrajectoryRefiner at 0.5; 4.157 s with them, 100 seeds).
+            Counted in primitives, not time, so that a run with a seed and an iteration budget is reproducible; a
+            refined trajectory that passes MulticopterTrajectory::check() goes into the tree as new nodes, its goal
+            node the best. The share trades the tree's exploration for the refinement: at 1 s (24 seeds), 0.3 / 0.5
+            / 0.7 gave medians of 2.876 / 2.876 / 2.858 s on the tunnel, 5.03 / 4.76 / 4.92 s on the forest and 6.36
+            / 6.53 / 6.46 s on the pillars. \throws std::invalid_argument unless \e share is in [0, 0.9]. */
         void setRefinementShare(double share);
         double getRefinementShare() const
         {
@@ -535,13 +535,12 @@ namespace cirrt
 
         /** \brief Refinement of the best trajectory within the share of the checks (setRefinementShare()). */
         void refineBest();
-        /** \brief The time horizon t*_end before a first trajectory: time_horizon within the state space's time bound. */
+        /** \brief The time horizon t*_end before a first trajectory: time_horizon within the state space's time
+            bound. */
         double horizon() const;
 
         /** \brief The best trajectory's nodes as waypoints (intermediate ones with their full states fixed). */
         std::vector<Waypoint> bestChain() const;
-        /** \brief The nodes from the root to \e end as waypoints (as bestChain()). */
-        std::vector<Waypoint> chainTo(const Node *end) const;
 
         /** \brief A refined chain into the tree (the nodes it shares with the best trajectory's prefix kept), its
             last node the new best; false (nothing changed) if its trajectory fails MulticopterTrajectory::check(). */
