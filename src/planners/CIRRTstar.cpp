@@ -831,9 +831,7 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
     const KinematicState &from = node.departure();
     // the goal state, at the point of the goal region closest to the node
     KinematicState to = goal_.state;
-    const Eigen::Vector3d offset = from.position - goal_.state.position;
-    if (goal_.tolerance > 0.0 && offset.norm() > goal_.tolerance)
-        to.position += offset * (goal_.tolerance / offset.norm()) * (1 - 1e-9);
+    to.position = closestGoalPosition(goal_.state.position, goal_.tolerance, from.position);
     const double latest = (best_ != nullptr ? best_->time : nodes_.front().time + tEnd_) - node.time;
     const double earliest = std::max(minimumDuration, bounds_.between(from.position, to.position));
     const std::optional<double> T =

@@ -151,6 +151,11 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
         w.time = time;
         chain.push_back(w);
     };
+    // the rest of isValid() for a piece that the first-contact search has shown collision-free (up to its contact)
+    const auto keepsLimits = [this](const MinimumJerkPrimitive &q) {
+        return validator_->getInputFeasibilityChecker().check(q) == InputFeasibility::Feasible &&
+               validator_->staysInBounds(q);
+    };
     flown_ = profile.jerk.size();
     for (std::size_t k = 0; k < profile.jerk.size(); ++k)
     {
@@ -171,11 +176,6 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
             const MinimumJerkPrimitive piece = hit.status == CollisionStatus::Contact
                                                    ? cubic(from, profile.jerk[k], reach)
                                                    : whole;
-            // the rest of isValid(): the first-contact search has shown the piece collision-free (up to its contact)
-            const auto keepsLimits = [&](const MinimumJerkPrimitive &q) {
-                return validator_->getInputFeasibilityChecker().check(q) == InputFeasibility::Feasible &&
-                       validator_->staysInBounds(q);
-            };
             const double entry = goalEntry(piece, closest);
             score = missed + closest;
             if (entry > 0.0)
@@ -212,9 +212,7 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
     // the goal (the closest point of a region), by the earliest feasible connection from the end of the last piece
     const KinematicState from = chain.back().departure();
     KinematicState to = goal_.state;
-    const Eigen::Vector3d offset = from.position - goal_.state.position;
-    if (goal_.tolerance > 0.0 && offset.norm() > goal_.tolerance)
-        to.position += offset * (goal_.tolerance / offset.norm()) * (1 - 1e-9);
+    to.position = closestGoalPosition(goal_.state.position, goal_.tolerance, from.position);
     const double low = std::max(minimumDuration_, bounds_.between(from.position, to.position));
     const std::optional<double> T =
         earliestFeasibleDuration(low, std::max(low, horizon_), arrivalScan, [&](double duration) {

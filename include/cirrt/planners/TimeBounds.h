@@ -61,6 +61,17 @@ namespace cirrt
         Eigen::Vector3d goalLow_{Eigen::Vector3d::Zero()}, goalHigh_{Eigen::Vector3d::Zero()};
         Eigen::Vector3d velocityLow_{Eigen::Vector3d::Zero()}, velocityHigh_{Eigen::Vector3d::Zero()};
     };
+
+    /** \brief The point of the goal ball (\e centre, radius \e tolerance) closest to \e from, just inside it; \e from
+        itself when it is inside, the centre for a goal state (tolerance 0). Where arrivals at a goal region aim. */
+    inline Eigen::Vector3d closestGoalPosition(const Eigen::Vector3d &centre, double tolerance,
+                                               const Eigen::Vector3d &from)
+    {
+        const Eigen::Vector3d offset = from - centre;
+        if (!(tolerance > 0.0) || offset.norm() <= tolerance)
+            return centre;
+        return centre + offset * (tolerance / offset.norm()) * (1 - 1e-9);
+    }
 }  // namespace cirrt
 
 #endif
