@@ -38,6 +38,7 @@ endif()
 find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(Threads REQUIRED)
 
 set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
 if(CIRRT_SANITIZE)
@@ -72,6 +73,7 @@ add_library(cirrt
     src/planners/NodeSampler.cpp
     src/planners/JerkProfileRefiner.cpp
     src/planners/TrajectoryRefiner.cpp
+    src/planners/ThreadTeam.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFileEntries.cpp
     src/io/PlannerSection.cpp
@@ -98,7 +100,7 @@ target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_include_directories(cirrt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${LIBYAML_INCLUDE_DIR})
 target_link_libraries(cirrt PRIVATE ${OCTOMAP_LIBRARIES})
 target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_json::nlohmann_json
-                            PRIVATE ${LIBYAML_LIBRARY} Qhull::qhull_r Boost::program_options)
+                            PRIVATE ${LIBYAML_LIBRARY} Qhull::qhull_r Boost::program_options Threads::Threads)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
 target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
 set_target_properties(cirrt PROPERTIES

@@ -44,8 +44,8 @@ namespace
     using cirrt_tools::BadInput;
 
     const char *usage =
-        "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--json FILE]\n"
-        "                  [--csv FILE] [--csv-step SEC] [--plot FILE] [--quiet]\n"
+        "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--threads N]\n"
+        "                  [--json FILE] [--csv FILE] [--csv-step SEC] [--plot FILE] [--quiet]\n"
         "  --planner NAME  cirrtstar (collision-inclusive, default), cerrtstar (collision-exclusive), or an OMPL\n"
         "                  planner by its benchmark name (geometric_rrtstar, control_sst; a unique short name works)\n"
         "  --time SEC      planning time (default 1)\n"
@@ -53,6 +53,8 @@ namespace
         "                  OMPL's planners, N evaluations of the termination condition (one per iteration).\n"
         "                  With --seed, CIRRTstar's plan then does not depend on the machine's speed\n"
         "  --seed N        seed of OMPL's random number generators (default: OMPL's random seed)\n"
+        "  --threads N     CIRRTstar's threads (its parameter threads, default 1 or the problem file's; 0: every\n"
+        "                  core); with --seed and --iterations (counted over all threads) the plan is reproducible\n"
         "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
         "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
         "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib)\n"
@@ -72,7 +74,7 @@ int main(int argc, char **argv)
     double time = 1.0, csvStep = 0.01;
     bool haveSeed = false, quiet = false;
     unsigned long seed = 0;
-    std::optional<unsigned long> iterations;
+    std::optional<unsigned long> iterations, threads;
     cirrt::Problem problem;
     std::optional<cirrt::PlannerSetup> setup;
     ompl::base::PlannerPtr planner;
@@ -97,6 +99,8 @@ int main(int argc, char **argv)
                 seed = args.integer(18);
                 haveSeed = true;
             }
+            else if (arg == "--threads")
+                threads = args.integer(4);
             else if (arg == "--json")
                 jsonPath = args.value();
             else if (arg == "--csv")
@@ -122,8 +126,12 @@ int main(int argc, char **argv)
 
         problem = cirrt::loadProblem(problemPath);
         // the problem file's entry of this planner (its parameters and name), or the planner's defaults
-        const cirrt::PlannerEntry entry = cirrt::findPlannerEntry(problem, plannerName);
+        cirrt::PlannerEntry entry = cirrt::findPlannerEntry(problem, plannerName);
         const std::string type = cirrt::resolvePlannerName(entry.type);
+        if (threads && type != "cirrtstar" && type != "cerrtstar")
+            throw BadInput("--threads: only cirrtstar and cerrtstar plan with threads, not '" + type + "'");
+        if (threads)
+            cirrt::setPlannerParameter(entry, "threads", std::to_string(*threads));
         if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
             throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
                            "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");

@@ -52,8 +52,8 @@ namespace
     const char *usage =
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
-        "                      [--iterations N] [--boost F] [--boost-time SEC] [--json OUT] [--csv OUT]\n"
-        "                      [--plot OUT] [--quiet]\n"
+        "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--json OUT]\n"
+        "                      [--csv OUT] [--plot OUT] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -68,6 +68,8 @@ namespace
         "  --boost F            attitude and rate gains times F after a sensed impact (default 2; 1: no boost)\n"
         "  --boost-time SEC     for SEC seconds (default 0.3, the seed paper's)\n"
         "  --planner NAME       cirrtstar (default) or cerrtstar, to plan (without PLAN.json) and to replan\n"
+        "  --threads N          the planner's threads, to plan and to replan (CIRRTstar's parameter threads;\n"
+        "                       0: every core); with --iterations / --replan-iterations still reproducible\n"
         "  --time SEC           planning time without PLAN.json (default 1); --iterations N as in cirrt_plan\n"
         "  --json OUT           the results (cirrt.simulation.v1)\n"
         "  --csv OUT            the executed state at the control rate beside the reference and the plan\n"
@@ -79,7 +81,7 @@ namespace
         std::string problemPath, planPath, jsonPath, csvPath, plotPath, planner{"cirrtstar"};
         unsigned long runs{1}, seed{1};
         double time{1.0};
-        std::optional<unsigned long> iterations;
+        std::optional<unsigned long> iterations, threads;
         bool quiet{false};
         cirrt::SimulationSettings settings;
     };
@@ -113,6 +115,8 @@ namespace
                 o.settings.gains.boostDuration = args.number(0.0, 10.0, "number of seconds");
             else if (arg == "--planner")
                 o.planner = cirrt_tools::lower(args.value());
+            else if (arg == "--threads")
+                o.threads = args.integer(4);
             else if (arg == "--time")
                 o.time = args.number(1e-3, 1e6, "number of seconds");
             else if (arg == "--iterations")
@@ -267,6 +271,8 @@ int main(int argc, char **argv)
         o.settings.replanPlanner = o.planner;
         o.settings.recordSamples = !o.csvPath.empty() || !o.plotPath.empty();
         problem = cirrt::loadProblem(o.problemPath);
+        if (o.threads)  // (the entry the first plan and the replans take)
+            cirrt::setPlannerParameter(problem, o.planner, "threads", std::to_string(*o.threads));
         setup.emplace(cirrt::makeProblemSetup(problem));
         if (!o.planPath.empty())
         {

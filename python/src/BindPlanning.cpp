@@ -199,22 +199,7 @@ namespace cirrt_python
                     entry.name = nb::cast<std::string>(value);
                     continue;
                 }
-                const std::string text = parameterText(name, value);
-                bool replaced = false;
-                for (std::size_t k = 0; k < entry.parameters.size(); ++k)
-                    if (entry.parameters[k].first == name)
-                    {
-                        entry.parameters[k].second = text;
-                        if (k < entry.parameterLines.size())
-                            entry.parameterLines[k] = 0;  // given in Python, not on a line of the file
-                        replaced = true;
-                    }
-                if (!replaced)
-                {
-                    entry.parameterLines.resize(entry.parameters.size(), entry.line);
-                    entry.parameters.emplace_back(name, text);
-                    entry.parameterLines.push_back(0);
-                }
+                cirrt::setPlannerParameter(entry, name, parameterText(name, value));  // (given in Python: line 0)
             }
             if (seed)
                 seedOmpl(*seed);

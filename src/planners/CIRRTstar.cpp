@@ -19,6 +19,7 @@
 
 #include "cirrt/planners/DurationSearch.h"
 #include "cirrt/planners/IndexedNeighbourSearch.h"
+#include "cirrt/planners/ThreadTeam.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterGoalRegion.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
@@ -35,6 +36,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace
 {
@@ -58,6 +60,16 @@ namespace
 
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
+
+    /** The seed of the random number generator of thread \e i (setThreads()) of a planner seeded with \e seed
+        (splitmix64's mix of the two). */
+    std::uint_fast32_t workerSeed(std::uint_fast32_t seed, std::size_t i)
+    {
+        std::uint64_t z = static_cast<std::uint64_t>(seed) + 0x9E3779B97F4A7C15ULL * (i + 1);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+        return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xffffffffULL);
+    }
 
 
 }  // namespace
@@ -99,13 +111,16 @@ cirrt::CIRRTstar::CIRRTstar(const ompl::base::SpaceInformationPtr &si, bool coll
     declareParam<bool>("arrival_search", this, &CIRRTstar::setArrivalSearch, &CIRRTstar::getArrivalSearch, "0,1");
     declareParam<double>("refinement_share", this, &CIRRTstar::setRefinementShare, &CIRRTstar::getRefinementShare,
                          "0.:.05:.9");
+    declareParam<unsigned int>("threads", this, &CIRRTstar::setThreads, &CIRRTstar::getThreads, "0:1:64");
+    declareParam<unsigned int>("exchange_iterations", this, &CIRRTstar::setExchangeIterations,
+                               &CIRRTstar::getExchangeIterations, "0:100:10000");
 
     addPlannerProgressProperty("best cost REAL", [this] { return formatNumber(getBestTime(), 12); });
-    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_); });
-    addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodes_.size()); });
-    addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(collisionNodes_); });
-    addPlannerProgressProperty("refinements INTEGER", [this] { return std::to_string(refinements_); });
-    addPlannerProgressProperty("restarts INTEGER", [this] { return std::to_string(restarts_); });
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(getIterationCount()); });
+    addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(getNodeCount()); });
+    addPlannerProgressProperty("collision nodes INTEGER", [this] { return std::to_string(getCollisionNodeCount()); });
+    addPlannerProgressProperty("refinements INTEGER", [this] { return std::to_string(getRefinementCount()); });
+    addPlannerProgressProperty("restarts INTEGER", [this] { return std::to_string(getRestartCount()); });
 }
 
 cirrt::CIRRTstar::~CIRRTstar()
@@ -178,6 +193,36 @@ void cirrt::CIRRTstar::setRefinementShare(double share)
     shareSet_ = true;
 }
 
+void cirrt::CIRRTstar::setSeed(std::uint_fast32_t seed)
+{
+    rng_.setLocalSeed(seed);
+    seeded_ = true;
+    seed_ = seed;
+    for (std::size_t i = 0; i < team_.size(); ++i)
+        team_[i]->setSeed(workerSeed(seed, i + 1));
+}
+
+void cirrt::CIRRTstar::setThreads(unsigned int threads)
+{
+    if (threads > 1024)
+        throw std::invalid_argument(getName() + ": threads must be in [0, 1024] (0: the hardware's cores), got " +
+                                    std::to_string(threads));
+    threads_ = threads;
+}
+
+unsigned int cirrt::CIRRTstar::getThreadCount() const
+{
+    return threads_ > 0 ? threads_ : std::max(1U, std::thread::hardware_concurrency());
+}
+
+void cirrt::CIRRTstar::setExchangeIterations(unsigned int iterations)
+{
+    if (iterations > 10000000)
+        throw std::invalid_argument(getName() + ": exchange_iterations must be in [0, 10^7], got " +
+                                    std::to_string(iterations));
+    exchangeIterations_ = iterations;
+}
+
 void cirrt::CIRRTstar::setPropagationPathBias(double bias)
 {
     propagationPathBias_ = probability("propagation_path_bias", bias);
@@ -237,6 +282,7 @@ void cirrt::CIRRTstar::setContactTimeTolerance(double tolerance)
 void cirrt::CIRRTstar::setup()
 {
     ompl::base::Planner::setup();
+    ++setups_;
     space_ = dynamic_cast<const MulticopterStateSpace *>(si_->getStateSpace().get());
     if (space_ == nullptr)
         throw ompl::Exception(getName() + ": the state space must be a cirrt::MulticopterStateSpace");
@@ -339,6 +385,7 @@ void cirrt::CIRRTstar::clear()
 {
     ompl::base::Planner::clear();
     freeMemory();
+    team_.clear();
     best_ = nullptr;
     collisionNodes_ = 0;
     iterations_ = 0;
@@ -718,7 +765,7 @@ void cirrt::CIRRTstar::noteProgress()
         restart();
 }
 
-ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+std::optional<ompl::base::PlannerStatus> cirrt::CIRRTstar::prepare(bool log)
 {
     checkValidity();
     if (!opt_ || pdef_->getOptimizationObjective() != opt_)
@@ -727,7 +774,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
     {
         OMPL_ERROR("%s: the goal must be an ompl::base::GoalState or a cirrt::MulticopterGoalRegion",
                    getName().c_str());
-        return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        return ompl::base::PlannerStatus(ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE);
     }
     const bool newGoal = haveGoal_ && !(goal_ == previousGoal_);
     if (newGoal)
@@ -741,24 +788,43 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         if (!addRoot())
         {
             OMPL_ERROR("%s: there is no valid start state", getName().c_str());
-            return ompl::base::PlannerStatus::INVALID_START;
+            return ompl::base::PlannerStatus(ompl::base::PlannerStatus::INVALID_START);
         }
     }
     else if (newGoal || !searches_)
         setBounds(nodes_.front().state.position);  // (for this goal; setup() drops the searches with the validator)
     if (best_ == nullptr)
         tEnd_ = horizon();
-    OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), nodes_.size());
+    if (log)
+        OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), getNodeCount());
+    return std::nullopt;
+}
 
+void cirrt::CIRRTstar::runIterations(const ompl::base::PlannerTerminationCondition &ptc, std::uint64_t iterations)
+{
     // Alg. 4: until the termination condition, or a trajectory good enough for the objective (as RRTstar's
     // isSatisfied())
     const NodeSampler::Settings settings{goalBias_, freeEndFraction_, propagationFraction_, propagationPathBias_,
                                          informedFraction_};
-    while (!ptc() && !objectiveSatisfied())
+    for (std::uint64_t k = 0; k < iterations && !ptc() && !objectiveSatisfied(); ++k)
     {
         ++iterations_;
         iterate(settings, ptc);
         noteProgress();
+    }
+}
+
+ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTerminationCondition &ptc)
+{
+    if (const std::optional<ompl::base::PlannerStatus> problem = prepare(true))
+        return *problem;
+    const unsigned int threads = getThreadCount();
+    if (threads > 1)
+        solveTeam(ptc, threads);
+    else
+    {
+        team_.clear();
+        runIterations(ptc, iterationLimit_ > iterations_ ? iterationLimit_ - iterations_ : 0);
     }
 
     // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
@@ -771,9 +837,193 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
                static_cast<unsigned long long>(refinerChecks_), static_cast<unsigned long long>(checks_),
                static_cast<unsigned long long>(restarts_), liveCount());
     OMPL_INFORM("%s: %zu nodes (%zu collision nodes) after %llu iterations; best trajectory time %g s",
-                getName().c_str(), nodes_.size(), collisionNodes_, static_cast<unsigned long long>(iterations_),
-                getBestTime());
+                getName().c_str(), getNodeCount(), getCollisionNodeCount(),
+                static_cast<unsigned long long>(getIterationCount()), getBestTime());
     return best_ == nullptr ? ompl::base::PlannerStatus::TIMEOUT : ompl::base::PlannerStatus::EXACT_SOLUTION;
+}
+
+void cirrt::CIRRTstar::solveTeam(const ompl::base::PlannerTerminationCondition &ptc, unsigned int threads)
+{
+    syncTeam(threads);
+    std::vector<CIRRTstar *> planners{this};
+    for (const std::unique_ptr<CIRRTstar> &w : team_)
+        planners.push_back(w.get());
+    std::vector<std::uint64_t> quotas;
+    if (!nextQuotas(planners.size(), quotas) || objectiveSatisfied())
+        return;
+    ThreadTeam team(threads);
+    team.run(
+        ptc,
+        [&](unsigned int i, const ompl::base::PlannerTerminationCondition &stop) {
+            planners[i]->runIterations(stop, quotas[i]);
+        },
+        [&] {
+            shareBest(planners);
+            return !objectiveSatisfied() && nextQuotas(planners.size(), quotas);
+        });
+    shareBest(planners);  // (this planner's tree holds the earliest trajectory)
+    OMPL_DEBUG("%s: %u threads, %llu rounds, %.3g s waiting at their ends", getName().c_str(), threads,
+               static_cast<unsigned long long>(team.getRounds()), team.getWaitTime());
+}
+
+bool cirrt::CIRRTstar::nextQuotas(std::size_t planners, std::vector<std::uint64_t> &quotas) const
+{
+    const std::uint64_t done = getIterationCount();
+    const std::uint64_t left = iterationLimit_ > done ? iterationLimit_ - done : 0;
+    if (left == 0)
+        return false;
+    const std::uint64_t round =
+        exchangeIterations_ > 0 ? exchangeIterations_ : std::numeric_limits<std::uint64_t>::max() / planners;
+    quotas.assign(planners, round);
+    if (left / planners < round)
+        for (std::size_t i = 0; i < planners; ++i)
+            quotas[i] = left / planners + (i < left % planners ? 1 : 0);  // the last round: the rest, in fixed shares
+    return true;
+}
+
+void cirrt::CIRRTstar::syncTeam(unsigned int threads)
+{
+    while (team_.size() + 1 > threads)
+        team_.pop_back();
+    while (team_.size() + 1 < threads)
+    {
+        auto worker = std::make_unique<CIRRTstar>(si_, collisionInclusive_, getName());
+        worker->setSeed(seeded_ ? workerSeed(seed_, team_.size() + 1)
+                                : static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
+        team_.push_back(std::move(worker));
+    }
+    for (const std::unique_ptr<CIRRTstar> &w : team_)
+    {
+        copySettingsTo(*w);
+        if (w->pdefSource_ != pdef_.get())
+        {
+            // a problem definition of its own (its solutions are its tree's), with the same start, goal and objective
+            auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
+            for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
+                pdef->addStartState(pdef_->getStartState(i));
+            w->setProblemDefinition(pdef);
+            w->pdefSource_ = pdef_.get();
+        }
+        w->pdef_->setGoal(pdef_->getGoal());
+        w->pdef_->setOptimizationObjective(pdef_->getOptimizationObjective());
+        if (w->setups_ < setups_ || !w->isSetup())
+        {
+            w->setup_ = false;
+            w->setup();
+            w->setups_ = setups_;
+        }
+        if (w->prepare(false))
+            throw ompl::Exception(getName() + ": a planning thread could not start on the problem");
+    }
+}
+
+void cirrt::CIRRTstar::copySettingsTo(CIRRTstar &w) const
+{
+    // every declared parameter but threads (tests/test_parallel.cpp compares them all), and the record of which of
+    // the derived defaults were set
+    w.goalBias_ = goalBias_;
+    w.collisionInclusive_ = collisionInclusive_;
+    w.timeHorizon_ = timeHorizon_;
+    w.prescreen_ = prescreen_;
+    w.contactTimeTolerance_ = contactTimeTolerance_;
+    w.freeEndFraction_ = freeEndFraction_;
+    w.propagationFraction_ = propagationFraction_;
+    w.shareSet_ = shareSet_;
+    w.samplingSet_[0] = samplingSet_[0];
+    w.samplingSet_[1] = samplingSet_[1];
+    w.propagationPathBias_ = propagationPathBias_;
+    w.informedFraction_ = informedFraction_;
+    w.arrivalSearch_ = arrivalSearch_;
+    w.refinementShare_ = refinementShare_;
+    w.collisionNodeFraction_ = collisionNodeFraction_;
+    w.restartAfter_ = restartAfter_;
+    w.exchangeIterations_ = exchangeIterations_;
+    // (the setters that update the tree's searches)
+    w.setPruning(pruning_);
+    w.setNeighbourIndex(neighbourIndex_);
+    w.setNeighbourIndexMinNodes(neighbourIndexMinNodes_);
+}
+
+void cirrt::CIRRTstar::shareBest(const std::vector<CIRRTstar *> &planners)
+{
+    const CIRRTstar *best = nullptr;
+    for (const CIRRTstar *p : planners)
+        if (p->best_ != nullptr && (best == nullptr || p->best_->time < best->best_->time))
+            best = p;
+    if (best == nullptr)
+        return;
+    const std::vector<Waypoint> chain = best->bestChain();
+    for (CIRRTstar *p : planners)
+        if (p != best && (p->best_ == nullptr || p->best_->time > best->best_->time))
+            p->adoptShared(chain, *best);
+}
+
+void cirrt::CIRRTstar::adoptShared(const std::vector<Waypoint> &chain, const CIRRTstar &source)
+{
+    // (the trees share their root state and time: the start)
+    Node *last = insertChain(chain, 1, &nodes_.front());
+    updateIndex();
+    offerGoal(last);
+    // (not an improvement of this tree: its restarts stay on their own schedule, as without the exchange; counted,
+    // the forest's 1 s median with 2 threads and exchanges every 20 iterations was 5.14 s, not counted 4.83 s)
+    if (best_ != nullptr)
+        lastBestTime_ = best_->time;
+    if (best_ != last || source.shortcutDone_ != source.best_)
+        return;  // (the source has not begun refining it: this planner starts on its own)
+    // the source's refinement of it goes on here too, from the same chain, profile and step sizes, with this
+    // planner's own moves: started again from the chain, the refinements of the threads would restart at every
+    // exchange (tunnel, 0.1 s with 2 threads: the more frequent the exchanges, the later the trajectories)
+    refined_ = source.refined_;
+    profile_ = source.profile_;
+    profileScore_ = source.profileScore_;
+    refiner_.setStep(source.refiner_.getStep());
+    profileRefiner_.setStepScale(source.profileRefiner_.getStepScale());
+    shortcutDone_ = best_;
+    refused_ = source.refused_ == source.best_ ? best_ : nullptr;
+}
+
+template <typename Count>
+Count cirrt::CIRRTstar::overTeam(Count (CIRRTstar::*count)() const) const
+{
+    Count sum = (this->*count)();
+    for (const std::unique_ptr<CIRRTstar> &w : team_)
+        sum += ((*w).*count)();
+    return sum;
+}
+
+std::size_t cirrt::CIRRTstar::getNodeCount() const
+{
+    return overTeam(&CIRRTstar::ownNodeCount);
+}
+
+std::size_t cirrt::CIRRTstar::getCollisionNodeCount() const
+{
+    return overTeam(&CIRRTstar::ownCollisionNodeCount);
+}
+
+std::uint64_t cirrt::CIRRTstar::getIterationCount() const
+{
+    return overTeam(&CIRRTstar::ownIterationCount);
+}
+
+std::uint64_t cirrt::CIRRTstar::getPrimitiveCount() const
+{
+    return overTeam(&CIRRTstar::ownPrimitiveCount);
+}
+
+std::uint64_t cirrt::CIRRTstar::getRefinementCount() const
+{
+    return overTeam(&CIRRTstar::ownRefinementCount);
+}
+
+std::uint64_t cirrt::CIRRTstar::getRestartCount() const
+{
+    return overTeam(&CIRRTstar::ownRestartCount);
+}
+
+std::uint64_t cirrt::CIRRTstar::getCollisionCheckCount() const
+{
+    return overTeam(&CIRRTstar::ownCheckCount);
 }
 
 void cirrt::CIRRTstar::offerGoal(Node *node)
@@ -1106,6 +1356,21 @@ cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const
 void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
 {
     ompl::base::Planner::getPlannerData(data);
+    addTreeTo(data);
+    for (const std::unique_ptr<CIRRTstar> &w : team_)
+        w->addTreeTo(data);  // (every thread's tree: a forest of as many start vertices)
+    data.properties["iterations INTEGER"] = std::to_string(getIterationCount());
+    data.properties["nodes INTEGER"] = std::to_string(getNodeCount());
+    data.properties["collision nodes INTEGER"] = std::to_string(getCollisionNodeCount());
+    data.properties["primitives INTEGER"] = std::to_string(getPrimitiveCount());
+    data.properties["collision checks INTEGER"] = std::to_string(getCollisionCheckCount());
+    data.properties["refinements INTEGER"] = std::to_string(getRefinementCount());
+    data.properties["restarts INTEGER"] = std::to_string(getRestartCount());
+    data.properties["threads INTEGER"] = std::to_string(team_.size() + 1);
+}
+
+void cirrt::CIRRTstar::addTreeTo(ompl::base::PlannerData &data) const
+{
     // every node's vertex: collision nodes have a post-collision vertex joined by a zero-cost edge, and their
     // children leave from it
     const auto vertexOf = [](const Node &n) { return n.collision ? n.omplPost : n.omplState; };
@@ -1128,11 +1393,4 @@ void cirrt::CIRRTstar::getPlannerData(ompl::base::PlannerData &data) const
                 ompl::base::PlannerDataVertex(vertexOf(*n.parent), n.parent->collision ? POST_COLLISION : REGULAR),
                 ompl::base::PlannerDataVertex(n.omplState, n.collision ? COLLISION : REGULAR),
                 ompl::base::PlannerDataEdge(), ompl::base::Cost(n.edgeCost));
-    data.properties["iterations INTEGER"] = std::to_string(iterations_);
-    data.properties["nodes INTEGER"] = std::to_string(nodes_.size());
-    data.properties["collision nodes INTEGER"] = std::to_string(collisionNodes_);
-    data.properties["primitives INTEGER"] = std::to_string(primitives_);
-    data.properties["collision checks INTEGER"] = std::to_string(checks_);
-    data.properties["refinements INTEGER"] = std::to_string(refinements_);
-    data.properties["restarts INTEGER"] = std::to_string(restarts_);
 }

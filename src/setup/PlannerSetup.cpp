@@ -197,3 +197,31 @@ cirrt::PlannerEntry cirrt::findPlannerEntry(const Problem &problem, const std::s
     entry.type = type;
     return entry;
 }
+
+void cirrt::setPlannerParameter(PlannerEntry &entry, const std::string &name, const std::string &value)
+{
+    entry.parameterLines.resize(entry.parameters.size(), entry.line);
+    for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+        if (entry.parameters[k].first == name)
+        {
+            entry.parameters[k].second = value;
+            entry.parameterLines[k] = 0;
+            return;
+        }
+    entry.parameters.emplace_back(name, value);
+    entry.parameterLines.push_back(0);
+}
+
+void cirrt::setPlannerParameter(Problem &problem, const std::string &planner, const std::string &name,
+                                const std::string &value)
+{
+    PlannerEntry entry = findPlannerEntry(problem, planner);
+    setPlannerParameter(entry, name, value);
+    for (PlannerEntry &e : problem.planners)
+        if (entry.line > 0 && e.line == entry.line)
+        {
+            e = entry;
+            return;
+        }
+    problem.planners.insert(problem.planners.begin(), entry);  // (found first)
+}

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <utility>
 
 std::string cirrt::PlanningRun::status() const
@@ -27,18 +28,18 @@ std::string cirrt::PlanningRun::summary(const std::string &problemName) const
     return problemName + ": " + status() + line;
 }
 
-ompl::base::PlannerTerminationCondition cirrt::planningBudget(const ompl::base::Planner &planner, double time,
+ompl::base::PlannerTerminationCondition cirrt::planningBudget(ompl::base::Planner &planner, double time,
                                                               std::optional<unsigned long> iterations)
 {
     const ompl::base::PlannerTerminationCondition timed = ompl::base::timedPlannerTerminationCondition(time);
+    if (auto *ours = dynamic_cast<CIRRTstar *>(&planner))
+    {
+        ours->setMaxIterations(iterations ? ours->getIterationCount() + *iterations
+                                          : std::numeric_limits<std::uint64_t>::max());
+        return timed;
+    }
     if (!iterations)
         return timed;
-    if (const auto *ours = dynamic_cast<const CIRRTstar *>(&planner))
-    {
-        const std::uint64_t last = ours->getIterationCount() + *iterations;
-        return ompl::base::plannerOrTerminationCondition(
-            timed, ompl::base::PlannerTerminationCondition([ours, last] { return ours->getIterationCount() >= last; }));
-    }
     auto evaluations = std::make_shared<unsigned long>(0);
     const unsigned long n = *iterations;
     return ompl::base::plannerOrTerminationCondition(

@@ -53,12 +53,10 @@ cirrt::ReplanResult cirrt::Replanner::plan(const KinematicState &start, std::uin
     planner->setSeed(seed);
     // an iteration budget alone makes the replans the same on any machine (the simulated time still advances by
     // the budget); else the planner time
-    const std::uint64_t last = iterations_.value_or(0);
-    const ompl::base::PlannerTerminationCondition ptc =
-        iterations_ ? ompl::base::PlannerTerminationCondition([planner, last]
-                                                              { return planner->getIterationCount() >= last; })
-                    : ompl::base::timedPlannerTerminationCondition(budget_);
-    planner->solve(ptc);
+    if (iterations_)
+        planner->setMaxIterations(*iterations_);
+    planner->solve(iterations_ ? ompl::base::plannerNonTerminatingCondition()
+                               : ompl::base::timedPlannerTerminationCondition(budget_));
     result.iterations = planner->getIterationCount();
     MulticopterTrajectoryPtr best = planner->getBestTrajectory();
     if (!best || best->getSegments().empty())

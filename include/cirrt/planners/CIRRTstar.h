@@ -19,11 +19,13 @@
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerStatus.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace cirrt
@@ -311,9 +313,52 @@ namespace cirrt
 
         /** \brief Seed this planner's random number generator (by default it is seeded from OMPL's global seed,
             ompl::RNG::setSeed, like every OMPL planner). */
-        void setSeed(std::uint_fast32_t seed)
+        void setSeed(std::uint_fast32_t seed);
+
+        /** \brief The threads solve() plans with (default 1, as OMPL's planners; 0: the hardware's cores,
+            std::thread::hardware_concurrency()). With n > 1, n trees grow in n threads, this planner's and n - 1 of
+            its own (same parameters, the random number generators seeded from this one's), in lockstep rounds of
+            setExchangeIterations() iterations each; between rounds, while every thread waits, the earliest trajectory
+            of any tree is copied into every tree whose best is later (its nodes added below the root): the others'
+            sampling, pruning and refinement then work below that time (the best cost and bound that CForest shares,
+            Otte and Correll, T-RO 2013). The problem definition holds the earliest trajectory from the end of the
+            round that found it (this planner's tree has it), and the last exchange is after the last round. With a
+            seed and an iteration budget (setMaxIterations()) the result is the same on every run, whatever the
+            scheduling: the rounds and the exchanges are at fixed iteration counts. solve()'s termination condition
+            is evaluated in the calling thread only, every millisecond, and stops every thread; an exception in a
+            thread stops the others and is rethrown by solve(); no thread outlives solve(). The problem definition's
+            solution and its intermediate solution callback are then updated from a planning thread. The counts
+            (getIterationCount(), getNodeCount(), ...), the progress properties and getPlannerData() cover every
+            tree. Changing the count between solve() calls drops the other threads' trees (this planner's holds the
+            best trajectory). \throws std::invalid_argument above 1024. */
+        void setThreads(unsigned int threads);
+        unsigned int getThreads() const
         {
-            rng_.setLocalSeed(seed);
+            return threads_;
+        }
+
+        /** \brief The threads getThreads() stands for (0: the hardware's cores, at least 1). */
+        unsigned int getThreadCount() const;
+
+        /** \brief The iterations of each thread between two exchanges of the best trajectory (setThreads(); default
+            200; 0: none until the end of solve(), independent trees of which the best is kept). \throws
+            std::invalid_argument above 10^7. */
+        void setExchangeIterations(unsigned int iterations);
+        unsigned int getExchangeIterations() const
+        {
+            return exchangeIterations_;
+        }
+
+        /** \brief solve() also returns once getIterationCount() (over every thread) reaches \e iterations (default:
+            no limit). Unlike a termination condition that counts iterations, it is known to every thread in advance,
+            so that with threads the iterations are split among them in fixed shares (planningBudget() sets it). */
+        void setMaxIterations(std::uint64_t iterations)
+        {
+            iterationLimit_ = iterations;
+        }
+        std::uint64_t getMaxIterations() const
+        {
+            return iterationLimit_;
         }
 
         /** \brief The best trajectory found (null before one is found). */
@@ -322,44 +367,24 @@ namespace cirrt
         /** \brief Trajectory time of the best goal node (infinity before one is found). */
         double getBestTime() const;
 
-        std::size_t getNodeCount() const
-        {
-            return nodes_.size();
-        }
+        /** \brief Nodes of the trees (every thread's, setThreads()), collision nodes among them. */
+        std::size_t getNodeCount() const;
+        std::size_t getCollisionNodeCount() const;
 
-        std::size_t getCollisionNodeCount() const
-        {
-            return collisionNodes_;
-        }
-
-        std::uint64_t getIterationCount() const
-        {
-            return iterations_;
-        }
+        /** \brief Iterations of Alg. 4 so far (every thread's). */
+        std::uint64_t getIterationCount() const;
 
         /** \brief Primitives generated (candidate connections and steering). */
-        std::uint64_t getPrimitiveCount() const
-        {
-            return primitives_;
-        }
+        std::uint64_t getPrimitiveCount() const;
 
-        /** \brief Refined trajectories taken into the tree (setRefinementShare()). */
-        std::uint64_t getRefinementCount() const
-        {
-            return refinements_;
-        }
+        /** \brief Refined trajectories taken into the trees (setRefinementShare()). */
+        std::uint64_t getRefinementCount() const;
 
         /** \brief Restarts so far (setRestartAfter()). */
-        std::uint64_t getRestartCount() const
-        {
-            return restarts_;
-        }
+        std::uint64_t getRestartCount() const;
 
         /** \brief Motions checked for input feasibility and collisions. */
-        std::uint64_t getCollisionCheckCount() const
-        {
-            return checks_;
-        }
+        std::uint64_t getCollisionCheckCount() const;
 
     protected:
         /** \brief A node n = (s, t) of the tree; a collision node also holds its post-collision state PC(n). */
@@ -447,6 +472,67 @@ namespace cirrt
 
         /** \brief The root, at the problem definition's start; false if it has none. */
         bool addRoot();
+
+        /** \brief What solve() does before the iterations (the objective, the goal, the root); a status when it
+            cannot plan. */
+        std::optional<ompl::base::PlannerStatus> prepare(bool log);
+
+        /** \brief Up to \e iterations iterations of Alg. 4, until \e ptc or a trajectory that meets the objective. */
+        void runIterations(const ompl::base::PlannerTerminationCondition &ptc, std::uint64_t iterations);
+
+        /** \brief The iterations in \e threads threads (setThreads()), the best in this planner's tree at the end. */
+        void solveTeam(const ompl::base::PlannerTerminationCondition &ptc, unsigned int threads);
+
+        /** \brief team_ as the other threads' planners: this one's parameters and problem, prepared. */
+        void syncTeam(unsigned int threads);
+
+        /** \brief This planner's parameters on \e worker (every declared parameter but threads). */
+        void copySettingsTo(CIRRTstar &worker) const;
+
+        /** \brief The earliest trajectory of \e planners into those whose best is later (ties: the first). */
+        static void shareBest(const std::vector<CIRRTstar *> &planners);
+
+        /** \brief The iterations of each planner's next round into \e quotas; false when none are left. */
+        bool nextQuotas(std::size_t planners, std::vector<std::uint64_t> &quotas) const;
+
+        /** \brief \e source's best trajectory (from the same root) as new nodes below the root, the best, and its
+            refinement continued where \e source is. */
+        void adoptShared(const std::vector<Waypoint> &chain, const CIRRTstar &source);
+
+        /** \brief This tree's vertices and edges into \e data. */
+        void addTreeTo(ompl::base::PlannerData &data) const;
+
+        /** \brief The sum of \e count over this planner and the other threads'. */
+        template <typename Count>
+        Count overTeam(Count (CIRRTstar::*count)() const) const;
+        std::size_t ownNodeCount() const
+        {
+            return nodes_.size();
+        }
+        std::size_t ownCollisionNodeCount() const
+        {
+            return collisionNodes_;
+        }
+        std::uint64_t ownIterationCount() const
+        {
+            return iterations_;
+        }
+        std::uint64_t ownPrimitiveCount() const
+        {
+            return primitives_;
+        }
+        std::uint64_t ownRefinementCount() const
+        {
+            return refinements_;
+        }
+        std::uint64_t ownRestartCount() const
+        {
+            return restarts_;
+        }
+        std::uint64_t ownCheckCount() const
+        {
+            return checks_;
+        }
 
         /** \brief One iteration of Alg. 4 (with the additions of issue 21). */
         void iterate(const NodeSampler::Settings &settings, const ompl::base::PlannerTerminationCondition &ptc);
@@ -636,6 +722,15 @@ namespace cirrt
         bool indexed_{false};
         std::vector<Node *> stack_;
         ompl::base::State *scratch_{nullptr};
+        unsigned int threads_{1};
+        unsigned int exchangeIterations_{0};
+        std::uint64_t iterationLimit_{std::numeric_limits<std::uint64_t>::max()};
+        bool seeded_{false};
+        std::uint_fast32_t seed_{0};
+        /** The other threads' planners (setThreads()), their problem definitions copies of pdefSource_'s. */
+        std::vector<std::unique_ptr<CIRRTstar>> team_;
+        const ompl::base::ProblemDefinition *pdefSource_{nullptr};
+        std::uint64_t setups_{0};  // setup() calls (a worker is set up again after its planner's)
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
         ompl::base::OptimizationObjectivePtr opt_;  // the problem definition's (a TrajectoryDurationObjective)
     };

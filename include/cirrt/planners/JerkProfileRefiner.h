@@ -97,6 +97,17 @@ namespace cirrt
             scale_ = 1.0;
         }
 
+        /** \brief The step size of improve(), relative to the jerk box, so that another refiner can continue this
+            one's search (CIRRTstar's threads). */
+        double getStepScale() const
+        {
+            return scale_;
+        }
+        void setStepScale(double scale)
+        {
+            scale_ = scale;
+        }
+
     private:
         /** \brief The cubic of constant \e jerk from \e from over \e T, as a primitive between its end states. */
         static MinimumJerkPrimitive cubic(const KinematicState &from, const Eigen::Vector3d &jerk, double T);

@@ -101,6 +101,23 @@ namespace cirrt
             failures_ = 0;
         }
 
+        /** \brief The state of perturb()'s step adaptation (its scale and the moves refused in a row), so that
+            another refiner can continue this one's search (CIRRTstar's threads). */
+        struct Step
+        {
+            double scale{1.0};
+            unsigned int failures{0};
+        };
+        Step getStep() const
+        {
+            return {scale_, failures_};
+        }
+        void setStep(const Step &step)
+        {
+            scale_ = step.scale;
+            failures_ = step.failures;
+        }
+
         /** \brief The primitive into \e chain[k] from \e chain[k - 1] (the departure), over their time difference. */
         static MinimumJerkPrimitive segment(const std::vector<Waypoint> &chain, std::size_t k);
 

@@ -49,6 +49,15 @@ namespace cirrt
         \throws ompl::Exception for an unknown or ambiguous planner name. */
     PlannerEntry findPlannerEntry(const Problem &problem, const std::string &name);
 
+    /** \brief Parameter \e name of \e entry becomes \e value, given outside the problem file (line 0): the file's
+        value is replaced, or the parameter added. */
+    void setPlannerParameter(PlannerEntry &entry, const std::string &name, const std::string &value);
+
+    /** \brief The same on the entry of \e problem that findPlannerEntry() gives for \e planner (added to the
+        problem when the file has none), so that every later findPlannerEntry() sees it. */
+    void setPlannerParameter(Problem &problem, const std::string &planner, const std::string &name,
+                             const std::string &value);
+
     /** \brief Check the planner entries of \e problem (names and parameters) without running them; returns the
         name each gets in the log. \throws ompl::Exception naming the file and line of the first bad entry. */
     std::vector<std::string> checkPlannerEntries(const Problem &problem);

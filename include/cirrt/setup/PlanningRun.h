@@ -50,9 +50,10 @@ namespace cirrt
     };
 
     /** \brief The budget of a planning run: \e time seconds, or \e iterations iterations as well when given,
-        whichever comes first. CIRRTstar counts its own iterations (so that with a seed its plan does not depend on
-        the machine's speed); OMPL's planners evaluate the condition once per iteration. */
-    ompl::base::PlannerTerminationCondition planningBudget(const ompl::base::Planner &planner, double time,
+        whichever comes first. CIRRTstar counts its own iterations, over all its threads (CIRRTstar::setMaxIterations(),
+        set here to this many more than it has done, or to no limit without \e iterations), so that with a seed its
+        plan does not depend on the machine's speed; OMPL's planners evaluate the condition once per iteration. */
+    ompl::base::PlannerTerminationCondition planningBudget(ompl::base::Planner &planner, double time,
                                                            std::optional<unsigned long> iterations);
 
     /** \brief Seed \e setup's planner when it is a CIRRTstar (its own generator), run it until \e ptc, and collect
