@@ -358,7 +358,7 @@ bool cirrt::CIRRTstar::objectiveSatisfied() const
 {
     if (best_ == nullptr || !opt_)
         return false;
-    const ompl::base::Cost cost(getBestTime());
+    const ompl::base::Cost cost(ownBestTime());
     return opt_->isSatisfied(cost) || opt_->isCostEquivalentTo(cost, opt_->getCostThreshold());
 }
 
@@ -385,7 +385,10 @@ void cirrt::CIRRTstar::clear()
 {
     ompl::base::Planner::clear();
     freeMemory();
-    team_.clear();
+    {
+        const std::lock_guard<std::mutex> lock(teamMutex_);
+        team_.clear();
+    }
     best_ = nullptr;
     collisionNodes_ = 0;
     iterations_ = 0;
@@ -401,6 +404,7 @@ void cirrt::CIRRTstar::clear()
     restarts_ = 0;
     lastRestart_ = lastImprovement_ = 0;
     lastBestTime_ = std::numeric_limits<double>::infinity();
+    publishProgress();
 }
 
 std::size_t cirrt::CIRRTstar::SampledTree::bestDepth() const
@@ -691,6 +695,7 @@ void cirrt::CIRRTstar::retarget()
 {
     // the goal nodes are those in the new region
     best_ = nullptr;
+    progress_.bestTime.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
     shortcutDone_ = refused_ = nullptr;
     pruneAt_ = std::numeric_limits<double>::infinity();
     withdrawSolution();  // our trajectory to the old goal solves nothing now
@@ -795,6 +800,7 @@ std::optional<ompl::base::PlannerStatus> cirrt::CIRRTstar::prepare(bool log)
         setBounds(nodes_.front().state.position);  // (for this goal; setup() drops the searches with the validator)
     if (best_ == nullptr)
         tEnd_ = horizon();
+    publishProgress();
     if (log)
         OMPL_INFORM("%s: starting with %zu nodes", getName().c_str(), getNodeCount());
     return std::nullopt;
@@ -808,9 +814,10 @@ void cirrt::CIRRTstar::runIterations(const ompl::base::PlannerTerminationConditi
                                          informedFraction_};
     for (std::uint64_t k = 0; k < iterations && !ptc() && !objectiveSatisfied(); ++k)
     {
-        ++iterations_;
+        progress_.iterations.store(++iterations_, std::memory_order_relaxed);  // (the iteration under way counts)
         iterate(settings, ptc);
         noteProgress();
+        publishProgress();
     }
 }
 
@@ -823,7 +830,10 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         solveTeam(ptc, threads);
     else
     {
-        team_.clear();
+        {
+            const std::lock_guard<std::mutex> lock(teamMutex_);
+            team_.clear();
+        }
         runIterations(ptc, iterationLimit_ > iterations_ ? iterationLimit_ - iterations_ : 0);
     }
 
@@ -883,14 +893,17 @@ bool cirrt::CIRRTstar::nextQuotas(std::size_t planners, std::vector<std::uint64_
 
 void cirrt::CIRRTstar::syncTeam(unsigned int threads)
 {
-    while (team_.size() + 1 > threads)
-        team_.pop_back();
-    while (team_.size() + 1 < threads)
     {
-        auto worker = std::make_unique<CIRRTstar>(si_, collisionInclusive_, getName());
-        worker->setSeed(seeded_ ? workerSeed(seed_, team_.size() + 1)
-                                : static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
-        team_.push_back(std::move(worker));
+        const std::lock_guard<std::mutex> lock(teamMutex_);
+        while (team_.size() + 1 > threads)
+            team_.pop_back();
+        while (team_.size() + 1 < threads)
+        {
+            auto worker = std::make_unique<CIRRTstar>(si_, collisionInclusive_, getName());
+            worker->setSeed(seeded_ ? workerSeed(seed_, team_.size() + 1)
+                                    : static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
+            team_.push_back(std::move(worker));
+        }
     }
     for (const std::unique_ptr<CIRRTstar> &w : team_)
     {
@@ -964,6 +977,7 @@ void cirrt::CIRRTstar::adoptShared(const std::vector<Waypoint> &chain, const CIR
     Node *last = insertChain(chain, 1, &nodes_.front());
     updateIndex();
     offerGoal(last);
+    publishProgress();
     // (not an improvement of this tree: its restarts stay on their own schedule, as without the exchange; counted,
     // the forest's 1 s median with 2 threads and exchanges every 20 iterations was 5.14 s, not counted 4.83 s)
     if (best_ != nullptr)
@@ -982,48 +996,61 @@ void cirrt::CIRRTstar::adoptShared(const std::vector<Waypoint> &chain, const CIR
     refused_ = source.refused_ == source.best_ ? best_ : nullptr;
 }
 
-template <typename Count>
-Count cirrt::CIRRTstar::overTeam(Count (CIRRTstar::*count)() const) const
+void cirrt::CIRRTstar::publishProgress()
 {
-    Count sum = (this->*count)();
+    constexpr auto relaxed = std::memory_order_relaxed;
+    progress_.iterations.store(iterations_, relaxed);
+    progress_.nodes.store(nodes_.size(), relaxed);
+    progress_.collisionNodes.store(collisionNodes_, relaxed);
+    progress_.primitives.store(primitives_, relaxed);
+    progress_.checks.store(checks_, relaxed);
+    progress_.refinements.store(refinements_, relaxed);
+    progress_.restarts.store(restarts_, relaxed);
+    progress_.bestTime.store(ownBestTime(), relaxed);
+}
+
+std::uint64_t cirrt::CIRRTstar::overTeam(std::atomic<std::uint64_t> Progress::*count) const
+{
+    std::uint64_t sum = (progress_.*count).load(std::memory_order_relaxed);
+    const std::lock_guard<std::mutex> lock(teamMutex_);
     for (const std::unique_ptr<CIRRTstar> &w : team_)
-        sum += ((*w).*count)();
+        sum += (w->progress_.*count).load(std::memory_order_relaxed);
     return sum;
 }
 
 std::size_t cirrt::CIRRTstar::getNodeCount() const
 {
-    return overTeam(&CIRRTstar::ownNodeCount);
+    return static_cast<std::size_t>(overTeam(&Progress::nodes));
 }
 
 std::size_t cirrt::CIRRTstar::getCollisionNodeCount() const
 {
-    return overTeam(&CIRRTstar::ownCollisionNodeCount);
+    return static_cast<std::size_t>(overTeam(&Progress::collisionNodes));
 }
 
 std::uint64_t cirrt::CIRRTstar::getIterationCount() const
 {
-    return overTeam(&CIRRTstar::ownIterationCount);
+    return overTeam(&Progress::iterations);
 }
 
 std::uint64_t cirrt::CIRRTstar::getPrimitiveCount() const
 {
-    return overTeam(&CIRRTstar::ownPrimitiveCount);
+    return overTeam(&Progress::primitives);
 }
 
 std::uint64_t cirrt::CIRRTstar::getRefinementCount() const
 {
-    return overTeam(&CIRRTstar::ownRefinementCount);
+    return overTeam(&Progress::refinements);
 }
 
 std::uint64_t cirrt::CIRRTstar::getRestartCount() const
 {
-    return overTeam(&CIRRTstar::ownRestartCount);
+    return overTeam(&Progress::restarts);
 }
 
 std::uint64_t cirrt::CIRRTstar::getCollisionCheckCount() const
 {
-    return overTeam(&CIRRTstar::ownCheckCount);
+    return overTeam(&Progress::checks);
 }
 
 void cirrt::CIRRTstar::offerGoal(Node *node)
@@ -1282,6 +1309,7 @@ void cirrt::CIRRTstar::restart()
 void cirrt::CIRRTstar::reportBest()
 {
     tEnd_ = best_->time - nodes_.front().time;
+    progress_.bestTime.store(ownBestTime(), std::memory_order_relaxed);
     updatePruning();
     // reported at once, so that a termination condition on the solution (or a user watching the problem
     // definition) sees it; in place of our earlier one (addSolutionPath() appends: the problem definition would
@@ -1290,7 +1318,7 @@ void cirrt::CIRRTstar::reportBest()
     published_ = getBestTrajectory();
     ompl::base::PlannerSolution solution(published_);
     solution.setPlannerName(getName());
-    solution.setOptimized(opt_, ompl::base::Cost(getBestTime()), objectiveSatisfied());
+    solution.setOptimized(opt_, ompl::base::Cost(ownBestTime()), objectiveSatisfied());
     pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {
@@ -1298,7 +1326,7 @@ void cirrt::CIRRTstar::reportBest()
         for (const Node *k = best_; k != nullptr; k = k->parent)
             states.push_back(k->omplState);
         std::reverse(states.begin(), states.end());
-        callback(this, states, ompl::base::Cost(getBestTime()));
+        callback(this, states, ompl::base::Cost(ownBestTime()));
     }
 }
 
@@ -1317,9 +1345,18 @@ void cirrt::CIRRTstar::withdrawSolution()
     published_ = nullptr;
 }
 
-double cirrt::CIRRTstar::getBestTime() const
+double cirrt::CIRRTstar::ownBestTime() const
 {
     return best_ == nullptr ? std::numeric_limits<double>::infinity() : best_->time - nodes_.front().time;
+}
+
+double cirrt::CIRRTstar::getBestTime() const
+{
+    double best = progress_.bestTime.load(std::memory_order_relaxed);
+    const std::lock_guard<std::mutex> lock(teamMutex_);
+    for (const std::unique_ptr<CIRRTstar> &w : team_)
+        best = std::min(best, w->progress_.bestTime.load(std::memory_order_relaxed));
+    return best;
 }
 
 cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const

@@ -22,9 +22,11 @@
 #include <ompl/base/PlannerStatus.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <atomic>
 #include <deque>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -502,37 +504,24 @@ namespace cirrt
         /** \brief This tree's vertices and edges into \e data. */
         void addTreeTo(ompl::base::PlannerData &data) const;
 
+        /** \brief The counts that other threads read while solve() runs (the progress properties, OMPL's benchmark
+            thread, a termination condition): relaxed atomics, published after every iteration (publishProgress()) and
+            the best time at once (reportBest()). */
+        struct Progress
+        {
+            std::atomic<std::uint64_t> iterations{0}, nodes{0}, collisionNodes{0}, primitives{0}, checks{0},
+                refinements{0}, restarts{0};
+            std::atomic<double> bestTime{std::numeric_limits<double>::infinity()};
+        };
+
+        /** \brief The counts into progress_. */
+        void publishProgress();
+
         /** \brief The sum of \e count over this planner and the other threads'. */
-        template <typename Count>
-        Count overTeam(Count (CIRRTstar::*count)() const) const;
-        std::size_t ownNodeCount() const
-        {
-            return nodes_.size();
-        }
-        std::size_t ownCollisionNodeCount() const
-        {
-            return collisionNodes_;
-        }
-        std::uint64_t ownIterationCount() const
-        {
-            return iterations_;
-        }
-        std::uint64_t ownPrimitiveCount() const
-        {
-            return primitives_;
-        }
-        std::uint64_t ownRefinementCount() const
-        {
-            return refinements_;
-        }
-        std::uint64_t ownRestartCount() const
-        {
-            return restarts_;
-        }
-        std::uint64_t ownCheckCount() const
-        {
-            return checks_;
-        }
+        std::uint64_t overTeam(std::atomic<std::uint64_t> Progress::*count) const;
+
+        /** \brief Trajectory time of this tree's best goal node (infinity before one is found). */
+        double ownBestTime() const;
 
         /** \brief One iteration of Alg. 4 (with the additions of issue 21). */
         void iterate(const NodeSampler::Settings &settings, const ompl::base::PlannerTerminationCondition &ptc);
@@ -730,6 +719,8 @@ namespace cirrt
         /** The other threads' planners (setThreads()), their problem definitions copies of pdefSource_'s. */
         std::vector<std::unique_ptr<CIRRTstar>> team_;
         const ompl::base::ProblemDefinition *pdefSource_{nullptr};
+        mutable std::mutex teamMutex_;  // team_'s size changes under it (the progress is read from other threads)
+        Progress progress_;
         std::uint64_t setups_{0};  // setup() calls (a worker is set up again after its planner's)
         MulticopterTrajectoryPtr published_;  // this planner's solution in the problem definition
         ompl::base::OptimizationObjectivePtr opt_;  // the problem definition's (a TrajectoryDurationObjective)
