@@ -35,6 +35,13 @@ if(CIRRT_SANITIZE)
 endif()
 gtest_discover_tests(cirrt_tests DISCOVERY_TIMEOUT 60)
 
+# CIRRTstar's threads, in an executable of their own so that the ThreadSanitizer build (the tsan preset) builds and
+# runs only them (label "parallel")
+add_executable(cirrt_parallel_tests test_parallel.cpp main.cpp)
+target_link_libraries(cirrt_parallel_tests PRIVATE cirrt::cirrt GTest::gtest Threads::Threads)
+target_compile_options(cirrt_parallel_tests PRIVATE ${CIRRT_WARNINGS})
+gtest_discover_tests(cirrt_parallel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS parallel)
+
 # cirrt::sim's tests (MuJoCo), only when the library is built
 if(TARGET cirrt_sim)
     add_executable(cirrt_sim_tests test_sim_model.cpp test_sim_contact.cpp test_sim_tracking.cpp main.cpp)
