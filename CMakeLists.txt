@@ -17,6 +17,7 @@ option(CIRRT_BUILD_DEMOS "Build the demos" ON)
 option(BUILD_SHARED_LIBS "Build cirrt as a shared library" ON)
 option(CIRRT_BUILD_SIM "Build cirrt::sim, plans flown in MuJoCo (needs libmujoco-dev)" ON)
 option(CIRRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CIRRT_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset: CIRRTstar's threads)" OFF)
 option(CIRRT_BUILD_TOOLS "Build the command-line tools (cirrt_plan, cirrt_benchmark, ...)" ON)
 option(CIRRT_BUILD_PYTHON "Build the Python module cirrt._cirrt (needs nanobind; pip install . turns it on)" OFF)
 
@@ -44,6 +45,10 @@ set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
 if(CIRRT_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(CIRRT_SANITIZE_THREAD)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 add_library(cirrt

@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build python python-test bench-python test demo primitive-demo monte-carlo sim-demo room-map asan bench bench-scaling bench-convergence bench-sim clean
+.PHONY: all deps build python python-test bench-python test demo primitive-demo monte-carlo sim-demo room-map asan tsan bench bench-scaling bench-convergence bench-sim clean
 
 all: build
 
@@ -120,6 +120,13 @@ bench-sim: build
 # AddressSanitizer + UndefinedBehaviorSanitizer build of every test.
 asan:
 	@$(MAKE) --no-print-directory test PRESET=asan
+
+# ThreadSanitizer build of the tests of CIRRTstar's threads (tests/test_parallel.cpp, label parallel): the library and
+# that test executable only.
+tsan: deps
+	cmake --preset tsan
+	cmake --build --preset tsan -j $(JOBS)
+	ctest --preset tsan
 
 # Google Benchmark micro benchmarks (release build).
 bench: build

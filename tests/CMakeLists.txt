@@ -75,4 +75,6 @@ if(NOT CIRRT_SANITIZE)
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_installed_tools.sh ${CMAKE_BINARY_DIR}
                 ${CMAKE_BINARY_DIR}/installed ${PROJECT_SOURCE_DIR}/benchmark_configs)
 endif()
-add_subdirectory(integration)
+if(TARGET cirrt_benchmark)  # (the tsan preset builds no tools)
+    add_subdirectory(integration)
+endif()

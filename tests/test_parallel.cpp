@@ -31,9 +31,15 @@ using cirrt::CIRRTstar;
 
 namespace
 {
-    /** The threads of this process (/proc/self/status), to see that none outlives solve(). */
+    /** The threads of this process (/proc/self/status), to see that none outlives solve(). (A thread started and
+        joined first: ThreadSanitizer's runtime starts a thread of its own with the first one.) */
     int processThreads()
     {
+        static const bool settled = [] {
+            std::thread([] {}).join();
+            return true;
+        }();
+        (void)settled;
         std::ifstream status("/proc/self/status");
         std::string key;
         while (status >> key)
