@@ -152,21 +152,29 @@ bench-scaling: build
 	$(PYTHON) scripts/plot_scaling.py build/scaling.csv docs/scaling.png
 
 # The convergence benchmark: CIRRTstar and CERRTstar, defaults and paper = 1 (the seed paper's algorithm), on every
-# problem for CONVERGENCE_TIME s (one thread per run, two runs at a time), CONVERGENCE_SEEDS seeds each; the median
-# and quartiles of the best trajectory time against computation time (build/convergence.csv, its aggregate
-# build/convergence-summary.csv, docs/convergence.png, the README's table on standard output). Every run's final
-# trajectory is checked (cirrt_scaling exits 1 on an invalid one). With CONVERGENCE_TIME=1 and CONVERGENCE_SEEDS=100,
-# the 1 s medians of benchmark_configs/README.md.
+# problem for CONVERGENCE_TIME s (one thread per run, two runs at a time), CONVERGENCE_SEEDS seeds each, and the
+# defaults again with each thread count of CONVERGENCE_THREADS above 1 (parameter threads; as many runs at a time as
+# the cores hold, at least one); the median and quartiles of the best trajectory time against wall time
+# (build/convergence.csv, its aggregate build/convergence-summary.csv, docs/convergence.png, the README's table on
+# standard output). Every run's final trajectory is checked (cirrt_scaling exits 1 on an invalid one). With
+# CONVERGENCE_TIME=1 and CONVERGENCE_SEEDS=100, the 1 s medians of benchmark_configs/README.md.
 CONVERGENCE_TIME ?= 30
 CONVERGENCE_SEEDS ?= 10
 CONVERGENCE_PROBLEMS ?= tunnel gap corridor3d forest hysst_tunnel room pillars
 CONVERGENCE_MODES ?= defaults paper
+CORES := $(shell nproc 2>/dev/null || echo 2)
+CONVERGENCE_THREADS ?= 2 $(shell [ $(CORES) -gt 2 ] && echo $(CORES))
 bench-convergence: build
 	rm -rf build/convergence && mkdir -p build/convergence
 	for p in $(CONVERGENCE_PROBLEMS); do for pl in cirrtstar cerrtstar; do for m in $(CONVERGENCE_MODES); do \
 		for s in $$(seq 1 $(CONVERGENCE_SEEDS)); do \
 		echo "$(BUILD_DIR)/tools/cirrt_scaling benchmark_configs/$$p.cfg --planner $$pl --index default --time $(CONVERGENCE_TIME) --seed $$s $$([ $$m = paper ] && echo --set paper=1) --csv build/convergence/$$p-$$pl-$$m-$$s.csv"; \
 	done; done; done; done | xargs -P 2 -I CMD sh -c CMD
+	for t in $(CONVERGENCE_THREADS); do \
+		for p in $(CONVERGENCE_PROBLEMS); do for pl in cirrtstar cerrtstar; do for s in $$(seq 1 $(CONVERGENCE_SEEDS)); do \
+		echo "$(BUILD_DIR)/tools/cirrt_scaling benchmark_configs/$$p.cfg --planner $$pl --index default --time $(CONVERGENCE_TIME) --seed $$s --set threads=$$t --csv build/convergence/$$p-$$pl-threads$$t-$$s.csv"; \
+		done; done; done | xargs -P $$(( $(CORES) / $$t > 0 ? $(CORES) / $$t : 1 )) -I CMD sh -c CMD; \
+	done
 	(head -n 1 -q build/convergence/*.csv | head -n 1; tail -q -n +2 build/convergence/*.csv) > build/convergence.csv
 	$(PYTHON) scripts/plot_convergence.py build/convergence.csv benchmark_configs/best_known.csv docs/convergence.png \
 		--aggregate build/convergence-summary.csv

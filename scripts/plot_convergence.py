@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Draws the convergence benchmark (make bench-convergence) from cirrt_scaling's CSV: per problem, the median and
 quartiles of the best trajectory time against computation time, for each planner and parameter set (CIRRTstar and
-CERRTstar, defaults and paper = 1); writes the aggregate as CSV and prints the README's table (the median time of the
+CERRTstar, defaults, paper = 1 and the defaults with threads = N); writes the aggregate as CSV and prints the README's table (the median time of the
 first solution, as the snapshots resolve it, and the medians of the best time at 0.1, 1, 10 and 30 s where the runs
 reach them, as ratios to the best known times).
 
@@ -105,8 +105,11 @@ def aggregate(runs):
 
 
 def style(planner, mode):
+    """CI red, CE blue; the defaults solid, paper = 1 dashed, threads = N dotted (the defaults with N threads)."""
     colour = "tab:red" if planner.startswith("CI") else "tab:blue"
-    return colour, "-" if mode == "defaults" else "--"
+    if mode == "defaults":
+        return colour, "-"
+    return (("darkred" if planner.startswith("CI") else "navy"), ":") if mode.startswith("threads=") else (colour, "--")
 
 
 def draw(stats, best, out_path):

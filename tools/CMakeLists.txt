@@ -43,6 +43,15 @@ if(CIRRT_BUILD_TESTS)
                 --json ${out}/same-a.json
                 --and $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4
                 --json ${out}/same-b.json)
+    # with threads too (the iterations counted over them)
+    add_test(NAME CirrtPlan.ThreadsGiveTheSamePlan
+        COMMAND ${run_and_check} --remove ${out}/threads-a.json --remove ${out}/threads-b.json
+                --output "tunnel: solved planner=CIRRTstar .*tunnel: solved planner=CIRRTstar"
+                --json ${out}/threads-a.json --same ${out}/threads-a.json,${out}/threads-b.json
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4 --threads 2
+                --json ${out}/threads-a.json
+                --and $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4
+                --threads 2 --json ${out}/threads-b.json)
     add_test(NAME CirrtPlan.CollisionExclusiveByName
         COMMAND ${run_and_check} --output "solved planner=CERRTstar .* collision_nodes=0 contacts=0"
                 -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner cerrtstar --time 60 --iterations 1500 --seed 1)
@@ -129,7 +138,10 @@ if(CIRRT_BUILD_TESTS)
             "bad_bool_parameter|${data}/bad_bool.cfg|line 14: .*'prescreen' = 'maybe': expected 0 or 1"
             "negative_unsigned_parameter|${data}/bad_unsigned.cfg|line 14: .*'neighbour_index_min_nodes' = '-1': the planner would read it as 4294967295"
             "fractional_integer_parameter|${data}/bad_integer.cfg|line 14: .*'neighbour_index_min_nodes' = '1.5': the planner would read it as 1 \\(expected an integer\\)"
-            "directory|${data}|is a directory")
+            "directory|${data}|is a directory"
+            "too_many_threads|${configs}/tunnel.cfg|--threads|2000|parameter 'threads' = '2000': CIRRTstar: threads must be in \\[0, 1024\\]"
+            "bad_threads|${configs}/tunnel.cfg|--threads|two|--threads"
+            "threads_for_a_stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrt|--threads|2|--threads: only cirrtstar and cerrtstar")
     # the tests above share bad_input.*: one at a time
     set_property(TEST CirrtPlan.BadInputExits2_control_planner_json CirrtPlan.BadInputExits2_tiny_csv_step
         PROPERTY RESOURCE_LOCK cirrt_plan_bad_input)
@@ -165,6 +177,16 @@ if(CIRRT_BUILD_TESTS)
                     -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-replan.json --quiet)
         set_tests_properties(CirrtSimulate.PlansFirstAndReplans PROPERTIES TIMEOUT 300)
+        # with threads, planning and replanning on iteration budgets: the same flight twice
+        add_test(NAME CirrtSimulate.ThreadsReplanReproducibly
+            COMMAND ${run_and_check} --remove ${out}/sim-threads-a.json --remove ${out}/sim-threads-b.json --exit 0,1
+                    --output "gap: runs=1 " --output "replans=[1-9]"
+                    --json ${out}/sim-threads-a.json --same ${out}/sim-threads-a.json,${out}/sim-threads-b.json
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2
+                    --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-a.json --quiet
+                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2
+                    --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-b.json --quiet)
+        set_tests_properties(CirrtSimulate.ThreadsReplanReproducibly PROPERTIES TIMEOUT 300)
         cirrt_bad_input_tests(PREFIX CirrtSimulate FILES ${out}/sim_bad.json
             COMMAND $<TARGET_FILE:cirrt_simulate> --json ${out}/sim_bad.json
             CASES

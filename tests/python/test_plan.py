@@ -193,6 +193,21 @@ def test_parameters_reach_the_planner(tunnel):
     assert plan.figures["collision_nodes"] == 0
 
 
+def test_threads_plan_reproducibly_and_the_tree_holds_every_thread(tunnel):
+    # plan(threads=N) is CIRRTstar's parameter: with a seed and an iteration budget (counted over the threads) the
+    # same plan on every run; the tree holds one tree per thread, each with its root at the start
+    a = tunnel.plan(seed=5, time=600, iterations=900, threads=2)
+    b = tunnel.plan(seed=5, time=600, iterations=900, threads=2)
+    assert a.solved and a.to_json() == b.to_json()
+    assert a.to_json() != tunnel.plan(seed=5, time=600, iterations=900).to_json()
+    roots = np.flatnonzero(a.tree.parents == -1)
+    assert len(roots) == 2 and np.all(a.tree.times[roots] == 0.0)
+    assert a.figures["nodes"] == np.count_nonzero(a.tree.tags != cirrt.Tree.POST_COLLISION)
+    assert a.figures["collision_nodes"] == np.count_nonzero(a.tree.tags == cirrt.Tree.COLLISION)
+    with pytest.raises(ValueError, match=r"threads must be in \[0, 1024\]"):
+        tunnel.plan(threads=5000)
+
+
 def test_stock_planners_plan_too(tunnel):
     plan = tunnel.plan("geometric_rrt", seed=11, time=600, iterations=1000)
     assert plan.planner == "geometric_RRT" and len(plan.tree) >= 1
@@ -258,14 +273,15 @@ def test_the_gil_is_released_while_planning(tunnel):
     assert ticks >= 10  # the main thread ran all along (the plan takes ~0.1-0.3 s)
 
 
-def test_ctrl_c_stops_the_planner_with_keyboard_interrupt(configs):
+@pytest.mark.parametrize("threads", [1, 2])
+def test_ctrl_c_stops_the_planner_with_keyboard_interrupt(configs, threads):
     script = textwrap.dedent(f"""
         import os, signal, threading, time, cirrt
         problem = cirrt.Problem.load({str(configs / "tunnel.cfg")!r})
         threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
         begin = time.monotonic()
         try:
-            problem.plan(time=120.0)
+            problem.plan(time=120.0, threads={threads})
         except KeyboardInterrupt:
             print("interrupted after", time.monotonic() - begin)
         """)
