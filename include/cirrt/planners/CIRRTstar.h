@@ -58,6 +58,9 @@ namespace cirrt
         trajectory times), they lower the median best time by 2-24 %, most of it from the refinement: the paper's
         samples refine a trajectory only when a random sample happens to fall near it.
 
+        With threads = n (setThreads(), issue 22), n trees grow in n threads and the earliest trajectory of any of
+        them is the result; with a seed and an iteration budget it is the same on every run.
+
         With collision_inclusive = false, collision node generation is off and nothing else changes: the
         paper's collision-exclusive planner, also available under the name "cerrtstar" (CERRTstar).
 
@@ -319,20 +322,30 @@ namespace cirrt
 
         /** \brief The threads solve() plans with (default 1, as OMPL's planners; 0: the hardware's cores,
             std::thread::hardware_concurrency()). With n > 1, n trees grow in n threads, this planner's and n - 1 of
-            its own (same parameters, the random number generators seeded from this one's), in lockstep rounds of
-            setExchangeIterations() iterations each; between rounds, while every thread waits, the earliest trajectory
-            of any tree is copied into every tree whose best is later (its nodes added below the root): the others'
-            sampling, pruning and refinement then work below that time (the best cost and bound that CForest shares,
-            Otte and Correll, T-RO 2013). The problem definition holds the earliest trajectory from the end of the
-            round that found it (this planner's tree has it), and the last exchange is after the last round. With a
-            seed and an iteration budget (setMaxIterations()) the result is the same on every run, whatever the
-            scheduling: the rounds and the exchanges are at fixed iteration counts. solve()'s termination condition
-            is evaluated in the calling thread only, every millisecond, and stops every thread; an exception in a
-            thread stops the others and is rethrown by solve(); no thread outlives solve(). The problem definition's
-            solution and its intermediate solution callback are then updated from a planning thread. The counts
-            (getIterationCount(), getNodeCount(), ...), the progress properties and getPlannerData() cover every
-            tree. Changing the count between solve() calls drops the other threads' trees (this planner's holds the
-            best trajectory). \throws std::invalid_argument above 1024. */
+            its own (same parameters, their random number generators seeded from this one's), in lockstep rounds
+            (ThreadTeam); by default the trees stay independent until the end of solve(), and then the earliest
+            trajectory of any of them is copied into this planner's tree (setExchangeIterations(): exchanges between
+            rounds). The const parts are shared read-only (space information, world, collision model); each tree
+            has its own detector, refiners and searches.
+
+            The scheme was chosen by measurement (issue 22; README: Threads), on this 2-core machine, 100 seeds: 2
+            threads for 0.5 s on the tunnel give a median best time of 2.865 s against 2.869 s for 1 thread for 1 s,
+            and 2 threads for 1 s give 4.720 s on the forest against 4.858 s for 1 thread for 2 s, and 4.128 s on
+            hysst_tunnel against 4.128 s (independent trees do 1.5-2.1 times the iterations of one: smaller trees
+            search faster). Exchanging the best every 20-200 iterations did worse at 1 s (the trees then refine one
+            trajectory instead of each its own); one tree with parallel checks could give at most 1.14-1.29 times
+            the iterations (its checks are 25-45 % of the time), not built.
+
+            With a seed and an iteration budget (setMaxIterations()) the result is the same on every run, whatever
+            the scheduling: the budget is split in fixed shares and the exchanges are at fixed iteration counts.
+            solve()'s termination condition is evaluated in the calling thread only, every millisecond, and stops
+            every thread (within 5 ms, BM_StopLatency); an exception in a thread stops the others and is rethrown by
+            solve(); no thread outlives solve(). The problem definition's solution and its intermediate solution
+            callback are updated from the planning threads (this planner's own tree's improvements, and the best of
+            all at the end). The counts (getIterationCount(), getNodeCount(), ...), the progress properties and
+            getPlannerData() (one start vertex per tree) cover every tree. Changing the count between solve() calls
+            drops the other threads' trees (this planner's holds the best trajectory). \throws
+            std::invalid_argument above 1024. */
         void setThreads(unsigned int threads);
         unsigned int getThreads() const
         {
@@ -343,8 +356,10 @@ namespace cirrt
         unsigned int getThreadCount() const;
 
         /** \brief The iterations of each thread between two exchanges of the best trajectory (setThreads(); default
-            200; 0: none until the end of solve(), independent trees of which the best is kept). \throws
-            std::invalid_argument above 10^7. */
+            0: none until the end of solve(), independent trees): the earliest trajectory of any tree is copied into
+            every tree whose best is later, as nodes below its root (its pruning bound and sampling horizon follow),
+            and its refinement goes on there from the sender's state. Measured worse than independent trees at 1 s
+            budgets (README: Threads). \throws std::invalid_argument above 10^7. */
         void setExchangeIterations(unsigned int iterations);
         unsigned int getExchangeIterations() const
         {
