@@ -131,13 +131,13 @@ def draw(stats, best, out_path):
             ax.axhline(best[problem], color="grey", lw=0.8, ls=":", label="best known")
         ax.set_xscale("log")
         ax.set_title(problem)
-        ax.set_xlabel("computation time (s)")
+        ax.set_xlabel("wall time (s)")
         ax.set_ylabel("best trajectory time (s)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=7)
     for ax in list(axes.flat)[len(problems):]:
         ax.axis("off")
-    fig.suptitle("Convergence: median and quartiles of the best trajectory time (one thread per run)")
+    fig.suptitle("Convergence: median and quartiles of the best trajectory time (one thread per run unless threads = N)")
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
 

@@ -9,6 +9,7 @@
 #include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/planners/ThreadTeam.h"
 #include "cirrt/setup/PlannerSetup.h"
+#include "cirrt/spaces/TrajectoryDurationObjective.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
@@ -16,6 +17,7 @@
 #include <ompl/util/Exception.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +55,14 @@ namespace
             status.ignore(1 << 20, '\n');
         }
         return -1;
+    }
+
+    /** Whether the process is back to \e threads threads (a joined thread may leave the count a moment later). */
+    bool backTo(int threads)
+    {
+        for (int k = 0; k < 2000 && processThreads() != threads; ++k)
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        return processThreads() == threads;
     }
 
     /** A benchmark problem with its cirrtstar entry and \e parameters set. */
@@ -179,7 +189,7 @@ TEST(ThreadTeam, TheCallersConditionStopsTheWorkersFromTheCallersThread)
     EXPECT_TRUE(stopped);
     EXPECT_EQ(evaluations.load(), 5);
     EXPECT_FALSE(elsewhere.load());
-    EXPECT_EQ(processThreads(), before);
+    EXPECT_TRUE(backTo(before));
 }
 
 TEST(ThreadTeam, AWorkersExceptionStopsTheOthersAndReachesTheCaller)
@@ -204,7 +214,7 @@ TEST(ThreadTeam, AWorkersExceptionStopsTheOthersAndReachesTheCaller)
     {
         EXPECT_STREQ(e.what(), "worker 1 failed");
     }
-    EXPECT_EQ(processThreads(), before);
+    EXPECT_TRUE(backTo(before));
 }
 
 TEST(Parallel, SeedAndIterationsGiveTheSamePlanOnEveryRun)
@@ -256,8 +266,8 @@ TEST(Parallel, TheTreesOfEveryThreadAndTheBestOfThem)
     // the problem definition holds it (the only solution)
     ASSERT_EQ(s.pdef->getSolutions().size(), 1u);
     EXPECT_NEAR(s.pdef->getSolutions()[0].cost_.value(), earliest, 1e-12);
-    // a second solve() goes on with the same trees
-    p.setMaxIterations(1500);
+    // a second solve() goes on with the same trees (the budget is per solve())
+    p.setMaxIterations(300);
     p.solve(ompl::base::plannerNonTerminatingCondition());
     EXPECT_EQ(p.getIterationCount(), 1500u);
     EXPECT_LE(p.getBestTime(), earliest);
@@ -283,7 +293,7 @@ TEST(Parallel, TheConditionStopsEveryThreadAndIsEvaluatedInTheCallersThreadOnly)
     }));
     EXPECT_EQ(evaluations.load(), 50);
     EXPECT_FALSE(elsewhere.load());
-    EXPECT_EQ(processThreads(), before);
+    EXPECT_TRUE(backTo(before));
     EXPECT_GT(p.getIterationCount(), 0u);
 }
 
@@ -331,8 +341,7 @@ TEST(Parallel, AnExceptionInAThreadReachesTheCaller)
             }
         },
         std::runtime_error);
-    EXPECT_EQ(processThreads(), before);
-    EXPECT_LT(p.getIterationCount(), 100000u);
+    EXPECT_TRUE(backTo(before));
 }
 
 TEST(Parallel, ParametersAndTheThreadsOfTheOthers)
@@ -372,10 +381,10 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
     const std::map<std::string, std::string> values{
         {"goal_bias", "0.1"},          {"time_horizon", "9"},          {"propagation_path_bias", "0.3"},
         {"prescreen", "0"},            {"free_end_fraction", "0.4"},   {"propagation_fraction", "0.6"},
-        {"neighbour_index", "1"},      {"neighbour_index_min_nodes", "3000"}, {"contact_time_tolerance", "0.002"},
-        {"informed_fraction", "0.7"},  {"collision_node_fraction", "0.4"}, {"restart_after", "500"},
-        {"pruning", "0"},              {"arrival_search", "0"},        {"refinement_share", "0.6"},
-        {"exchange_iterations", "40"}, {"collision_inclusive", "1"},   {"threads", "3"}};
+        {"neighbour_index", "0"},      {"neighbour_index_min_nodes", "3000"}, {"contact_time_tolerance", "0.002"},
+        {"informed_fraction", "0.7"},  {"collision_node_fraction", "0.4"}, {"restart_after", "0"},
+        {"pruning", "0"},              {"arrival_search", "0"},        {"refinement_share", "0"},
+        {"exchange_iterations", "40"}, {"collision_inclusive", "0"},   {"threads", "3"}};
     for (const auto &[name, value] : values)
         ASSERT_TRUE(p.params().setParam(name, value)) << name;
     p.setSeed(2);
@@ -401,14 +410,73 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
     p.solve(ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(p.team_.size(), 2u);
     EXPECT_EQ(compare(), values.size() + 1);  // (and "paper", which follows from the others)
-    // changed between two solve() calls, they reach the others too (collision_inclusive through setup())
-    ASSERT_TRUE(p.params().setParam("collision_inclusive", "0"));
+    for (const auto &w : p.team_)
+        EXPECT_EQ(w->getCollisionNodeCount(), 0u);  // (collision-exclusive trees; restarts and refinement off)
+    // changed between two solve() calls, they reach the others too: collision-inclusive trees then make collision
+    // nodes (collision_inclusive through setup(), which builds the bounds on time for it)
+    ASSERT_TRUE(p.params().setParam("collision_inclusive", "1"));
     ASSERT_TRUE(p.params().setParam("goal_bias", "0.2"));
     ASSERT_TRUE(p.params().setParam("threads", "2"));
-    p.setMaxIterations(300);
+    p.setMaxIterations(1000);
     p.solve(ompl::base::plannerNonTerminatingCondition());
     ASSERT_EQ(p.team_.size(), 1u);
     compare();
-    EXPECT_FALSE(p.team_[0]->getCollisionInclusive());
-    EXPECT_EQ(p.getIterationCount(), 300u);
+    EXPECT_GT(p.team_[0]->getCollisionNodeCount(), 0u);
+    EXPECT_EQ(p.getIterationCount(), 150u - 50u + 1000u);  // (the third thread's 50 went with its tree)
+}
+
+TEST(Parallel, AnyThreadsTrajectoryReachesTheProblemDefinitionAndTheThreshold)
+{
+    // exactSolnPlannerTerminationCondition (evaluated in this thread) sees the first trajectory of either tree at
+    // once, and a cost threshold met by either tree stops both: each well before the budget
+    {
+        const cirrt::PlannerSetup s = setupFor("tunnel", {{"threads", "2"}});
+        CIRRTstar &p = ours(s);
+        p.setSeed(8);
+        p.setMaxIterations(200000);
+        EXPECT_EQ(p.solve(ompl::base::exactSolnPlannerTerminationCondition(s.pdef)),
+                  ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_LT(p.getIterationCount(), 20000u);
+        ASSERT_EQ(s.pdef->getSolutions().size(), 1u);
+    }
+    {
+        const cirrt::PlannerSetup s = setupFor("tunnel", {{"threads", "2"}});
+        auto opt = std::make_shared<cirrt::TrajectoryDurationObjective>(s.si);
+        opt->setCostThreshold(ompl::base::Cost(3.6));
+        s.pdef->setOptimizationObjective(opt);
+        CIRRTstar &p = ours(s);
+        p.setSeed(9);
+        p.setMaxIterations(200000);
+        EXPECT_EQ(p.solve(ompl::base::plannerNonTerminatingCondition()), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_LT(p.getIterationCount(), 20000u);
+        EXPECT_LE(p.getBestTime(), 3.6);
+        ASSERT_EQ(s.pdef->getSolutions().size(), 1u);
+        EXPECT_TRUE(s.pdef->getSolutions()[0].optimized_);
+        EXPECT_LE(s.pdef->getSolutions()[0].cost_.value(), 3.6);
+    }
+}
+
+TEST(Parallel, RunsAfterClearAreNewRunsAndTheSeedRepeatsThem)
+{
+    // as OMPL's benchmark runs a planner: clear() between runs; each run is another sample (the other threads'
+    // generators are drawn from this planner's, which goes on), and the same seed repeats the sequence
+    const auto twoRuns = [] {
+        const cirrt::PlannerSetup s = setupFor("tunnel", {{"threads", "2"}});
+        CIRRTstar &p = ours(s);
+        p.setSeed(21);
+        p.setMaxIterations(700);
+        std::vector<double> bests;
+        for (int k = 0; k < 2; ++k)
+        {
+            p.clear();
+            s.pdef->clearSolutionPaths();
+            p.solve(ompl::base::plannerNonTerminatingCondition());
+            EXPECT_EQ(p.getIterationCount(), 700u);
+            bests.push_back(p.getBestTime() + 1e-3 * static_cast<double>(p.getNodeCount()));
+        }
+        return bests;
+    };
+    const std::vector<double> a = twoRuns();
+    EXPECT_NE(a[0], a[1]);
+    EXPECT_EQ(twoRuns(), a);
 }

@@ -69,7 +69,7 @@ namespace
         "  --boost-time SEC     for SEC seconds (default 0.3, the seed paper's)\n"
         "  --planner NAME       cirrtstar (default) or cerrtstar, to plan (without PLAN.json) and to replan\n"
         "  --threads N          the planner's threads, to plan and to replan (CIRRTstar's parameter threads;\n"
-        "                       0: every core); with --iterations / --replan-iterations still reproducible\n"
+        "                       0: every core); N > 0 with --iterations / --replan-iterations: still reproducible\n"
         "  --time SEC           planning time without PLAN.json (default 1); --iterations N as in cirrt_plan\n"
         "  --json OUT           the results (cirrt.simulation.v1)\n"
         "  --csv OUT            the executed state at the control rate beside the reference and the plan\n"

@@ -61,16 +61,6 @@ namespace
     /** How often the inner loops look at the termination condition (candidates). */
     constexpr std::size_t terminationStride = 64;
 
-    /** The seed of the random number generator of thread \e i (setThreads()) of a planner seeded with \e seed
-        (splitmix64's mix of the two). */
-    std::uint_fast32_t workerSeed(std::uint_fast32_t seed, std::size_t i)
-    {
-        std::uint64_t z = static_cast<std::uint64_t>(seed) + 0x9E3779B97F4A7C15ULL * (i + 1);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-        return static_cast<std::uint_fast32_t>((z ^ (z >> 31)) & 0xffffffffULL);
-    }
-
 
 }  // namespace
 
@@ -196,10 +186,8 @@ void cirrt::CIRRTstar::setRefinementShare(double share)
 void cirrt::CIRRTstar::setSeed(std::uint_fast32_t seed)
 {
     rng_.setLocalSeed(seed);
-    seeded_ = true;
-    seed_ = seed;
-    for (std::size_t i = 0; i < team_.size(); ++i)
-        team_[i]->setSeed(workerSeed(seed, i + 1));
+    for (const std::unique_ptr<CIRRTstar> &w : team_)  // (the other threads' from this one's)
+        w->setSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
 }
 
 void cirrt::CIRRTstar::setThreads(unsigned int threads)
@@ -356,9 +344,14 @@ void cirrt::CIRRTstar::useObjective()
 
 bool cirrt::CIRRTstar::objectiveSatisfied() const
 {
-    if (best_ == nullptr || !opt_)
+    return best_ != nullptr && satisfies(ownBestTime());
+}
+
+bool cirrt::CIRRTstar::satisfies(double time) const
+{
+    if (!opt_)
         return false;
-    const ompl::base::Cost cost(ownBestTime());
+    const ompl::base::Cost cost(time);
     return opt_->isSatisfied(cost) || opt_->isCostEquivalentTo(cost, opt_->getCostThreshold());
 }
 
@@ -396,6 +389,7 @@ void cirrt::CIRRTstar::clear()
     checks_ = 0;
     haveGoal_ = false;
     published_ = nullptr;
+    publishedTime_ = std::numeric_limits<double>::infinity();
     shortcutDone_ = refused_ = nullptr;
     pruneAt_ = std::numeric_limits<double>::infinity();
     liveNodes_ = 0;
@@ -834,7 +828,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
             const std::lock_guard<std::mutex> lock(teamMutex_);
             team_.clear();
         }
-        runIterations(ptc, iterationLimit_ > iterations_ ? iterationLimit_ - iterations_ : 0);
+        runIterations(ptc, iterationLimit_ > 0 ? iterationLimit_ : std::numeric_limits<std::uint64_t>::max());
     }
 
     // Rewiring may since have lowered the jerk cost of the path to the best goal node (its time, the cost, stays):
@@ -855,31 +849,39 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
 void cirrt::CIRRTstar::solveTeam(const ompl::base::PlannerTerminationCondition &ptc, unsigned int threads)
 {
     syncTeam(threads);
+    solveStart_ = getIterationCount();
     std::vector<CIRRTstar *> planners{this};
     for (const std::unique_ptr<CIRRTstar> &w : team_)
         planners.push_back(w.get());
     std::vector<std::uint64_t> quotas;
-    if (!nextQuotas(planners.size(), quotas) || objectiveSatisfied())
-        return;
-    ThreadTeam team(threads);
-    team.run(
-        ptc,
-        [&](unsigned int i, const ompl::base::PlannerTerminationCondition &stop) {
-            planners[i]->runIterations(stop, quotas[i]);
-        },
-        [&] {
-            shareBest(planners);
-            return !objectiveSatisfied() && nextQuotas(planners.size(), quotas);
-        });
-    shareBest(planners);  // (this planner's tree holds the earliest trajectory)
-    OMPL_DEBUG("%s: %u threads, %llu rounds, %.3g s waiting at their ends", getName().c_str(), threads,
-               static_cast<unsigned long long>(team.getRounds()), team.getWaitTime());
+    teamSatisfied_ = objectiveSatisfied();
+    if (!teamSatisfied_ && nextQuotas(planners.size(), quotas))
+    {
+        // the caller's condition, or a trajectory of any thread that meets the objective (published())
+        const ompl::base::PlannerTerminationCondition satisfied([this] { return teamSatisfied_.load(); });
+        ThreadTeam team(threads);
+        team.run(
+            ompl::base::plannerOrTerminationCondition(ptc, satisfied),
+            [&](unsigned int i, const ompl::base::PlannerTerminationCondition &stop) {
+                planners[i]->runIterations(
+                    ompl::base::PlannerTerminationCondition([&] { return stop() || teamSatisfied_.load(); }),
+                    quotas[i]);
+            },
+            [&] {
+                shareBest(planners, false);
+                return !teamSatisfied_ && nextQuotas(planners.size(), quotas);
+            });
+        OMPL_DEBUG("%s: %u threads, %llu rounds, %.3g s waiting at their ends", getName().c_str(), threads,
+                   static_cast<unsigned long long>(team.getRounds()), team.getWaitTime());
+    }
+    shareBest(planners, true);  // (this planner's tree holds the earliest trajectory)
 }
 
 bool cirrt::CIRRTstar::nextQuotas(std::size_t planners, std::vector<std::uint64_t> &quotas) const
 {
-    const std::uint64_t done = getIterationCount();
-    const std::uint64_t left = iterationLimit_ > done ? iterationLimit_ - done : 0;
+    const std::uint64_t done = getIterationCount() - solveStart_;
+    const std::uint64_t left =
+        iterationLimit_ == 0 ? std::numeric_limits<std::uint64_t>::max() : iterationLimit_ > done ? iterationLimit_ - done : 0;
     if (left == 0)
         return false;
     const std::uint64_t round =
@@ -900,22 +902,23 @@ void cirrt::CIRRTstar::syncTeam(unsigned int threads)
         while (team_.size() + 1 < threads)
         {
             auto worker = std::make_unique<CIRRTstar>(si_, collisionInclusive_, getName());
-            worker->setSeed(seeded_ ? workerSeed(seed_, team_.size() + 1)
-                                    : static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
+            worker->setSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(0, 0x7fffffff)));
+            worker->parent_ = this;
             team_.push_back(std::move(worker));
         }
     }
     for (const std::unique_ptr<CIRRTstar> &w : team_)
     {
         copySettingsTo(*w);
-        if (w->pdefSource_ != pdef_.get())
+        const Node &root = nodes_.front();
+        if (!w->pdef_ || (!w->nodes_.empty() && !(w->nodes_.front().time == root.time &&
+                                                  sameState(w->nodes_.front().state, root.state))))
         {
-            // a problem definition of its own (its solutions are its tree's), with the same start, goal and objective
+            // a problem definition of its own, its start this planner's root (a tree from another start is dropped)
             auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si_);
-            for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
-                pdef->addStartState(pdef_->getStartState(i));
+            pdef->addStartState(root.omplState);
+            w->clear();
             w->setProblemDefinition(pdef);
-            w->pdefSource_ = pdef_.get();
         }
         w->pdef_->setGoal(pdef_->getGoal());
         w->pdef_->setOptimizationObjective(pdef_->getOptimizationObjective());
@@ -957,7 +960,7 @@ void cirrt::CIRRTstar::copySettingsTo(CIRRTstar &w) const
     w.setNeighbourIndexMinNodes(neighbourIndexMinNodes_);
 }
 
-void cirrt::CIRRTstar::shareBest(const std::vector<CIRRTstar *> &planners)
+void cirrt::CIRRTstar::shareBest(const std::vector<CIRRTstar *> &planners, bool firstOnly)
 {
     const CIRRTstar *best = nullptr;
     for (const CIRRTstar *p : planners)
@@ -966,14 +969,18 @@ void cirrt::CIRRTstar::shareBest(const std::vector<CIRRTstar *> &planners)
     if (best == nullptr)
         return;
     const std::vector<Waypoint> chain = best->bestChain();
-    for (CIRRTstar *p : planners)
+    for (std::size_t i = 0; i < (firstOnly ? 1 : planners.size()); ++i)
+    {
+        CIRRTstar *p = planners[i];
         if (p != best && (p->best_ == nullptr || p->best_->time > best->best_->time))
             p->adoptShared(chain, *best);
+    }
 }
 
 void cirrt::CIRRTstar::adoptShared(const std::vector<Waypoint> &chain, const CIRRTstar &source)
 {
-    // (the trees share their root state and time: the start)
+    if (!(chain.front().time == nodes_.front().time && sameState(chain.front().state, nodes_.front().state)))
+        throw ompl::Exception(getName() + ": a shared trajectory from another start");  // (syncTeam() prevents it)
     Node *last = insertChain(chain, 1, &nodes_.front());
     updateIndex();
     offerGoal(last);
@@ -1312,22 +1319,36 @@ void cirrt::CIRRTstar::reportBest()
     progress_.bestTime.store(ownBestTime(), std::memory_order_relaxed);
     updatePruning();
     // reported at once, so that a termination condition on the solution (or a user watching the problem
-    // definition) sees it; in place of our earlier one (addSolutionPath() appends: the problem definition would
-    // otherwise hold every improvement)
+    // definition) sees it (an other thread's through this planner)
+    (parent_ != nullptr ? *parent_ : *this).publish(*this);
+}
+
+void cirrt::CIRRTstar::publish(const CIRRTstar &from)
+{
+    const std::lock_guard<std::mutex> lock(publishMutex_);
+    const double time = from.ownBestTime();
+    if (!(time < publishedTime_))
+        return;  // (another thread's is earlier)
+    // in place of the earlier one (addSolutionPath() appends: the problem definition would otherwise hold every
+    // improvement)
     withdrawSolution();
-    published_ = getBestTrajectory();
+    published_ = from.getBestTrajectory();
+    publishedTime_ = time;
+    const bool satisfied = satisfies(time);
     ompl::base::PlannerSolution solution(published_);
     solution.setPlannerName(getName());
-    solution.setOptimized(opt_, ompl::base::Cost(ownBestTime()), objectiveSatisfied());
+    solution.setOptimized(opt_, ompl::base::Cost(time), satisfied);
     pdef_->addSolutionPath(solution);
     if (const auto &callback = pdef_->getIntermediateSolutionCallback())
     {
         std::vector<const ompl::base::State *> states;
-        for (const Node *k = best_; k != nullptr; k = k->parent)
+        for (const Node *k = from.best_; k != nullptr; k = k->parent)
             states.push_back(k->omplState);
         std::reverse(states.begin(), states.end());
-        callback(this, states, ompl::base::Cost(ownBestTime()));
+        callback(this, states, ompl::base::Cost(time));
     }
+    if (satisfied)
+        teamSatisfied_ = true;
 }
 
 void cirrt::CIRRTstar::withdrawSolution()
@@ -1343,6 +1364,7 @@ void cirrt::CIRRTstar::withdrawSolution()
     for (const ompl::base::PlannerSolution &s : others)
         pdef_->addSolutionPath(s);
     published_ = nullptr;
+    publishedTime_ = std::numeric_limits<double>::infinity();
 }
 
 double cirrt::CIRRTstar::ownBestTime() const

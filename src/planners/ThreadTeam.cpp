@@ -67,27 +67,43 @@ bool cirrt::ThreadTeam::run(const ompl::base::PlannerTerminationCondition &ptc, 
 
     std::vector<std::thread> threads;
     threads.reserve(workers_);
-    for (unsigned int i = 0; i < workers_; ++i)
-        threads.emplace_back([&, i] {
-            // (each worker its own condition object: OMPL's keeps a flag that it writes when it turns true)
-            const ompl::base::PlannerTerminationCondition own([&stop] { return stop.load(std::memory_order_relaxed); });
-            try
-            {
-                do
-                    round(i, own);
-                while (arrive());
-            }
-            catch (...)
-            {
-                errors[i] = std::current_exception();
-                requestStop();
-            }
-            {
-                const std::lock_guard<std::mutex> lock(mutex);
-                ++exited;
-            }
-            changed.notify_all();
-        });
+    const auto joinAll = [&] {
+        for (std::thread &t : threads)
+            t.join();
+    };
+    std::exception_ptr callerError;  // (a thread that could not start, or the caller's condition throwing)
+    try
+    {
+        for (unsigned int i = 0; i < workers_; ++i)
+            threads.emplace_back([&, i] {
+                // (each worker its own condition object: OMPL's keeps a flag that it writes when it turns true)
+                const ompl::base::PlannerTerminationCondition own(
+                    [&stop] { return stop.load(std::memory_order_relaxed); });
+                try
+                {
+                    do
+                        round(i, own);
+                    while (arrive());
+                }
+                catch (...)
+                {
+                    errors[i] = std::current_exception();
+                    requestStop();
+                }
+                {
+                    const std::lock_guard<std::mutex> lock(mutex);
+                    ++exited;
+                }
+                changed.notify_all();
+            });
+    }
+    catch (...)
+    {
+        callerError = std::current_exception();
+        requestStop();
+        joinAll();
+        std::rethrow_exception(callerError);
+    }
 
     // the caller's condition, in the caller's thread
     bool stoppedByCondition = false;
@@ -99,22 +115,31 @@ bool cirrt::ThreadTeam::run(const ompl::base::PlannerTerminationCondition &ptc, 
             if (exited == workers_ || stop)
                 continue;
             lock.unlock();
-            const bool done = ptc();
+            bool done = true;
+            try
+            {
+                done = ptc();
+            }
+            catch (...)
+            {
+                callerError = std::current_exception();
+            }
             lock.lock();
             if (done && !stop)
             {
                 stop = true;
-                stoppedByCondition = true;
+                stoppedByCondition = callerError == nullptr;
                 lock.unlock();
                 changed.notify_all();
                 lock.lock();
             }
         }
     }
-    for (std::thread &t : threads)
-        t.join();
+    joinAll();
     rounds_ = rounds;
     waitTime_ = waited;
+    if (callerError)
+        std::rethrow_exception(callerError);
     for (const std::exception_ptr &e : errors)
         if (e)
             std::rethrow_exception(e);

@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <limits>
 #include <utility>
 
 std::string cirrt::PlanningRun::status() const
@@ -34,8 +33,7 @@ ompl::base::PlannerTerminationCondition cirrt::planningBudget(ompl::base::Planne
     const ompl::base::PlannerTerminationCondition timed = ompl::base::timedPlannerTerminationCondition(time);
     if (auto *ours = dynamic_cast<CIRRTstar *>(&planner))
     {
-        ours->setMaxIterations(iterations ? ours->getIterationCount() + *iterations
-                                          : std::numeric_limits<std::uint64_t>::max());
+        ours->setMaxIterations(iterations ? *iterations : 0);
         return timed;
     }
     if (!iterations)

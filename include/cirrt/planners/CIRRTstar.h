@@ -336,13 +336,14 @@ namespace cirrt
             trajectory instead of each its own); one tree with parallel checks could give at most 1.14-1.29 times
             the iterations (its checks are 25-45 % of the time), not built.
 
-            With a seed and an iteration budget (setMaxIterations()) the result is the same on every run, whatever
-            the scheduling: the budget is split in fixed shares and the exchanges are at fixed iteration counts.
+            With a seed, an iteration budget (setMaxIterations()) and a thread count (not 0) the result is the same on
+            every run, whatever the scheduling (not when a cost threshold ends it: the first tree to meet it does): the budget is split in fixed shares and the exchanges are at fixed iteration counts.
             solve()'s termination condition is evaluated in the calling thread only, every millisecond, and stops
             every thread (within 5 ms, BM_StopLatency); an exception in a thread stops the others and is rethrown by
-            solve(); no thread outlives solve(). The problem definition's solution and its intermediate solution
-            callback are updated from the planning threads (this planner's own tree's improvements, and the best of
-            all at the end). The counts (getIterationCount(), getNodeCount(), ...), the progress properties and
+            solve(); no thread outlives solve(). Every tree's improvement that is earlier than the problem
+            definition's solution replaces it at once, from the planning thread that found it (the intermediate
+            solution callback too, one call at a time), so that exactSolnPlannerTerminationCondition and the
+            objective's cost threshold stop every thread as with one. The counts (getIterationCount(), getNodeCount(), ...), the progress properties and
             getPlannerData() (one start vertex per tree) cover every tree. Changing the count between solve() calls
             drops the other threads' trees (this planner's holds the best trajectory). \throws
             std::invalid_argument above 1024. */
@@ -366,9 +367,10 @@ namespace cirrt
             return exchangeIterations_;
         }
 
-        /** \brief solve() also returns once getIterationCount() (over every thread) reaches \e iterations (default:
-            no limit). Unlike a termination condition that counts iterations, it is known to every thread in advance,
-            so that with threads the iterations are split among them in fixed shares (planningBudget() sets it). */
+        /** \brief Each solve() also returns after \e iterations iterations of its own, counted over every thread
+            (default 0: no limit; it stays for later solve() calls until changed). Unlike a termination condition
+            that counts iterations, it is known to every thread in advance, so that with threads the iterations are
+            split among them in fixed shares (planningBudget() sets it). */
         void setMaxIterations(std::uint64_t iterations)
         {
             iterationLimit_ = iterations;
@@ -506,10 +508,12 @@ namespace cirrt
         /** \brief This planner's parameters on \e worker (every declared parameter but threads). */
         void copySettingsTo(CIRRTstar &worker) const;
 
-        /** \brief The earliest trajectory of \e planners into those whose best is later (ties: the first). */
-        static void shareBest(const std::vector<CIRRTstar *> &planners);
+        /** \brief The earliest trajectory of \e planners into those whose best is later (ties: the first), or
+            into the first only (\e firstOnly: the end of solve()). */
+        static void shareBest(const std::vector<CIRRTstar *> &planners, bool firstOnly);
 
-        /** \brief The iterations of each planner's next round into \e quotas; false when none are left. */
+        /** \brief The iterations of each planner's next round into \e quotas (this solve()'s budget, from
+            solveStart_); false when none are left. */
         bool nextQuotas(std::size_t planners, std::vector<std::uint64_t> &quotas) const;
 
         /** \brief \e source's best trajectory (from the same root) as new nodes below the root, the best, and its
@@ -585,6 +589,13 @@ namespace cirrt
 
         /** \brief Whether the best trajectory time meets the objective's cost threshold (at or below it). */
         bool objectiveSatisfied() const;
+        /** \brief Whether a trajectory of duration \e time would. */
+        bool satisfies(double time) const;
+
+        /** \brief \e from's best trajectory into this planner's problem definition when it is earlier than the one
+            there (in place of it; every improvement of a single thread is), and to its intermediate solution
+            callback; from any thread (under publishMutex_). */
+        void publish(const CIRRTstar &from);
 
         /** \brief The ReachabilityTest of a connection (the state space's velocity and acceleration bounds, the
             jerk bounds): candidates that fail it are dropped before they are ranked or checked. */
@@ -728,12 +739,15 @@ namespace cirrt
         ompl::base::State *scratch_{nullptr};
         unsigned int threads_{1};
         unsigned int exchangeIterations_{0};
-        std::uint64_t iterationLimit_{std::numeric_limits<std::uint64_t>::max()};
-        bool seeded_{false};
-        std::uint_fast32_t seed_{0};
-        /** The other threads' planners (setThreads()), their problem definitions copies of pdefSource_'s. */
+        std::uint64_t iterationLimit_{0};
+        std::uint64_t solveStart_{0};  // getIterationCount() when the iterations of this solve() began
+        /** The other threads' planners (setThreads()), with problem definitions of their own (their start this
+            planner's root); they publish their improvements through this planner (parent_). */
         std::vector<std::unique_ptr<CIRRTstar>> team_;
-        const ompl::base::ProblemDefinition *pdefSource_{nullptr};
+        CIRRTstar *parent_{nullptr};
+        std::mutex publishMutex_;  // published_ and the problem definition's solution, with threads
+        double publishedTime_{std::numeric_limits<double>::infinity()};
+        std::atomic<bool> teamSatisfied_{false};  // a published trajectory meets the objective (threads stop)
         mutable std::mutex teamMutex_;  // team_'s size changes under it (the progress is read from other threads)
         Progress progress_;
         std::uint64_t setups_{0};  // setup() calls (a worker is set up again after its planner's)

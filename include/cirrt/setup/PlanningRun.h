@@ -51,7 +51,7 @@ namespace cirrt
 
     /** \brief The budget of a planning run: \e time seconds, or \e iterations iterations as well when given,
         whichever comes first. CIRRTstar counts its own iterations, over all its threads (CIRRTstar::setMaxIterations(),
-        set here to this many more than it has done, or to no limit without \e iterations), so that with a seed its
+        set here to \e iterations, or to no limit without it), so that with a seed its
         plan does not depend on the machine's speed; OMPL's planners evaluate the condition once per iteration. */
     ompl::base::PlannerTerminationCondition planningBudget(ompl::base::Planner &planner, double time,
                                                            std::optional<unsigned long> iterations);
