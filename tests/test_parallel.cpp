@@ -126,7 +126,8 @@ namespace
         o.startVertices = data.numStartVertices();
         o.vertices = data.numVertices();
         for (unsigned int i = 0; i < data.numVertices(); ++i)
-            o.vertexTimes.insert(data.getVertex(i).getState()->as<cirrt::MulticopterStateSpace::StateType>()->getTime());
+            o.vertexTimes.insert(
+                data.getVertex(i).getState()->as<cirrt::MulticopterStateSpace::StateType>()->getTime());
         return o;
     }
 }  // namespace

@@ -880,8 +880,9 @@ void cirrt::CIRRTstar::solveTeam(const ompl::base::PlannerTerminationCondition &
 bool cirrt::CIRRTstar::nextQuotas(std::size_t planners, std::vector<std::uint64_t> &quotas) const
 {
     const std::uint64_t done = getIterationCount() - solveStart_;
-    const std::uint64_t left =
-        iterationLimit_ == 0 ? std::numeric_limits<std::uint64_t>::max() : iterationLimit_ > done ? iterationLimit_ - done : 0;
+    const std::uint64_t left = iterationLimit_ == 0       ? std::numeric_limits<std::uint64_t>::max()
+                               : iterationLimit_ > done ? iterationLimit_ - done
+                                                        : 0;
     if (left == 0)
         return false;
     const std::uint64_t round =

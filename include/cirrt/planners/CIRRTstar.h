@@ -337,16 +337,16 @@ namespace cirrt
             the iterations (its checks are 25-45 % of the time), not built.
 
             With a seed, an iteration budget (setMaxIterations()) and a thread count (not 0) the result is the same on
-            every run, whatever the scheduling (not when a cost threshold ends it: the first tree to meet it does): the budget is split in fixed shares and the exchanges are at fixed iteration counts.
-            solve()'s termination condition is evaluated in the calling thread only, every millisecond, and stops
-            every thread (within 5 ms, BM_StopLatency); an exception in a thread stops the others and is rethrown by
-            solve(); no thread outlives solve(). Every tree's improvement that is earlier than the problem
-            definition's solution replaces it at once, from the planning thread that found it (the intermediate
-            solution callback too, one call at a time), so that exactSolnPlannerTerminationCondition and the
-            objective's cost threshold stop every thread as with one. The counts (getIterationCount(), getNodeCount(), ...), the progress properties and
-            getPlannerData() (one start vertex per tree) cover every tree. Changing the count between solve() calls
-            drops the other threads' trees (this planner's holds the best trajectory). \throws
-            std::invalid_argument above 1024. */
+            every run, whatever the scheduling (not when a cost threshold ends it: the first tree to meet it does): the
+            budget is split in fixed shares and the exchanges are at fixed iteration counts. solve()'s termination
+            condition is evaluated in the calling thread only, every millisecond, and stops every thread (within 5 ms,
+            BM_StopLatency); an exception in a thread stops the others and is rethrown by solve(); no thread outlives
+            solve(). Every tree's improvement that is earlier than the problem definition's solution replaces it at
+            once, from the planning thread that found it (the intermediate solution callback too, one call at a time),
+            so that exactSolnPlannerTerminationCondition and the objective's cost threshold stop every thread as with
+            one. The counts (getIterationCount(), getNodeCount(), ...), the progress properties and getPlannerData()
+            (one start vertex per tree) cover every tree. Changing the count between solve() calls drops the other
+            threads' trees (this planner's holds the best trajectory). \throws std::invalid_argument above 1024. */
         void setThreads(unsigned int threads);
         unsigned int getThreads() const
         {
