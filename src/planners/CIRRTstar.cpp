@@ -857,7 +857,7 @@ void cirrt::CIRRTstar::solveTeam(const ompl::base::PlannerTerminationCondition &
     teamSatisfied_ = objectiveSatisfied();
     if (!teamSatisfied_ && nextQuotas(planners.size(), quotas))
     {
-        // the caller's condition, or a trajectory of any thread that meets the objective (published())
+        // the caller's condition, or a trajectory of any thread that meets the objective (publish())
         const ompl::base::PlannerTerminationCondition satisfied([this] { return teamSatisfied_.load(); });
         ThreadTeam team(threads);
         team.run(
