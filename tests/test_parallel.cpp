@@ -287,15 +287,21 @@ TEST(Parallel, TheConditionStopsEveryThreadAndIsEvaluatedInTheCallersThreadOnly)
     std::atomic<int> evaluations{0};
     std::atomic<bool> elsewhere{false};
     const int before = processThreads();
-    // true at the 50th evaluation (each a millisecond apart or more): no iteration limit otherwise
+    // true from the 50th evaluation (each a millisecond apart or more) once the threads have done 20 iterations
+    // (the counts are readable from this thread while they plan): no iteration limit otherwise; it must not be
+    // evaluated again once true
+    std::atomic<int> afterTrue{0};
     p.solve(ompl::base::PlannerTerminationCondition([&] {
         elsewhere = elsewhere || std::this_thread::get_id() != caller;
-        return ++evaluations >= 50;
+        const bool done = ++evaluations >= 50 && p.getIterationCount() >= 20;
+        afterTrue += done ? 1 : 0;
+        return done;
     }));
-    EXPECT_EQ(evaluations.load(), 50);
+    EXPECT_GE(evaluations.load(), 50);
+    EXPECT_EQ(afterTrue.load(), 1);
     EXPECT_FALSE(elsewhere.load());
     EXPECT_TRUE(backTo(before));
-    EXPECT_GT(p.getIterationCount(), 0u);
+    EXPECT_GE(p.getIterationCount(), 20u);
 }
 
 namespace
