@@ -378,10 +378,7 @@ void cirrt::CIRRTstar::clear()
 {
     ompl::base::Planner::clear();
     freeMemory();
-    {
-        const std::lock_guard<std::mutex> lock(teamMutex_);
-        team_.clear();
-    }
+    dropTeam();
     best_ = nullptr;
     collisionNodes_ = 0;
     iterations_ = 0;
@@ -824,10 +821,7 @@ ompl::base::PlannerStatus cirrt::CIRRTstar::solve(const ompl::base::PlannerTermi
         solveTeam(ptc, threads);
     else
     {
-        {
-            const std::lock_guard<std::mutex> lock(teamMutex_);
-            team_.clear();
-        }
+        dropTeam();
         runIterations(ptc, iterationLimit_ > 0 ? iterationLimit_ : std::numeric_limits<std::uint64_t>::max());
     }
 
@@ -892,6 +886,12 @@ bool cirrt::CIRRTstar::nextQuotas(std::size_t planners, std::vector<std::uint64_
         for (std::size_t i = 0; i < planners; ++i)
             quotas[i] = left / planners + (i < left % planners ? 1 : 0);  // the last round: the rest, in fixed shares
     return true;
+}
+
+void cirrt::CIRRTstar::dropTeam()
+{
+    const std::lock_guard<std::mutex> lock(teamMutex_);
+    team_.clear();
 }
 
 void cirrt::CIRRTstar::syncTeam(unsigned int threads)

@@ -331,9 +331,9 @@ namespace cirrt
             The scheme was chosen by measurement (issue 22; README: Threads), on this 2-core machine, 100 seeds: 2
             threads for 0.5 s on the tunnel give a median best time of 2.865 s against 2.869 s for 1 thread for 1 s,
             and 2 threads for 1 s give 4.720 s on the forest against 4.858 s for 1 thread for 2 s, and 4.128 s on
-            hysst_tunnel against 4.128 s (independent trees do 1.5-2.1 times the iterations of one: smaller trees
-            search faster). Exchanging the best every 20-200 iterations did worse at 1 s (the trees then refine one
-            trajectory instead of each its own); one tree with parallel checks could give at most 1.14-1.29 times
+            hysst_tunnel against 4.128 s (independent trees do 1.85-2.14 times the iterations of one in the same
+            time: smaller trees search faster). Exchanging the best every 20-200 iterations did no better (the trees
+            then refine one trajectory instead of each its own, and wait for each other); one tree with parallel checks could give at most 1.14-1.29 times
             the iterations (its checks are 25-45 % of the time), not built.
 
             With a seed, an iteration budget (setMaxIterations()) and a thread count (not 0) the result is the same on
@@ -501,6 +501,9 @@ namespace cirrt
 
         /** \brief The iterations in \e threads threads (setThreads()), the best in this planner's tree at the end. */
         void solveTeam(const ompl::base::PlannerTerminationCondition &ptc, unsigned int threads);
+
+        /** \brief No other threads' planners (their trees dropped). */
+        void dropTeam();
 
         /** \brief team_ as the other threads' planners: this one's parameters and problem, prepared. */
         void syncTeam(unsigned int threads);
