@@ -64,7 +64,10 @@ add_library(cirrt
     src/spaces/TripleIntegratorPropagator.cpp
     src/collision/RestitutionCollisionModel.cpp
     src/collision/ConvexObstacle.cpp
+    src/collision/BoxTree.cpp
+    src/collision/ObstacleNames.cpp
     src/collision/World.cpp
+    src/collision/WorldFile.cpp
     src/collision/OctomapObstacles.cpp
     src/collision/YamlTree.cpp
     src/collision/RapidCollisionDetector.cpp

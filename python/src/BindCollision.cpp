@@ -69,8 +69,9 @@ namespace cirrt_python
     {
         nb::class_<cirrt::World>(m, "World", nb::dynamic_attr(),
                                  "The obstacles a multicopter flies among (convex boxes, spheres and hulls, and "
-                                 "OctoMap occupancy maps as merged boxes) and an optional workspace box. Queries go "
-                                 "through FCL's broad phase (a dynamic AABB tree). A world is built, then read: once "
+                                 "OctoMap occupancy maps as merged boxes) and an optional workspace box. Boxes that are "
+                                 "not rotated are stored compactly; queries go through a bounding-volume hierarchy "
+                                 "of all of them. A world is built, then read: once "
                                  "a RapidCollisionDetector holds it, or it is a Problem's, it cannot change.")
             .def(nb::init<>(), "An empty world.")
             .def_static("load", &cirrt::World::load, "path"_a,
@@ -84,9 +85,14 @@ namespace cirrt_python
                    const std::string &name)
                 {
                     requireMutable(w);
-                    return w.addObstacle(cirrt::ConvexObstacle::box(
-                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name,
-                        toVector(center, "center"), toVector(size, "size"), toVector(rpy, "rpy")));
+                    const Eigen::Vector3d c = toVector(center, "center"), e = toVector(size, "size"),
+                                          r = toVector(rpy, "rpy");
+                    // checked as every box is, then kept compact when it is not rotated (as in world files)
+                    cirrt::ConvexObstacle box = cirrt::ConvexObstacle::box(
+                        name.empty() ? "obstacle_" + std::to_string(w.getObstacleCount()) : name, c, e, r);
+                    if (r.isZero(0.0))
+                        return w.addBox(cirrt::AxisAlignedBox(c, e / 2), name);
+                    return w.addObstacle(std::move(box));
                 },
                 "center"_a, "size"_a, "rpy"_a = nb::make_tuple(0.0, 0.0, 0.0), "name"_a = "",
                 nb::sig("def add_box(self, center: numpy.typing.ArrayLike, size: numpy.typing.ArrayLike, rpy: numpy.typing.ArrayLike = (0.0, 0.0, 0.0), name: str = '') -> int"),
@@ -151,7 +157,7 @@ namespace cirrt_python
                         throw nb::index_error(("obstacle index " + std::to_string(i) + " out of range (" +
                                                std::to_string(w.getObstacleCount()) + " obstacles)")
                                                   .c_str());
-                    return w.getObstacle(static_cast<std::size_t>(i)).getName();
+                    return w.getObstacleName(static_cast<std::size_t>(i));
                 },
                 "index"_a, "The name of obstacle index.");
 

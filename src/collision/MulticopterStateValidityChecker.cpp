@@ -91,7 +91,7 @@ cirrt::StateViolation::Rule cirrt::MulticopterStateValidityChecker::firstViolati
     if (detail != nullptr)  // the obstacle of lowest index that contains the state, whatever the broad phase's order
         std::sort(candidates.begin(), candidates.end());
     for (const std::size_t i : candidates)
-        if (world_->getObstacle(i).contains(x, radius_))
+        if (world_->contains(i, x, radius_))
         {
             if (detail != nullptr)
                 detail->obstacle = i;
@@ -146,7 +146,7 @@ cirrt::StateViolation cirrt::MulticopterStateValidityChecker::explain(const ompl
         }
         case Rule::Obstacle:
             v.message = "in collision with obstacle " + std::to_string(v.obstacle) + " (" +
-                        world_->getObstacle(v.obstacle).getName() + ") inflated by the vehicle radius " +
+                        world_->getObstacleName(v.obstacle) + ") inflated by the vehicle radius " +
                         formatNumber(radius_);
             break;
     }

@@ -135,7 +135,7 @@ struct cirrt::RapidCollisionDetector::Search
                 gathered = gather(box, open);  // from the broad phase
             else
                 for (const std::size_t i : *candidates)
-                    if (world.getObstacle(i).getBoundingBox().intersects(box))
+                    if (world.getBoundingBox(i).intersects(box))
                         open.push_back(i);
         }
         else
@@ -148,8 +148,7 @@ struct cirrt::RapidCollisionDetector::Search
             std::size_t kept = 0;
             for (const std::size_t i : open)
             {
-                const ConvexObstacle &o = world.getObstacle(i);
-                if (o.getBoundingBox().contains(box) && clears(o, x, ts, tf))
+                if (world.getBoundingBox(i).contains(box) && clears(i, x, ts, tf))
                     continue;
                 open[kept++] = i;
             }
@@ -175,9 +174,8 @@ struct cirrt::RapidCollisionDetector::Search
         Candidates touching;  // obstacles in contact at m
         for (const std::size_t i : inBox)
         {
-            const ConvexObstacle &o = world.getObstacle(i);
             ++tests;
-            const ConvexObstacle::Proximity closest = o.closestPoint(x);
+            const Proximity closest = world.closestPoint(i, x);
             if (closest.distance < radius)
             {
                 touching.push_back(i);  // a contact no later than m
@@ -186,7 +184,7 @@ struct cirrt::RapidCollisionDetector::Search
             }
             // Separating plane n . y = h(n) + r with the normal towards p(m).
             const Eigen::Vector3d &n = closest.normal;
-            const double offset = o.support(n) + radius;
+            const double offset = world.support(i, n) + radius;
             if (primitive.staysInHalfSpace(offset * n, n, ts, tf))
                 continue;
             // A short section that dips through its plane by less than the contact depth touches the inflated
@@ -241,26 +239,27 @@ struct cirrt::RapidCollisionDetector::Search
         return second == CollisionStatus::Contact ? CollisionStatus::Contact : CollisionStatus::Indeterminate;
     }
 
-    /** True when the separating plane of \e o at p(m) = \e x proves the section [ts, tf] free of it. */
-    bool clears(const ConvexObstacle &o, const Eigen::Vector3d &x, double ts, double tf)
+    /** True when the separating plane of obstacle \e i at p(m) = \e x proves the section [ts, tf] free of it. */
+    bool clears(std::size_t i, const Eigen::Vector3d &x, double ts, double tf)
     {
         ++tests;
-        const ConvexObstacle::Proximity closest = o.closestPoint(x);
+        const Proximity closest = world.closestPoint(i, x);
         if (!(closest.distance >= radius))
             return false;
-        return primitive.staysInHalfSpace((o.support(closest.normal) + radius) * closest.normal, closest.normal, ts,
-                                          tf);
+        return primitive.staysInHalfSpace((world.support(i, closest.normal) + radius) * closest.normal,
+                                          closest.normal, ts, tf);
     }
 
-    /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact). */
+    /** The obstacle of \e candidates nearest to \e x (the one the vehicle hits first at a contact); of
+        obstacles at the same distance (touching voxels), the lowest index, whatever the broad phase's order. */
     std::size_t nearest(const Candidates &candidates, const Eigen::Vector3d &x) const
     {
         std::size_t best = candidates.front();
         double distance = std::numeric_limits<double>::infinity();
         for (const std::size_t i : candidates)
         {
-            const double d = world.getObstacle(i).closestPoint(x).distance;
-            if (d < distance)
+            const double d = world.closestPoint(i, x).distance;
+            if (d < distance || (d == distance && i < best))
             {
                 distance = d;
                 best = i;
@@ -288,7 +287,7 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
         c.preContact.position = primitive.position(time);
         c.preContact.velocity = primitive.velocity(time);
         c.preContact.acceleration = primitive.acceleration(time);
-        const ConvexObstacle::Proximity closest = world_->getObstacle(obstacle).closestPoint(c.preContact.position);
+        const Proximity closest = world_->closestPoint(obstacle, c.preContact.position);
         c.point = closest.point;
         c.normal = closest.normal;
     }

@@ -5,78 +5,90 @@
 
 #include "cirrt/collision/World.h"
 
-#include "cirrt/collision/OctomapObstacles.h"
+#include "cirrt/primitive/Format.h"
 
-#include "YamlTree.h"
-
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
-#include <fcl/narrowphase/collision_object.h>
 #include <ompl/util/Exception.h>
 
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
-#include <limits>
-#include <filesystem>
-#include <fstream>
-#include <set>
+#include <algorithm>
 #include <sstream>
 
-namespace
-{
-    /** An FCL object with the obstacle's tight bounding box: FCL bounds a rotated object by the cube around
-        its bounding sphere, which lets the broad phase report many rotated boxes that are far away. */
-    class TightObject : public fcl::CollisionObjectd
-    {
-    public:
-        TightObject(const cirrt::ConvexObstacle &o) : fcl::CollisionObjectd(o.getFclGeometry(), o.getFclTransform())
-        {
-            aabb = fcl::AABBd(o.getBoundingBox().min(), o.getBoundingBox().max());
-        }
-    };
-}  // namespace
-
-struct cirrt::World::Fcl
-{
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
-    fcl::DynamicAABBTreeCollisionManagerd manager;
-};
-
-cirrt::World::World() : fcl_(std::make_unique<Fcl>()) {}
+cirrt::World::World() = default;
 
 cirrt::World::~World() = default;
 
+void cirrt::World::reserveSlot() const
+{
+    if (slots_.size() >= shapeBit - 1)
+        throw ompl::Exception("World: more than " + std::to_string(shapeBit - 1) + " obstacles");
+}
+
 std::size_t cirrt::World::addObstacle(ConvexObstacle obstacle)
 {
-    const std::size_t index = obstacles_.size();
-    auto object = std::make_unique<TightObject>(obstacle);
-    object->setUserData(reinterpret_cast<void *>(index));
-    fcl_->manager.registerObject(object.get());
-    fcl_->objects.push_back(std::move(object));
-    obstacles_.push_back(std::move(obstacle));
+    reserveSlot();
+    const std::size_t index = slots_.size();
+    slots_.push_back(shapeBit | static_cast<std::uint32_t>(shapes_.size()));
+    shapes_.push_back(std::move(obstacle));
+    indexed_.store(false, std::memory_order_relaxed);
     return index;
 }
 
 void cirrt::World::addObstacles(std::vector<ConvexObstacle> obstacles)
 {
-    if (!obstacles_.empty())
+    shapes_.reserve(shapes_.size() + obstacles.size());
+    slots_.reserve(slots_.size() + obstacles.size());
+    for (ConvexObstacle &o : obstacles)
+        addObstacle(std::move(o));
+}
+
+namespace
+{
+    /** The box, checked: finite corners, min < max on every axis. */
+    void checkBox(const Eigen::AlignedBox3d &box, const std::string &name)
     {
-        for (ConvexObstacle &o : obstacles)
-            addObstacle(std::move(o));
-        return;
+        if (!box.min().allFinite() || !box.max().allFinite() || !(box.min().array() < box.max().array()).all())
+            throw ompl::Exception("obstacle '" + name + "': a box needs finite corners with min < max on every " +
+                                  "axis, got min " + cirrt::formatVector(box.min(), 3) + " max " +
+                                  cirrt::formatVector(box.max(), 3));
     }
-    obstacles_ = std::move(obstacles);
-    std::vector<fcl::CollisionObjectd *> objects;
-    objects.reserve(obstacles_.size());
-    fcl_->objects.reserve(obstacles_.size());
-    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+}  // namespace
+
+std::size_t cirrt::World::addBox(const AxisAlignedBox &box, const std::string &name)
+{
+    reserveSlot();
+    const std::size_t index = slots_.size();
+    if (!box.getCenter().allFinite() || !box.getHalfExtents().allFinite() || !(box.getHalfExtents().minCoeff() > 0.0))
+        throw ompl::Exception("obstacle '" + (name.empty() ? "obstacle_" + std::to_string(index) : name) +
+                              "': a box needs a finite centre and positive, finite half extents, got centre " +
+                              formatVector(box.getCenter(), 3) + " half extents " +
+                              formatVector(box.getHalfExtents(), 3));
+    if (!name.empty())
+        names_.addName(index, name);
+    slots_.push_back(static_cast<std::uint32_t>(boxes_.size()));
+    boxes_.push_back(box);
+    indexed_.store(false, std::memory_order_relaxed);
+    return index;
+}
+
+void cirrt::World::addBoxes(const std::vector<Eigen::AlignedBox3d> &boxes, const std::string &prefix)
+{
+    const std::size_t first = slots_.size();
+    if (boxes.size() >= shapeBit - 1 - first)
+        throw ompl::Exception("World: more than " + std::to_string(shapeBit - 1) + " obstacles");
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+        if (!boxes[k].min().allFinite() || !boxes[k].max().allFinite() ||
+            !(boxes[k].min().array() < boxes[k].max().array()).all())
+            checkBox(boxes[k], prefix.empty() ? "obstacle_" + std::to_string(first + k)
+                                              : prefix + "_" + std::to_string(k));
+    boxes_.reserve(boxes_.size() + boxes.size());
+    slots_.reserve(slots_.size() + boxes.size());
+    for (const Eigen::AlignedBox3d &b : boxes)
     {
-        auto object = std::make_unique<TightObject>(obstacles_[i]);
-        object->setUserData(reinterpret_cast<void *>(i));
-        objects.push_back(object.get());
-        fcl_->objects.push_back(std::move(object));
+        slots_.push_back(static_cast<std::uint32_t>(boxes_.size()));
+        boxes_.push_back(AxisAlignedBox::fromBounds(b));
     }
-    fcl_->manager.registerObjects(objects);
+    if (!prefix.empty())
+        names_.addRange(first, boxes.size(), prefix);
+    indexed_.store(false, std::memory_order_relaxed);
 }
 
 void cirrt::World::setBounds(const Eigen::AlignedBox3d &bounds)
@@ -91,313 +103,55 @@ void cirrt::World::setBounds(const Eigen::AlignedBox3d &bounds)
     bounds_ = bounds;
 }
 
-namespace
+std::string cirrt::World::getObstacleName(std::size_t index) const
 {
-    using Node = fcl::detail::NodeBase<fcl::AABBd>;
-
-    bool collect(const Node *node, const fcl::AABBd &box, const std::function<bool(std::size_t)> &visit)
-    {
-        if (node == nullptr || !node->bv.overlap(box))
-            return true;
-        if (node->isLeaf())
-        {
-            const auto *object = static_cast<const fcl::CollisionObjectd *>(node->data);
-            return visit(reinterpret_cast<std::size_t>(object->getUserData()));
-        }
-        return collect(node->children[0], box, visit) && collect(node->children[1], box, visit);
-    }
-}  // namespace
-
-bool cirrt::World::visitBox(const Eigen::AlignedBox3d &box, const std::function<bool(std::size_t)> &visit) const
-{
-    // A read-only walk of FCL's dynamic AABB tree: no query object, no allocation.
-    return collect(fcl_->manager.getTree().getRoot(), fcl::AABBd(box.min(), box.max()), visit);
+    const std::uint32_t s = slots_[index];
+    return (s & shapeBit) != 0 ? shapes_[s & ~shapeBit].getName() : names_.name(index);
 }
 
-// ---- YAML world files ----
-
-namespace
+std::optional<std::size_t> cirrt::World::findObstacle(const std::string &name) const
 {
-    /** Where a value sits in the file, for error messages: "tunnel.yaml: obstacle 2 (top_wall)". */
-    struct Where
-    {
-        std::string text;
-
-        [[noreturn]] void fail(const std::string &key, const std::string &what) const
-        {
-            throw ompl::Exception(text + ": key '" + key + "': " + what);
-        }
-    };
-
-    std::string describe(const cirrt::yaml::Node &node)
-    {
-        if (!node.IsDefined() || node.IsNull())
-            return "nothing";
-        if (node.IsScalar())
-            return "'" + node.Scalar() + "'";
-        return node.IsSequence() ? "a list" : "a map";
-    }
-
-    double number(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
-    {
-        if (!node.IsDefined() || !node.IsScalar())
-            where.fail(key, "expected a number, got " + describe(node));
-        const std::string text = node.Scalar();
-        double value = 0.0;
-        if (text == ".inf" || text == "+.inf" || text == "-.inf" || text == ".nan" || text == ".Inf" ||
-            text == "-.Inf" || text == ".NaN")
-            value = std::numeric_limits<double>::infinity();  // YAML's infinities and NaN: not finite
-        else
-        {
-            char *end = nullptr;
-            value = text.empty() || std::isspace(static_cast<unsigned char>(text[0])) ? 0.0 : std::strtod(text.c_str(), &end);
-            if (end == nullptr || *end != '\0' || end == text.c_str())
-                where.fail(key, "expected a number, got " + describe(node));
-        }
-        if (!std::isfinite(value))
-            where.fail(key, "expected a finite number, got " + describe(node));
-        return value;
-    }
-
-    Eigen::Vector3d vector3(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
-    {
-        if (!node.IsDefined() || !node.IsSequence() || node.size() != 3)
-            where.fail(key, "expected a list of 3 numbers, got " +
-                                (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
-        return {number(node[0], where, key + "[0]"), number(node[1], where, key + "[1]"),
-                number(node[2], where, key + "[2]")};
-    }
-
-    cirrt::yaml::Node requireMap(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
-    {
-        if (!node.IsMap())
-            where.fail(key, "expected a map, got " + describe(node));
-        return node;
-    }
-
-    void onlyKeys(const cirrt::yaml::Node &map, const std::set<std::string> &allowed, const Where &where,
-                  const std::string &prefix)
-    {
-        std::set<std::string> seen;
-        for (const auto &entry : map.entries())
-        {
-            if (!entry.first.IsScalar())
-                where.fail(prefix + "<key>", "keys must be plain names, got " + describe(entry.first) + " as a key");
-            const std::string key = entry.first.Scalar();
-            if (!seen.insert(key).second)
-                where.fail(prefix + key, "given twice");
-            if (!allowed.count(key))
-            {
-                std::string list;
-                for (const auto &a : allowed)
-                    list += (list.empty() ? "" : ", ") + a;
-                where.fail(prefix + key, "unknown key (expected one of: " + list + ")");
-            }
-        }
-    }
-
-    cirrt::yaml::Node required(const cirrt::yaml::Node &map, const std::string &name, const Where &where, const std::string &prefix)
-    {
-        const cirrt::yaml::Node node = map[name];
-        if (!node.IsDefined())
-            where.fail(prefix + name, "missing");
-        return node;
-    }
-
-    /** The entry's "name" (or \e fallback), added to \e where for the messages that follow. */
-    std::string entryName(const cirrt::yaml::Node &item, const std::string &fallback, Where &where)
-    {
-        std::string name = fallback;
-        if (item["name"].IsDefined())
-        {
-            if (!item["name"].IsScalar())
-                where.fail("name", "expected a string, got " + describe(item["name"]));
-            name = item["name"].Scalar();
-        }
-        where.text += " (" + name + ")";
-        return name;
-    }
-
-    cirrt::ConvexObstacle parseObstacle(const cirrt::yaml::Node &item, std::size_t index, const std::string &source)
-    {
-        Where where{source + ": obstacle " + std::to_string(index)};
-        if (!item.IsMap())
-            where.fail("obstacles[" + std::to_string(index) + "]", "expected a map, got " + describe(item));
-        const std::string name = entryName(item, "obstacle_" + std::to_string(index), where);
-        onlyKeys(item, {"name", "box", "sphere", "convex"}, where, "");
-        const int kinds = item["box"].IsDefined() + item["sphere"].IsDefined() + item["convex"].IsDefined();
-        if (kinds != 1)
-            where.fail("box|sphere|convex",
-                       kinds == 0 ? "missing: each obstacle needs one shape" : "more than one shape in one obstacle");
-        if (item["box"].IsDefined())
-        {
-            const cirrt::yaml::Node box = requireMap(item["box"], where, "box");
-            onlyKeys(box, {"center", "size", "rpy"}, where, "box.");
-            const Eigen::Vector3d center = vector3(required(box, "center", where, "box."), where, "box.center");
-            const Eigen::Vector3d size = vector3(required(box, "size", where, "box."), where, "box.size");
-            for (int i = 0; i < 3; ++i)
-                if (!(size[i] > 0.0))
-                    where.fail("box.size[" + std::to_string(i) + "]",
-                               "must be positive, got " + std::to_string(size[i]));
-            const Eigen::Vector3d rpy =
-                box["rpy"].IsDefined() ? vector3(box["rpy"], where, "box.rpy") : Eigen::Vector3d::Zero();
-            return cirrt::ConvexObstacle::box(name, center, size, rpy);
-        }
-        if (item["sphere"].IsDefined())
-        {
-            const cirrt::yaml::Node sphere = requireMap(item["sphere"], where, "sphere");
-            onlyKeys(sphere, {"center", "radius"}, where, "sphere.");
-            const Eigen::Vector3d center =
-                vector3(required(sphere, "center", where, "sphere."), where, "sphere.center");
-            const double radius = number(required(sphere, "radius", where, "sphere."), where, "sphere.radius");
-            if (!(radius > 0.0))
-                where.fail("sphere.radius", "must be positive, got " + std::to_string(radius));
-            return cirrt::ConvexObstacle::sphere(name, center, radius);
-        }
-        const cirrt::yaml::Node convex = requireMap(item["convex"], where, "convex");
-        onlyKeys(convex, {"vertices"}, where, "convex.");
-        const cirrt::yaml::Node list = required(convex, "vertices", where, "convex.");
-        if (!list.IsSequence() || list.size() < 4)
-            where.fail("convex.vertices",
-                       "expected a list of at least 4 non-coplanar vertices, got " +
-                           (list.IsSequence() ? "a list of " + std::to_string(list.size()) : describe(list)));
-        std::vector<Eigen::Vector3d> vertices;
-        const std::vector<cirrt::yaml::Node> points = list.children();
-        for (std::size_t k = 0; k < points.size(); ++k)
-            vertices.push_back(vector3(points[k], where, "convex.vertices[" + std::to_string(k) + "]"));
-        try
-        {
-            return cirrt::ConvexObstacle::hull(name, vertices);
-        }
-        catch (const ompl::Exception &e)
-        {
-            where.fail("convex.vertices", e.what());
-        }
-    }
-
-    /** The merged boxes of an OctoMap as obstacles named <prefix>_<k>, appended to \e out. */
-    void addOctomapBoxes(std::vector<cirrt::ConvexObstacle> &out, const cirrt::OctomapObstacles &map,
-                         const std::string &prefix)
-    {
-        for (std::size_t k = 0; k < map.boxes.size(); ++k)
-            out.push_back(cirrt::ConvexObstacle::box(prefix + "_" + std::to_string(k), map.boxes[k].center(),
-                                                     map.boxes[k].sizes()));
-    }
-
-    /** An obstacle entry {octomap: {file: map.bt, unknown: free|occupied, bounds: {min, max}}, name: ..}: the
-        map's boxes, the file relative to the world file's folder. */
-    void addOctomapEntry(std::vector<cirrt::ConvexObstacle> &out, const cirrt::yaml::Node &item, std::size_t index,
-                         const std::string &source)
-    {
-        Where where{source + ": obstacle " + std::to_string(index)};
-        onlyKeys(item, {"name", "octomap"}, where, "");
-        const std::string name = entryName(item, "octomap_" + std::to_string(index), where);
-        const cirrt::yaml::Node map = requireMap(item["octomap"], where, "octomap");
-        onlyKeys(map, {"file", "unknown", "bounds"}, where, "octomap.");
-        const cirrt::yaml::Node file = required(map, "file", where, "octomap.");
-        if (!file.IsScalar() || file.Scalar().empty())
-            where.fail("octomap.file", "expected a file name, got " + describe(file));
-        std::filesystem::path path(file.Scalar());
-        if (path.is_relative())
-            path = std::filesystem::path(source).parent_path() / path;
-        cirrt::OctomapSettings settings;
-        if (map["unknown"].IsDefined())
-        {
-            const std::string unknown = map["unknown"].IsScalar() ? map["unknown"].Scalar() : "";
-            if (unknown != "free" && unknown != "occupied")
-                where.fail("octomap.unknown", "expected free or occupied, got " + describe(map["unknown"]));
-            settings.unknownOccupied = unknown == "occupied";
-        }
-        if (map["bounds"].IsDefined())
-        {
-            const cirrt::yaml::Node bounds = requireMap(map["bounds"], where, "octomap.bounds");
-            onlyKeys(bounds, {"min", "max"}, where, "octomap.bounds.");
-            const Eigen::Vector3d lo =
-                vector3(required(bounds, "min", where, "octomap.bounds."), where, "octomap.bounds.min");
-            const Eigen::Vector3d hi =
-                vector3(required(bounds, "max", where, "octomap.bounds."), where, "octomap.bounds.max");
-            if (!(lo.array() < hi.array()).all())
-                where.fail("octomap.bounds", "min must be below max on every axis");
-            settings.bounds = Eigen::AlignedBox3d(lo, hi);
-        }
-        else if (settings.unknownOccupied)
-            where.fail("octomap.bounds", "missing: unknown: occupied needs the bounds to fill");
-        try
-        {
-            addOctomapBoxes(out, cirrt::readOctomap(path.lexically_normal().string(), settings), name);
-        }
-        catch (const ompl::Exception &e)
-        {
-            where.fail("octomap.file", e.what());
-        }
-    }
-}  // namespace
-
-std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const std::string &source)
-{
-    std::unique_ptr<cirrt::yaml::Document> document;
-    try
-    {
-        document = std::make_unique<cirrt::yaml::Document>(yaml);
-    }
-    catch (const cirrt::yaml::SyntaxError &e)
-    {
-        throw ompl::Exception(source + ": line " + std::to_string(e.line) + ": not valid YAML: " + e.what());
-    }
-    const cirrt::yaml::Node root = document->root();
-    const Where top{source};
-    if (!root.IsMap())
-        throw ompl::Exception(source + ": expected a map with the keys 'bounds' and 'obstacles', got " +
-                              describe(root));
-    onlyKeys(root, {"bounds", "obstacles"}, top, "");
-    auto world = std::make_shared<World>();
-    if (root["bounds"].IsDefined())
-    {
-        const cirrt::yaml::Node bounds = requireMap(root["bounds"], top, "bounds");
-        onlyKeys(bounds, {"min", "max"}, top, "bounds.");
-        const Eigen::Vector3d lo = vector3(required(bounds, "min", top, "bounds."), top, "bounds.min");
-        const Eigen::Vector3d hi = vector3(required(bounds, "max", top, "bounds."), top, "bounds.max");
-        for (int i = 0; i < 3; ++i)
-            if (!(lo[i] < hi[i]))
-                top.fail("bounds", "min must be below max on every axis, axis " + std::to_string(i) + " has " +
-                                       std::to_string(lo[i]) + " >= " + std::to_string(hi[i]));
-        world->setBounds(Eigen::AlignedBox3d(lo, hi));
-    }
-    const cirrt::yaml::Node obstacles = root["obstacles"];
-    if (obstacles.IsDefined() && !obstacles.IsNull())
-    {
-        if (!obstacles.IsSequence())
-            top.fail("obstacles", "expected a list, got " + describe(obstacles));
-        const std::vector<cirrt::yaml::Node> items = obstacles.children();
-        std::vector<ConvexObstacle> all;
-        all.reserve(items.size());
-        for (std::size_t i = 0; i < items.size(); ++i)
-            if (items[i].IsMap() && items[i]["octomap"].IsDefined())
-                addOctomapEntry(all, items[i], i, source);
-            else
-                all.push_back(parseObstacle(items[i], i, source));
-        world->addObstacles(std::move(all));
-    }
-    world->fcl_->manager.setup();
-    return world;
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < slots_.size() && !best; ++i)  // the shapes' own names
+        if ((slots_[i] & shapeBit) != 0 && shapes_[slots_[i] & ~shapeBit].getName() == name)
+            best = i;
+    std::vector<std::size_t> candidates;
+    names_.candidates(name, candidates);
+    for (const std::size_t i : candidates)
+        if (i < slots_.size() && (!best || i < *best) && (slots_[i] & shapeBit) == 0 && names_.name(i) == name)
+            best = i;
+    return best;
 }
 
-std::shared_ptr<cirrt::World> cirrt::World::load(const std::string &path)
+cirrt::ConvexObstacle cirrt::World::getObstacle(std::size_t index) const
 {
-    const std::string extension = std::filesystem::path(path).extension().string();
-    if (extension == ".bt" || extension == ".ot")
-    {
-        auto world = std::make_shared<World>();
-        std::vector<ConvexObstacle> boxes;
-        addOctomapBoxes(boxes, readOctomap(path), std::filesystem::path(path).stem().string());
-        world->addObstacles(std::move(boxes));
-        world->fcl_->manager.setup();
-        return world;
-    }
-    std::ifstream in(path);
-    if (!in)
-        throw ompl::Exception(path + ": cannot open the world file");
-    std::stringstream text;
-    text << in.rdbuf();
-    return parse(text.str(), path);
+    const std::uint32_t s = slots_[index];
+    if ((s & shapeBit) != 0)
+        return shapes_[s & ~shapeBit];
+    const AxisAlignedBox &b = boxes_[s];
+    return ConvexObstacle::box(names_.name(index), b.getCenter(), 2.0 * b.getHalfExtents());
+}
+
+void cirrt::World::buildIndex() const
+{
+    const std::lock_guard<std::mutex> lock(indexMutex_);
+    if (indexed_.load(std::memory_order_relaxed))
+        return;
+    std::vector<BoxTree::Item> items;
+    items.reserve(slots_.size());
+    for (std::size_t i = 0; i < slots_.size(); ++i)
+        items.push_back(BoxTree::makeItem(getBoundingBox(i), static_cast<std::uint32_t>(i)));
+    tree_ = BoxTree(std::move(items));
+    indexed_.store(true, std::memory_order_release);
+}
+
+std::size_t cirrt::World::memoryBytes() const
+{
+    std::size_t bytes = boxes_.capacity() * sizeof(AxisAlignedBox) + slots_.capacity() * sizeof(std::uint32_t) +
+                        shapes_.capacity() * sizeof(ConvexObstacle) + tree_.memoryBytes();
+    for (const ConvexObstacle &o : shapes_)
+        bytes += o.getName().capacity() + o.getVertices().capacity() * sizeof(Eigen::Vector3d) +
+                 o.getPlanes().capacity() * sizeof(Eigen::Vector4d) +
+                 o.getTriangles().capacity() * sizeof(Eigen::Vector3i);
+    return bytes;
 }

@@ -1238,7 +1238,7 @@ bool cirrt::CIRRTstar::adoptChain(const std::vector<Waypoint> &chain)
         std::optional<TrajectoryCollision> collision;
         if (chain[k].collision)
             collision = TrajectoryCollision{chain[k].time, chain[k].point, chain[k].normal, chain[k].state,
-                                            chain[k].post, world.getObstacle(chain[k].obstacle).getName()};
+                                            chain[k].post, world.getObstacleName(chain[k].obstacle)};
         trajectory.append(chain[k - 1].time, TrajectoryRefiner::segment(chain, k), collision);
     }
     if (!trajectory.check())
@@ -1404,7 +1404,7 @@ cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const
             c.normal = to.normal;
             c.before = to.state;
             c.after = to.post;
-            c.obstacle = world.getObstacle(to.obstacle).getName();
+            c.obstacle = world.getObstacleName(to.obstacle);
             collision = c;
         }
         trajectory->append(from.time, connect(from.departure(), from.time, to.state, to.time, to.constraint),

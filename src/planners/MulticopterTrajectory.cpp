@@ -41,13 +41,10 @@ namespace
     {
         const cirrt::RapidCollisionDetector &detector = validator.getDetector();
         const cirrt::World &world = *detector.getWorld();
-        const cirrt::ConvexObstacle *obstacle = nullptr;
-        for (std::size_t i = 0; i < world.getObstacleCount() && obstacle == nullptr; ++i)
-            if (world.getObstacle(i).getName() == c.obstacle)
-                obstacle = &world.getObstacle(i);
-        if (obstacle == nullptr)
+        const std::optional<std::size_t> obstacle = world.findObstacle(c.obstacle);
+        if (!obstacle)
             return false;
-        const cirrt::ConvexObstacle::Proximity closest = obstacle->closestPoint(c.before.position);
+        const cirrt::Proximity closest = world.closestPoint(*obstacle, c.before.position);
         const double gap = closest.distance - detector.getVehicleRadius();
         const double reach = 2.0 * detector.getTimeTolerance() * c.before.velocity.norm() + 1e-6;
         if (!(gap >= -1e-6 && gap <= reach) || !(c.before.velocity.dot(c.normal) < 0.0))

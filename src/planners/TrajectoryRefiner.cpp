@@ -135,7 +135,7 @@ bool cirrt::TrajectoryRefiner::slideContact(Waypoint &w, const Eigen::Vector3d &
     // still at contact distance (within what the detector's time tolerance allows at its speed) and moving into it
     w.state.position += move - move.dot(w.normal) * w.normal;
     const RapidCollisionDetector &detector = validator_->getDetector();
-    const ConvexObstacle::Proximity closest = detector.getWorld()->getObstacle(w.obstacle).closestPoint(w.state.position);
+    const Proximity closest = detector.getWorld()->closestPoint(w.obstacle, w.state.position);
     const double gap = closest.distance - detector.getVehicleRadius();
     if (!(gap >= 0.0 && gap <= detector.getTimeTolerance() * w.state.velocity.norm()) ||
         !((closest.normal - w.normal).norm() < 1e-9) || !(w.state.velocity.dot(w.normal) < 0.0))

@@ -6,6 +6,8 @@
 #ifndef CIRRT_COLLISION_CONVEX_OBSTACLE_
 #define CIRRT_COLLISION_CONVEX_OBSTACLE_
 
+#include "cirrt/collision/Proximity.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -55,17 +57,7 @@ namespace cirrt
         static ConvexObstacle hull(const std::string &name, const std::vector<Eigen::Vector3d> &vertices);
 
         /** \brief The obstacle surface nearest to a position. */
-        struct Proximity
-        {
-            /** \brief The nearest point of the obstacle's surface. */
-            Eigen::Vector3d point;
-            /** \brief The outward unit normal there: towards the position when it is outside; for a position
-                inside, the normal of the surface it is nearest to. */
-            Eigen::Vector3d normal;
-            /** \brief Signed distance from the surface: positive outside, negative (minus the penetration depth)
-                inside. */
-            double distance;
-        };
+        using Proximity = cirrt::Proximity;
 
         /** \brief The surface point nearest to \e x (exact for boxes and spheres, FCL's GJK for hulls outside,
             the nearest facet plane for hulls inside). */
