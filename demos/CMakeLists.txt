@@ -83,6 +83,15 @@ target_include_directories(make_room_map SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(make_room_map PRIVATE ${OCTOMAP_LIBRARIES} Eigen3::Eigen)
 target_compile_options(make_room_map PRIVATE ${CIRRT_WARNINGS})
 
+# the noisy sensor map of benchmark_configs/hall.cfg (make_room_map --scene hall): made by the build into the
+# source tree's benchmark_configs/ (about 1 MB, 8 s; not committed), again only when the program's source changes
+set(hall_map ${PROJECT_SOURCE_DIR}/benchmark_configs/hall.bt)
+add_custom_command(OUTPUT ${hall_map}
+    COMMAND make_room_map ${hall_map} --scene hall
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_room_map.cpp
+    COMMENT "Scanning the hall of benchmark_configs/hall.cfg (demos/make_room_map --scene hall)")
+add_custom_target(hall_map ALL DEPENDS ${hall_map})
+
 if(CIRRT_BUILD_TESTS)
     # the committed map is the one the program makes (byte for byte), and the room's CI plan bounces off its voxels
     add_test(NAME MakeRoomMap.RebuildsTheCommittedMap

@@ -12,41 +12,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 namespace
 {
-    /** Cells ordered by z, then y, then x: the order mergeCells() grows boxes in. */
-    bool zyxLess(const Eigen::Vector3i &a, const Eigen::Vector3i &b)
-    {
-        if (a.z() != b.z())
-            return a.z() < b.z();
-        if (a.y() != b.y())
-            return a.y() < b.y();
-        return a.x() < b.x();
-    }
-
-    /** The sorted cells and which are covered by a box already. */
+    /** The sorted cells (by z, then y, then x: the order mergeCells() grows boxes in) as 64-bit keys, 21 bits an
+        axis with x lowest, so that the cell after (x, y, z) along x has the next key; and which cells are covered
+        by a box already. Lookups gallop forward from the cell being grown, whose neighbours all come after it. */
     class CellSet
     {
     public:
-        explicit CellSet(std::vector<Eigen::Vector3i> cells) : cells_(std::move(cells))
+        static constexpr int bits = 21;
+        static constexpr int offset = 1 << (bits - 1);
+
+        explicit CellSet(const std::vector<Eigen::Vector3i> &cells)
         {
-            std::sort(cells_.begin(), cells_.end(), zyxLess);
-            cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
-            taken_.assign(cells_.size(), 0);
+            keys_.reserve(cells.size());
+            for (const Eigen::Vector3i &c : cells)
+            {
+                if ((c.array() < -offset).any() || (c.array() >= offset).any())
+                    throw ompl::Exception("mergeCells: cell (" + std::to_string(c.x()) + ", " + std::to_string(c.y()) +
+                                          ", " + std::to_string(c.z()) + ") is outside [-2^20, 2^20) on an axis");
+                keys_.push_back(key(c));
+            }
+            std::sort(keys_.begin(), keys_.end());
+            keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+            taken_.assign(keys_.size(), 0);
+        }
+
+        static std::uint64_t key(const Eigen::Vector3i &c)
+        {
+            return (static_cast<std::uint64_t>(c.z() + offset) << (2 * bits)) |
+                   (static_cast<std::uint64_t>(c.y() + offset) << bits) | static_cast<std::uint64_t>(c.x() + offset);
+        }
+
+        static Eigen::Vector3i cell(std::uint64_t k)
+        {
+            const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
+            return {static_cast<int>(k & mask) - offset, static_cast<int>((k >> bits) & mask) - offset,
+                    static_cast<int>(k >> (2 * bits)) - offset};
         }
 
         std::size_t size() const
         {
-            return cells_.size();
+            return keys_.size();
         }
 
-        const Eigen::Vector3i &at(std::size_t i) const
+        std::uint64_t at(std::size_t i) const
         {
-            return cells_[i];
+            return keys_[i];
         }
 
         bool taken(std::size_t i) const
@@ -54,36 +71,44 @@ namespace
             return taken_[i] != 0;
         }
 
-        /** The cell is one of the set and not covered yet. */
-        bool free(const Eigen::Vector3i &c) const
+        /** The position of the first key >= \e k at or after \e from (size() if none). */
+        std::size_t find(std::uint64_t k, std::size_t from) const
         {
-            const auto it = std::lower_bound(cells_.begin(), cells_.end(), c, zyxLess);
-            return it != cells_.end() && *it == c && taken_[static_cast<std::size_t>(it - cells_.begin())] == 0;
+            std::size_t step = 1, lo = from, hi = from;
+            while (hi < keys_.size() && keys_[hi] < k)
+            {
+                lo = hi + 1;
+                hi = from + step;
+                step *= 2;
+            }
+            hi = std::min(hi, keys_.size());
+            return static_cast<std::size_t>(std::lower_bound(keys_.begin() + static_cast<std::ptrdiff_t>(lo),
+                                                             keys_.begin() + static_cast<std::ptrdiff_t>(hi), k) -
+                                            keys_.begin());
         }
 
-        bool freeBox(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi) const
+        /** True when the \e length cells from key \e k along x are all in the set and free; \e from: a position
+            at or before them, moved to the first of them. */
+        bool freeRun(std::uint64_t k, int length, std::size_t &from) const
         {
-            for (int z = lo.z(); z <= hi.z(); ++z)
-                for (int y = lo.y(); y <= hi.y(); ++y)
-                    for (int x = lo.x(); x <= hi.x(); ++x)
-                        if (!free({x, y, z}))
-                            return false;
+            from = find(k, from);
+            if (from + static_cast<std::size_t>(length) > keys_.size())
+                return false;
+            for (int x = 0; x < length; ++x)
+                if (keys_[from + x] != k + static_cast<std::uint64_t>(x) || taken_[from + x] != 0)
+                    return false;
             return true;
         }
 
-        void take(const Eigen::Vector3i &lo, const Eigen::Vector3i &hi)
+        /** Mark \e length cells from position \e at as covered. */
+        void take(std::size_t at, int length)
         {
-            for (int z = lo.z(); z <= hi.z(); ++z)
-                for (int y = lo.y(); y <= hi.y(); ++y)
-                {
-                    auto it = std::lower_bound(cells_.begin(), cells_.end(), Eigen::Vector3i(lo.x(), y, z), zyxLess);
-                    for (int x = lo.x(); x <= hi.x(); ++x, ++it)
-                        taken_[static_cast<std::size_t>(it - cells_.begin())] = 1;
-                }
+            std::fill(taken_.begin() + static_cast<std::ptrdiff_t>(at),
+                      taken_.begin() + static_cast<std::ptrdiff_t>(at) + length, 1);
         }
 
     private:
-        std::vector<Eigen::Vector3i> cells_;
+        std::vector<std::uint64_t> keys_;
         std::vector<char> taken_;
     };
 
@@ -192,20 +217,47 @@ namespace
 
 std::vector<cirrt::CellBox> cirrt::mergeCells(std::vector<Eigen::Vector3i> cells)
 {
-    CellSet set(std::move(cells));
+    CellSet set(cells);
+    cells = {};
     std::vector<CellBox> boxes;
+    std::vector<std::size_t> rows, layer;  // the position of each row of the box grown, of the next layer
     for (std::size_t i = 0; i < set.size(); ++i)
     {
         if (set.taken(i))
             continue;
-        Eigen::Vector3i lo = set.at(i), hi = lo;
-        while (set.free({hi.x() + 1, lo.y(), lo.z()}))
-            ++hi.x();
-        while (set.freeBox({lo.x(), hi.y() + 1, lo.z()}, {hi.x(), hi.y() + 1, lo.z()}))
+        const std::uint64_t k0 = set.at(i);
+        const Eigen::Vector3i lo = CellSet::cell(k0);
+        Eigen::Vector3i hi = lo;
+        // along x: the cells that follow in the set
+        int length = 1;
+        while (i + static_cast<std::size_t>(length) < set.size() && set.at(i + length) == k0 + length &&
+               !set.taken(i + length))
+            ++length;
+        hi.x() = lo.x() + length - 1;
+        // along y: while the whole next row is free
+        rows.assign(1, i);
+        for (std::size_t at = i; set.freeRun(CellSet::key({lo.x(), hi.y() + 1, lo.z()}), length, at);)
+        {
             ++hi.y();
-        while (set.freeBox({lo.x(), lo.y(), hi.z() + 1}, {hi.x(), hi.y(), hi.z() + 1}))
+            rows.push_back(at);
+        }
+        // along z: while the whole next layer is free
+        for (std::size_t at = i;;)
+        {
+            layer.clear();
+            bool free = true;
+            for (int y = lo.y(); y <= hi.y() && free; ++y)
+            {
+                free = set.freeRun(CellSet::key({lo.x(), y, hi.z() + 1}), length, at);
+                layer.push_back(at);
+            }
+            if (!free)
+                break;
             ++hi.z();
-        set.take(lo, hi);
+            rows.insert(rows.end(), layer.begin(), layer.end());
+        }
+        for (const std::size_t row : rows)
+            set.take(row, length);
         boxes.push_back({lo, hi});
     }
     return boxes;
@@ -246,6 +298,14 @@ cirrt::OctomapObstacles cirrt::readOctomap(const std::string &path, const Octoma
         if (total > settings.maxCells)
             fail(path, "the occupied space is more than " + std::to_string(settings.maxCells) +
                            " cells at the resolution " + formatNumber(res) + " m (OctomapSettings::maxCells)");
+        if (n == 1)  // a leaf at the finest resolution: its key is its cell
+        {
+            const octomap::OcTreeKey &k = it.getKey();
+            const Eigen::Vector3i cell(k[0], k[1], k[2]);
+            if (inside(cell))
+                cells.push_back(cell);
+            continue;
+        }
         const octomap::point3d c = it.getCoordinate();
         const octomap::OcTreeKey k0 = tree->coordToKey(c.x() - size / 2 + res / 2, c.y() - size / 2 + res / 2,
                                                        c.z() - size / 2 + res / 2);

@@ -105,14 +105,12 @@ struct cirrt::RapidCollisionDetector::Search
     bool gather(const Eigen::AlignedBox3d &box, Candidates &out) const
     {
         out.clear();
-        return world.visitBox(box,
-                              [&out](std::size_t i)
-                              {
-                                  if (out.size() == maxCandidates)
-                                      return false;
-                                  out.push_back(i);
-                                  return true;
-                              });
+        return world.visitBoxUpTo(box, maxCandidates,
+                                  [&out](std::size_t i)
+                                  {
+                                      out.push_back(i);
+                                      return true;
+                                  });
     }
 
     /** Free, or Contact (time and obstacle set), or Indeterminate, over [ts, tf] against \e candidates (null:

@@ -18,22 +18,45 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <charconv>
+#include <initializer_list>
 #include <limits>
-#include <set>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace
 {
-    /** Where a value sits in the file, for error messages: "tunnel.yaml: obstacle 2 (top_wall)". */
+    /** Where a value sits in the file, for error messages: "tunnel.yaml: obstacle 2 (top_wall)"; the text is
+        made only for a message (a world file may hold 10^6 obstacles). */
     struct Where
     {
-        std::string text;
+        const std::string &source;
+        /** The obstacle's index in the file, if the value is in one. */
+        std::optional<std::size_t> obstacle;
+        /** The obstacle's name, once known. */
+        std::string name;
 
-        [[noreturn]] void fail(const std::string &key, const std::string &what) const
+        [[noreturn]] void fail(std::string_view key, const std::string &what) const
         {
-            throw ompl::Exception(text + ": key '" + key + "': " + what);
+            std::string text = source;
+            if (obstacle)
+            {
+                text += ": obstacle " + std::to_string(*obstacle);
+                if (!name.empty())
+                    text += " (" + name + ")";
+            }
+            throw ompl::Exception(text + ": key '" + std::string(key) + "': " + what);
         }
     };
+
+    std::string join(std::string_view a, std::string_view b)
+    {
+        std::string s(a);
+        s += b;
+        return s;
+    }
 
     std::string describe(const cirrt::yaml::Node &node)
     {
@@ -44,69 +67,94 @@ namespace
         return node.IsSequence() ? "a list" : "a map";
     }
 
-    double number(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
+    /** A number as strtod() reads it (the slow path of number(): a leading '+', hexadecimal), or false. */
+    bool strtodNumber(std::string_view view, double &value)
     {
+        const std::string text(view);
+        if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+            return false;
+        char *end = nullptr;
+        value = std::strtod(text.c_str(), &end);
+        return end != text.c_str() && *end == '\0';
+    }
+
+    /** The finite number \e node holds; \e key (with [element] if element >= 0) names it in messages. */
+    double number(const cirrt::yaml::Node &node, const Where &where, std::string_view key, int element = -1)
+    {
+        const auto fail = [&](const std::string &what)
+        { where.fail(element < 0 ? std::string(key) : join(key, "[" + std::to_string(element) + "]"), what); };
         if (!node.IsDefined() || !node.IsScalar())
-            where.fail(key, "expected a number, got " + describe(node));
-        const std::string text = node.Scalar();
+            fail("expected a number, got " + describe(node));
+        const std::string_view text = node.ScalarView();
         double value = 0.0;
         if (text == ".inf" || text == "+.inf" || text == "-.inf" || text == ".nan" || text == ".Inf" ||
             text == "-.Inf" || text == ".NaN")
             value = std::numeric_limits<double>::infinity();  // YAML's infinities and NaN: not finite
         else
         {
-            char *end = nullptr;
-            value = text.empty() || std::isspace(static_cast<unsigned char>(text[0])) ? 0.0 : std::strtod(text.c_str(), &end);
-            if (end == nullptr || *end != '\0' || end == text.c_str())
-                where.fail(key, "expected a number, got " + describe(node));
+            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if ((error != std::errc() || end != text.data() + text.size()) && !strtodNumber(text, value))
+                fail("expected a number, got " + describe(node));
         }
         if (!std::isfinite(value))
-            where.fail(key, "expected a finite number, got " + describe(node));
+            fail("expected a finite number, got " + describe(node));
         return value;
     }
 
-    Eigen::Vector3d vector3(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
+    Eigen::Vector3d vector3(const cirrt::yaml::Node &node, const Where &where, std::string_view key)
     {
         if (!node.IsDefined() || !node.IsSequence() || node.size() != 3)
             where.fail(key, "expected a list of 3 numbers, got " +
                                 (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
-        return {number(node[0], where, key + "[0]"), number(node[1], where, key + "[1]"),
-                number(node[2], where, key + "[2]")};
+        return {number(node[0], where, key, 0), number(node[1], where, key, 1), number(node[2], where, key, 2)};
     }
 
-    cirrt::yaml::Node requireMap(const cirrt::yaml::Node &node, const Where &where, const std::string &key)
+    cirrt::yaml::Node requireMap(const cirrt::yaml::Node &node, const Where &where, std::string_view key)
     {
         if (!node.IsMap())
             where.fail(key, "expected a map, got " + describe(node));
         return node;
     }
 
-    void onlyKeys(const cirrt::yaml::Node &map, const std::set<std::string> &allowed, const Where &where,
-                  const std::string &prefix)
+    /** Every key of \e map is one of \e allowed (at most 16), and none is given twice. */
+    void onlyKeys(const cirrt::yaml::Node &map, std::initializer_list<std::string_view> allowed, const Where &where,
+                  std::string_view prefix)
     {
-        std::set<std::string> seen;
-        for (const auto &entry : map.entries())
-        {
-            if (!entry.first.IsScalar())
-                where.fail(prefix + "<key>", "keys must be plain names, got " + describe(entry.first) + " as a key");
-            const std::string key = entry.first.Scalar();
-            if (!seen.insert(key).second)
-                where.fail(prefix + key, "given twice");
-            if (!allowed.count(key))
+        unsigned int seen = 0;
+        map.forEachEntry(
+            [&](const cirrt::yaml::Node &key, const cirrt::yaml::Node &)
             {
+                if (!key.IsScalar())
+                    where.fail(join(prefix, "<key>"),
+                               "keys must be plain names, got " + describe(key) + " as a key");
+                const std::string_view name = key.ScalarView();
+                unsigned int bit = 1;
+                for (const std::string_view a : allowed)
+                {
+                    if (a == name)
+                    {
+                        if ((seen & bit) != 0)
+                            where.fail(join(prefix, name), "given twice");
+                        seen |= bit;
+                        return;
+                    }
+                    bit <<= 1;
+                }
+                std::vector<std::string_view> sorted(allowed);
+                std::sort(sorted.begin(), sorted.end());
                 std::string list;
-                for (const auto &a : allowed)
-                    list += (list.empty() ? "" : ", ") + a;
-                where.fail(prefix + key, "unknown key (expected one of: " + list + ")");
-            }
-        }
+                for (const std::string_view a : sorted)
+                    list += (list.empty() ? "" : ", ") + std::string(a);
+                where.fail(join(prefix, name), "unknown key (expected one of: " + list + ")");
+            });
     }
 
-    cirrt::yaml::Node required(const cirrt::yaml::Node &map, const std::string &name, const Where &where, const std::string &prefix)
+    cirrt::yaml::Node required(const cirrt::yaml::Node &map, std::string_view name, const Where &where,
+                               std::string_view prefix)
     {
         const cirrt::yaml::Node node = map[name];
         if (!node.IsDefined())
-            where.fail(prefix + name, "missing");
+            where.fail(join(prefix, name), "missing");
         return node;
     }
 
@@ -114,13 +162,14 @@ namespace
     std::string entryName(const cirrt::yaml::Node &item, const std::string &fallback, Where &where)
     {
         std::string name = fallback;
-        if (item["name"].IsDefined())
+        const cirrt::yaml::Node given = item["name"];
+        if (given.IsDefined())
         {
-            if (!item["name"].IsScalar())
-                where.fail("name", "expected a string, got " + describe(item["name"]));
-            name = item["name"].Scalar();
+            if (!given.IsScalar())
+                where.fail("name", "expected a string, got " + describe(given));
+            name = given.Scalar();
         }
-        where.text += " (" + name + ")";
+        where.name = name;
         return name;
     }
 
@@ -128,7 +177,7 @@ namespace
         others as ConvexObstacle. */
     void addEntry(cirrt::World &world, const cirrt::yaml::Node &item, std::size_t index, const std::string &source)
     {
-        Where where{source + ": obstacle " + std::to_string(index)};
+        Where where{source, index, ""};
         if (!item.IsMap())
             where.fail("obstacles[" + std::to_string(index) + "]", "expected a map, got " + describe(item));
         const std::string name = entryName(item, "obstacle_" + std::to_string(index), where);
@@ -195,7 +244,7 @@ namespace
     void addOctomapEntry(cirrt::World &world, const cirrt::yaml::Node &item, std::size_t index,
                          const std::string &source)
     {
-        Where where{source + ": obstacle " + std::to_string(index)};
+        Where where{source, index, ""};
         onlyKeys(item, {"name", "octomap"}, where, "");
         const std::string name = entryName(item, "octomap_" + std::to_string(index), where);
         const cirrt::yaml::Node map = requireMap(item["octomap"], where, "octomap");
@@ -251,7 +300,7 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
         throw ompl::Exception(source + ": line " + std::to_string(e.line) + ": not valid YAML: " + e.what());
     }
     const cirrt::yaml::Node root = document->root();
-    const Where top{source};
+    const Where top{source, std::nullopt, ""};
     if (!root.IsMap())
         throw ompl::Exception(source + ": expected a map with the keys 'bounds' and 'obstacles', got " +
                               describe(root));

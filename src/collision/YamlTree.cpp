@@ -50,7 +50,7 @@ namespace
     {
         if (e.data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
             return false;
-        const std::string v(reinterpret_cast<const char *>(e.data.scalar.value), e.data.scalar.length);
+        const std::string_view v(reinterpret_cast<const char *>(e.data.scalar.value), e.data.scalar.length);
         return v.empty() || v == "~" || v == "null" || v == "Null" || v == "NULL";
     }
 }  // namespace
@@ -165,6 +165,14 @@ std::string cirrt::yaml::Node::Scalar() const
     return doc_->texts_.substr(item.offset, item.length);
 }
 
+std::string_view cirrt::yaml::Node::ScalarView() const
+{
+    if (!IsScalar())
+        return {};
+    const auto &item = doc_->items_[index_];
+    return std::string_view(doc_->texts_).substr(item.offset, item.length);
+}
+
 std::size_t cirrt::yaml::Node::size() const
 {
     if (IsSequence())
@@ -206,7 +214,7 @@ cirrt::yaml::Node cirrt::yaml::Node::operator[](std::size_t i) const
     return Node(doc_, at);
 }
 
-cirrt::yaml::Node cirrt::yaml::Node::operator[](const std::string &key) const
+cirrt::yaml::Node cirrt::yaml::Node::operator[](std::string_view key) const
 {
     if (!IsMap())
         return Node();
@@ -216,7 +224,7 @@ cirrt::yaml::Node cirrt::yaml::Node::operator[](const std::string &key) const
     {
         const std::size_t value = items[at].end;
         if (items[at].kind == Document::Kind::Scalar && items[at].length == key.size() &&
-            doc_->texts_.compare(items[at].offset, items[at].length, key) == 0)
+            std::string_view(doc_->texts_).substr(items[at].offset, items[at].length) == key)
             return Node(doc_, value);
         at = items[value].end;
     }

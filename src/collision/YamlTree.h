@@ -15,6 +15,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cirrt::yaml
@@ -47,6 +48,8 @@ namespace cirrt::yaml
         bool IsMap() const;
         /** \brief The scalar's text (empty for others). */
         std::string Scalar() const;
+        /** \brief The scalar's text, without a copy (valid as long as the document). */
+        std::string_view ScalarView() const;
         /** \brief Children of a sequence, entries of a map; 0 otherwise. */
         std::size_t size() const;
         /** \brief The i-th element of a sequence (linear in i: iterate with children() over long ones). */
@@ -56,11 +59,20 @@ namespace cirrt::yaml
             return (*this)[static_cast<std::size_t>(i)];
         }
         /** \brief The value of the first entry with this key in a map (undefined if none or not a map). */
-        Node operator[](const std::string &key) const;
+        Node operator[](std::string_view key) const;
+        Node operator[](const std::string &key) const
+        {
+            return (*this)[std::string_view(key)];
+        }
         Node operator[](const char *key) const
         {
-            return (*this)[std::string(key)];
+            return (*this)[std::string_view(key)];
         }
+
+        /** \brief Call \e visit(key, value) for each entry of a map, in order (nothing for other nodes), without
+            allocating. */
+        template <typename Visit>
+        void forEachEntry(Visit &&visit) const;
 
         /** \brief The elements of a sequence (or a map's keys and values alternating), and the entries of a map
             as key, value pairs, in order. */
@@ -116,6 +128,21 @@ namespace cirrt::yaml
         std::vector<Item> items_;
         std::string texts_;
     };
+
+    template <typename Visit>
+    void Node::forEachEntry(Visit &&visit) const
+    {
+        if (!IsMap())
+            return;
+        const auto &items = doc_->items_;
+        std::size_t at = index_ + 1;
+        for (std::size_t k = 0; k + 1 < items[index_].count; k += 2)
+        {
+            const std::size_t value = items[at].end;
+            visit(Node(doc_, at), Node(doc_, value));
+            at = items[value].end;
+        }
+    }
 }  // namespace cirrt::yaml
 
 #endif

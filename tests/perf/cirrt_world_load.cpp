@@ -7,6 +7,9 @@
 //                                      event parser over the whole file
 //   cirrt_world_load isolated OUT.bt N an OctoMap of N voxels at 5 cm of which no two touch (every other cell)
 //   cirrt_world_load boxes OUT.yaml N  a YAML world of N boxes of 5 cm in a 100 m x 100 m x 10 m box
+//   cirrt_world_load kind KIND N       the memory of N obstacles of one kind in a World, in bytes each (the
+//                                      growth of the resident set): box (compact), convex-box (a ConvexObstacle
+//                                      box: the only kind of box before issue 23), sphere, hull (a cube's hull)
 //
 // load and floor print one line: "seconds S peak_kb K obstacles N world_bytes B" (floor: obstacles is the
 // occupied leaves or the YAML events). Exit status 0, 1 on an error, 2 on bad usage.
@@ -24,6 +27,8 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 #include <string>
 #include <sys/resource.h>
 
@@ -90,6 +95,47 @@ namespace
         return events;
     }
 
+    long residentKilobytes()
+    {
+        std::ifstream status("/proc/self/status");
+        std::string line;
+        while (std::getline(status, line))
+            if (line.rfind("VmRSS:", 0) == 0)
+                return std::atol(line.c_str() + 6);
+        return 0;
+    }
+
+    /** Bytes per obstacle of \e n obstacles of \e kind, by the growth of the resident set. */
+    double kindBytes(const std::string &kind, long n)
+    {
+        const long before = residentKilobytes();
+        cirrt::World world;
+        std::mt19937_64 rng(4);
+        std::uniform_real_distribution<double> u(0.0, 100.0);
+        for (long i = 0; i < n; ++i)
+        {
+            const Eigen::Vector3d c(u(rng), u(rng), u(rng)), e(0.05, 0.05, 0.05);
+            if (kind == "box")
+                world.addBox(cirrt::AxisAlignedBox(c, e / 2));
+            else if (kind == "convex-box")
+                world.addObstacle(cirrt::ConvexObstacle::box("obstacle_" + std::to_string(i), c, e));
+            else if (kind == "sphere")
+                world.addObstacle(cirrt::ConvexObstacle::sphere("obstacle_" + std::to_string(i), c, 0.05));
+            else if (kind == "hull")
+            {
+                std::vector<Eigen::Vector3d> corners;
+                for (int k = 0; k < 8; ++k)
+                    corners.push_back(c + Eigen::Vector3d(k & 1, (k >> 1) & 1, (k >> 2) & 1) * 0.05);
+                world.addObstacle(cirrt::ConvexObstacle::hull("obstacle_" + std::to_string(i), corners));
+            }
+            else
+                throw std::invalid_argument("kind: expected box, convex-box, sphere or hull, got '" + kind + "'");
+        }
+        std::vector<std::size_t> found;
+        world.queryBox(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()), found);  // index built
+        return 1024.0 * static_cast<double>(residentKilobytes() - before) / static_cast<double>(n);
+    }
+
     void writeIsolated(const std::string &path, long n)
     {
         octomap::OcTree tree(0.05);
@@ -123,7 +169,8 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const std::string usage = "usage: cirrt_world_load load|floor WORLD | isolated OUT.bt N | boxes OUT.yaml N\n";
+    const std::string usage =
+        "usage: cirrt_world_load load|floor WORLD | isolated OUT.bt N | boxes OUT.yaml N | kind KIND N\n";
     if (argc < 3)
     {
         std::fprintf(stderr, "%s", usage.c_str());
@@ -132,7 +179,7 @@ int main(int argc, char **argv)
     const std::string command = argv[1], path = argv[2];
     try
     {
-        if ((command == "isolated" || command == "boxes") && argc == 4)
+        if ((command == "isolated" || command == "boxes" || command == "kind") && argc == 4)
         {
             const long n = std::atol(argv[3]);
             if (n <= 0)
@@ -140,7 +187,10 @@ int main(int argc, char **argv)
                 std::fprintf(stderr, "cirrt_world_load: N must be a positive count, got '%s'\n", argv[3]);
                 return 2;
             }
-            command == "isolated" ? writeIsolated(path, n) : writeBoxes(path, n);
+            if (command == "kind")
+                std::printf("bytes_per_obstacle %.1f\n", kindBytes(path, n));
+            else
+                command == "isolated" ? writeIsolated(path, n) : writeBoxes(path, n);
             return 0;
         }
         if ((command != "load" && command != "floor") || argc != 3)

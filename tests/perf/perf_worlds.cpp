@@ -95,6 +95,43 @@ namespace
     }
     BENCHMARK(BM_OctomapForestFirstContact);
 
+    /** First contacts of random primitives in the noisy sensor map of hall.cfg (benchmark_configs/hall.bt, made by
+        the build: about 10^6 occupied leaves merged into 3.7 x 10^5 boxes): 1 s rest-to-rest primitives from
+        random places in the hall to up to 1.5 m away on each axis. Issue 23's target: <= 3 us per primitive. */
+    void BM_NoisyHallFirstContact(benchmark::State &state)
+    {
+        const std::string map = std::string(CIRRT_BENCHMARK_CONFIGS) + "/hall.bt";
+        if (!std::filesystem::exists(map))
+        {
+            state.SkipWithError("benchmark_configs/hall.bt is missing: the build makes it");
+            return;
+        }
+        const cirrt::RapidCollisionDetector detector(cirrt::World::load(map), 0.1, 1e-3);
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(0.5, 19.5), z(0.5, 3.5), step(-1.5, 1.5);
+        const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+        std::vector<cirrt::MinimumJerkPrimitive> primitives;
+        for (int i = 0; i < 4096; ++i)
+        {
+            const Eigen::Vector3d a(u(rng), u(rng), z(rng));
+            primitives.emplace_back(a, zero, zero, a + Eigen::Vector3d(step(rng), step(rng), step(rng)), zero, zero,
+                                    1.0);
+        }
+        std::size_t i = 0, contacts = 0;
+        for (auto _ : state)
+        {
+            const auto r = detector.firstContact(primitives[i++ & 4095]);
+            contacts += r.status == cirrt::CollisionStatus::Contact;
+            benchmark::DoNotOptimize(r);
+        }
+        const auto n = static_cast<double>(detector.getPrimitiveCheckCount());
+        state.counters["contact fraction"] = static_cast<double>(contacts) / static_cast<double>(state.iterations());
+        state.counters["boxes"] = static_cast<double>(detector.getWorld()->getObstacleCount());
+        state.counters["obstacles searched"] = static_cast<double>(detector.getObstacleCheckCount()) / n;
+        state.counters["sections"] = static_cast<double>(detector.getSectionCount()) / n;
+    }
+    BENCHMARK(BM_NoisyHallFirstContact);
+
     /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use; the first box
         is centred at (50, 50, 5). */
     const std::string &yamlBoxes()

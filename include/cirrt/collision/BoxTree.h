@@ -18,12 +18,14 @@ namespace cirrt
         World, which finds the obstacles whose bounding boxes meet a query box (the sections of a primitive in
         the rapid collision detector, seed paper Sec. II-B; the ball of a state in the validity checker).
 
-        Built once, top-down: each node splits its boxes at the median of their centres along the longest axis
-        of those centres, down to leaves of at most four boxes. The nodes are stored in depth-first order (a
-        node's first child follows it) with single-precision bounds rounded outwards, 32 bytes a node and
-        28 bytes a box: for 10^6 boxes about 50 MB, against about 300 MB for FCL's dynamic AABB tree with its
-        collision objects. A query never misses a box that meets it; it may report a box that misses it by the
-        rounding of single precision (about 10^-7 of the coordinates), which callers test exactly anyway.
+        Built once, top-down, by the binned surface-area heuristic (Wald, "On fast construction of SAH-based
+        bounding volume hierarchies", 2007) down to leaves of at most eight boxes. A node holds the bounds of its
+        two children (single precision, rounded outwards) and the number of boxes under each: one 64-byte cache
+        line per node visited, and a query that only asks whether more than k boxes meet it (collect()) stops
+        at the first child that lies inside the query with more than k boxes under it. About 60 bytes a box
+        (28 for the box, 32 for the nodes): for 10^6 boxes 60 MB, against about 300 MB for FCL's dynamic AABB tree
+        with its collision objects. A query never misses a box that meets it; it may report a box that misses it
+        by the rounding of single precision (about 10^-7 of the coordinates), which callers test exactly anyway.
         Queries are const and allocate nothing: thread-safe. */
     class BoxTree
     {
@@ -59,56 +61,100 @@ namespace cirrt
         template <typename Visit>
         bool visit(const Eigen::AlignedBox3d &box, Visit &&visit) const
         {
-            if (nodes_.empty())
-                return true;
-            const double lo[3] = {box.min().x(), box.min().y(), box.min().z()};
-            const double hi[3] = {box.max().x(), box.max().y(), box.max().z()};
-            std::uint32_t stack[maxDepth];
-            unsigned int top = 0;
-            std::uint32_t n = 0;
-            for (;;)
-            {
-                const Node &node = nodes_[n];
-                if (overlaps(node.lo, node.hi, lo, hi))
-                {
-                    if (node.count == 0)
-                    {
-                        stack[top++] = node.next;  // the second child, after the first
-                        ++n;
-                        continue;
-                    }
-                    for (std::uint32_t k = node.next, end = node.next + node.count; k < end; ++k)
-                        if (overlaps(items_[k].lo, items_[k].hi, lo, hi) && !visit(items_[k].index))
-                            return false;
-                }
-                if (top == 0)
-                    return true;
-                n = stack[--top];
-            }
+            return walk(box, std::size_t(-1), visit);
+        }
+
+        /** \brief Call \e visit(index) for each box that meets \e box, or return false (perhaps after some calls)
+            as soon as it is certain that more than \e most boxes meet it. */
+        template <typename Visit>
+        bool collect(const Eigen::AlignedBox3d &box, std::size_t most, Visit &&visit) const
+        {
+            return walk(box, most, visit);
         }
 
     private:
-        /** A node: its bounds; an inner node has count 0 and its second child at next (its first child follows
-            it); a leaf has its count boxes at items_[next, next + count). */
-        struct Node
+        static constexpr std::uint32_t leafSize = 8;
+
+        /** A child of a node: its bounds, the number of boxes under it, and a node index (more than leafSize
+            boxes) or its first box in items_ (a leaf). */
+        struct Child
         {
             float lo[3], hi[3];
-            std::uint32_t next, count;
+            std::uint32_t ref, count;
         };
 
-        /** Deeper than any tree of up to 2^32 boxes built by median splits (32 levels). */
-        static constexpr unsigned int maxDepth = 64;
-
-        static bool overlaps(const float *alo, const float *ahi, const double *lo, const double *hi)
+        /** An inner node: its two children. */
+        struct alignas(64) Node
         {
-            return alo[0] <= hi[0] && alo[1] <= hi[1] && alo[2] <= hi[2] && ahi[0] >= lo[0] && ahi[1] >= lo[1] &&
-                   ahi[2] >= lo[2];
+            Child child[2];
+        };
+
+        /** More than the pending children of any walk: the build splits at the median below depth 64, so no tree
+            of up to 2^32 boxes is deeper than 96. */
+        static constexpr unsigned int maxDepth = 128;
+
+        static bool overlaps(const Child &c, const double *lo, const double *hi)
+        {
+            return c.lo[0] <= hi[0] && c.lo[1] <= hi[1] && c.lo[2] <= hi[2] && c.hi[0] >= lo[0] && c.hi[1] >= lo[1] &&
+                   c.hi[2] >= lo[2];
         }
 
-        std::uint32_t build(std::size_t begin, std::size_t end);
+        static bool inside(const Child &c, const double *lo, const double *hi)
+        {
+            return c.lo[0] >= lo[0] && c.lo[1] >= lo[1] && c.lo[2] >= lo[2] && c.hi[0] <= hi[0] && c.hi[1] <= hi[1] &&
+                   c.hi[2] <= hi[2];
+        }
+
+        template <typename Visit>
+        bool walk(const Eigen::AlignedBox3d &box, std::size_t most, Visit &visit) const
+        {
+            if (root_.count == 0)
+                return true;
+            const double lo[3] = {box.min().x(), box.min().y(), box.min().z()};
+            const double hi[3] = {box.max().x(), box.max().y(), box.max().z()};
+            if (!overlaps(root_, lo, hi) || (root_.count > most && inside(root_, lo, hi)))
+                return !(root_.count > most && inside(root_, lo, hi));
+            const Child *stack[maxDepth];
+            unsigned int top = 0;
+            std::size_t found = 0;
+            stack[top++] = &root_;
+            while (top > 0)
+            {
+                const Child &c = *stack[--top];
+                if (c.count <= leafSize)
+                {
+                    for (std::uint32_t k = c.ref, end = c.ref + c.count; k < end; ++k)
+                    {
+                        const Item &item = items_[k];
+                        if (item.lo[0] <= hi[0] && item.lo[1] <= hi[1] && item.lo[2] <= hi[2] && item.hi[0] >= lo[0] &&
+                            item.hi[1] >= lo[1] && item.hi[2] >= lo[2])
+                        {
+                            if (++found > most || !visit(static_cast<std::size_t>(item.index)))
+                                return false;
+                        }
+                    }
+                    continue;
+                }
+                const Node &node = nodes_[c.ref];
+                // the second child below the first: the first is walked first
+                for (int k = 1; k >= 0; --k)
+                {
+                    const Child &child = node.child[k];
+                    if (!overlaps(child, lo, hi))
+                        continue;
+                    if (found + child.count > most && inside(child, lo, hi))
+                        return false;  // every box under it meets the query
+                    stack[top++] = &child;
+                }
+            }
+            return true;
+        }
+
+        Child build(std::size_t begin, std::size_t end, unsigned int depth);
 
         std::vector<Item> items_;
         std::vector<Node> nodes_;
+        Child root_{{0, 0, 0}, {0, 0, 0}, 0, 0};
     };
 }  // namespace cirrt
 

@@ -50,7 +50,8 @@ namespace cirrt
     /** \brief Greedy merging of grid cells into boxes: cells are taken in order (z, then y, then x), and from
         each cell not yet covered a box grows along x while the next cell is free to take, then along y while the
         whole next row is, then along z while the whole next layer is. The boxes are disjoint and cover exactly
-        the given cells (duplicates are ignored). For walls, floors and pillars of a map this gives a few boxes
+        the given cells (duplicates are ignored). Coordinates must be in [-2^20, 2^20) (OctoMap's keys are in
+        [0, 2^16)); \throws ompl::Exception otherwise. For walls, floors and pillars of a map this gives a few boxes
         per flat surface instead of one per voxel. */
     std::vector<CellBox> mergeCells(std::vector<Eigen::Vector3i> cells);
 

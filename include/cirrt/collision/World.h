@@ -167,6 +167,14 @@ namespace cirrt
             return index().visit(box, visit);
         }
 
+        /** \brief As visitBox(), but returns false as soon as it is certain that the bounding boxes of more than
+            \e most obstacles meet \e box (BoxTree::collect(): without visiting them all). */
+        template <typename Visit>
+        bool visitBoxUpTo(const Eigen::AlignedBox3d &box, std::size_t most, Visit &&visit) const
+        {
+            return index().collect(box, most, visit);
+        }
+
         /** \brief Bytes held by the obstacles (both kinds), their names and the broad phase, not counting the
             FCL geometry of hulls. */
         std::size_t memoryBytes() const;
