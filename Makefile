@@ -128,9 +128,12 @@ tsan: deps
 	cmake --build --preset tsan -j $(JOBS)
 	ctest --preset tsan
 
-# Google Benchmark micro benchmarks (release build).
+# Google Benchmark micro benchmarks (release build), then the load benchmark of large worlds against the cost of
+# reading their files (scripts/bench_worlds.py: WORLD_ROUNDS rounds, one load per process for its peak memory).
+WORLD_ROUNDS ?= 5
 bench: build
 	$(BUILD_DIR)/tests/perf/cirrt_perf --benchmark_min_time=1
+	$(PYTHON) scripts/bench_worlds.py $(BUILD_DIR) build/bench_worlds --rounds $(WORLD_ROUNDS)
 
 # The Python package's benchmark: plan()'s overhead over the C++ planner, the vectorised primitive against the C++
 # loop (the README's table).

@@ -108,5 +108,23 @@ if(CIRRT_BUILD_TESTS)
     cirrt_bad_input_tests(PREFIX MakeRoomMap FILES ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt
         COMMAND $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt
         CASES
-            "resolution|--resolution|0|--resolution: expected a number in \\[0.01, 1\\], got '0'")
+            "resolution|--resolution|0|--resolution: expected a number in \\[0.01, 1\\], got '0'"
+            "scene|--scene|cave|--scene: expected room or hall, got 'cave'"
+            "noise|--noise|-1|--noise: expected a number in \\[0, 1\\], got '-1'"
+            "option|--bogus|1|--bogus: unknown option"
+            "missing_value|--scene|--scene: missing value")
+    # the build's hall map is the one the program makes (byte for byte), of about 10^6 occupied leaves; both
+    # planners solve hall.cfg on it (3D, through the pillars; cirrt_plan checks the plan valid against the map).
+    # No --json: its world of 3.7 x 10^5 boxes would make a plan file of 200 MB
+    add_test(NAME MakeRoomMap.RebuildsTheHallMap
+        COMMAND ${run_and_check} --remove ${CMAKE_CURRENT_BINARY_DIR}/hall_test.bt
+                --output "resolution 0.05 m, [0-9]+ nodes, [0-9]+ leaves, (9[0-9]{5}|1[0-9]{6}) occupied"
+                --same ${CMAKE_CURRENT_BINARY_DIR}/hall_test.bt,${hall_map}
+                -- $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/hall_test.bt --scene hall)
+    foreach(planner cirrtstar cerrtstar)
+        add_test(NAME CirrtPlan.SolvesTheNoisyHall_${planner}
+            COMMAND ${run_and_check} --output "hall: solved planner=(CI|CE)RRTstar"
+                    -- $<TARGET_FILE:cirrt_plan> ${PROJECT_SOURCE_DIR}/benchmark_configs/hall.cfg --planner ${planner}
+                    --seed 1 --iterations 2000 --time 120)
+    endforeach()
 endif()

@@ -8,6 +8,7 @@ set(CIRRT_TEST_SOURCES
     test_multicopter_state_space.cpp
     test_restitution_collision_model.cpp
     test_world.cpp
+    test_compact_boxes.cpp
     test_octomap.cpp
     test_rapid_collision_detector.cpp
     test_validators.cpp

@@ -185,6 +185,13 @@ TEST(Octomap, UnknownSpaceAndBoundsAndTheYamlEntry)
     const std::string path = writeText("entry.yaml", yaml);
     const std::shared_ptr<cirrt::World> world = cirrt::World::load(path);
     EXPECT_EQ(world->getObstacle(0).getName(), "room_0");
+    // the map's boxes are compact and named room_<k>; the box after them keeps its name from the file
+    const std::size_t last = world->getObstacleCount() - 1;
+    EXPECT_TRUE(world->isAxisAlignedBox(0));
+    EXPECT_EQ(world->getObstacleName(last - 1), "room_" + std::to_string(last - 1));
+    EXPECT_EQ(world->getObstacleName(last), "obstacle_1");
+    EXPECT_EQ(world->findObstacle("obstacle_1"), last);
+    EXPECT_EQ(world->findObstacle("room_1"), 1u);
     EXPECT_TRUE(inWorld(*world, {5, 5, 5}));
     EXPECT_TRUE(inWorld(*world, {1.0, 0.05, 0.5}));   // the wall
     EXPECT_FALSE(inWorld(*world, {-0.2, 0.5, 0.3}));  // the shelf is outside the bounds
@@ -228,6 +235,20 @@ TEST(Octomap, BadFilesAreRefusedWithTheReason)
     const std::string huge = writeText("huge.bt", header + "size 100000000\nres 0.05\ndata\n");
     EXPECT_NE(errorOf([&] { cirrt::readOctomap(huge); }).find("100000000 nodes, more than the limit"),
               std::string::npos);
+    // a map at the node limit is read; one node fewer allowed and it is refused before its data, with its size
+    {
+        const std::string exact = (scratch() / "limit.bt").string();
+        ASSERT_TRUE(tree->writeBinary(exact));
+        cirrt::OctomapSettings limit;
+        limit.maxNodes = tree->size();
+        EXPECT_EQ(cirrt::readOctomap(exact, limit).nodes, tree->size());
+        limit.maxNodes = tree->size() - 1;
+        EXPECT_NE(errorOf([&] { cirrt::readOctomap(exact, limit); })
+                      .find(std::to_string(tree->size()) + " nodes, more than the limit of " +
+                            std::to_string(tree->size() - 1)),
+                  std::string::npos)
+            << errorOf([&] { cirrt::readOctomap(exact, limit); });
+    }
     const std::string color = writeText("color.bt", "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n");
     EXPECT_NE(errorOf([&] { cirrt::readOctomap(color); }).find("only occupancy maps of type OcTree"),
               std::string::npos);
