@@ -128,8 +128,8 @@ cirrt::BoxTree::Child cirrt::BoxTree::build(std::size_t begin, std::size_t end, 
             const float extent = centres.hi[axis] - centres.lo[axis];
             scale[axis] = axis == longest && extent > 0.0f ? bins / extent : 0.0f;
         }
-        // over many boxes, a sample of about 8192 of them (the bins only estimate the costs)
-        const std::size_t stride = std::max<std::size_t>(1, count / 8192);
+        // over many boxes, a sample of about 1024 of them (the bins only estimate the costs)
+        const std::size_t stride = std::max<std::size_t>(1, count / 1024);
         for (std::size_t k = begin; k < end; k += stride)
         {
             const Item &item = items_[k];

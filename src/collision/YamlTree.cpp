@@ -58,7 +58,7 @@ namespace
 cirrt::yaml::Document::Document(const std::string &text)
 {
     Parser p(text);
-    items_.reserve(text.size() / 8);  // about a node every 8 characters in world files
+    items_.reserve(text.size() / 4);  // at most a node every 4 characters in world files (untouched pages cost nothing)
     texts_.reserve(text.size() / 2);
     std::vector<std::size_t> open;  // containers being filled
     std::map<std::string, std::size_t> anchors;
