@@ -1,5 +1,5 @@
-// Tests of the obstacles and worlds: closest points against a second method, the support function, the FCL
-// broad phase against brute force, and the YAML world files with every kind of bad input.
+// Tests of the obstacles and worlds: closest points against a second method, the support function, the broad
+// phase against brute force, and the YAML world files with every kind of bad input.
 #include "TestUtilities.h"
 
 #include "cirrt/collision/World.h"

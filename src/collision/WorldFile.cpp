@@ -324,6 +324,8 @@ std::shared_ptr<cirrt::World> cirrt::World::parse(const std::string &yaml, const
         if (!obstacles.IsSequence())
             top.fail("obstacles", "expected a list, got " + describe(obstacles));
         const std::vector<cirrt::yaml::Node> items = obstacles.children();
+        world->boxes_.reserve(items.size());
+        world->slots_.reserve(items.size());
         for (std::size_t i = 0; i < items.size(); ++i)
             if (items[i].IsMap() && items[i]["octomap"].IsDefined())
                 addOctomapEntry(*world, items[i], i, source);

@@ -22,11 +22,12 @@ namespace cirrt
         bounding volume hierarchies", 2007) down to leaves of at most eight boxes. A node holds the bounds of its
         two children (single precision, rounded outwards) and the number of boxes under each: one 64-byte cache
         line per node visited, and a query that only asks whether more than k boxes meet it (collect()) stops
-        at the first child that lies inside the query with more than k boxes under it. About 60 bytes a box
-        (28 for the box, 32 for the nodes): for 10^6 boxes 60 MB, against about 300 MB for FCL's dynamic AABB tree
-        with its collision objects. A query never misses a box that meets it; it may report a box that misses it
-        by the rounding of single precision (about 10^-7 of the coordinates), which callers test exactly anyway.
-        Queries are const and allocate nothing: thread-safe. */
+        at the first child that lies inside the query with more than k boxes under it. About 40 bytes a box
+        (28 for the box, about 12 for its share of the nodes): for 10^6 boxes 40 MB, against about 300 MB for
+        FCL's dynamic AABB tree with its collision objects. The binning samples about 1024 boxes of a node with
+        more, and uses the longest axis of the centres only. A query never misses a box that meets it; it may
+        report a box that misses it by the rounding of single precision (about 10^-7 of the coordinates), which
+        callers test exactly anyway. Queries are const and allocate nothing: thread-safe. */
     class BoxTree
     {
     public:
