@@ -277,6 +277,8 @@ def test_the_gil_is_released_while_planning(tunnel):
 def test_ctrl_c_stops_the_planner_with_keyboard_interrupt(configs, threads):
     script = textwrap.dedent(f"""
         import os, signal, threading, time, cirrt
+        # Python's handler, even when SIGINT came ignored (a shell's background job): then Python installs none
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         problem = cirrt.Problem.load({str(configs / "tunnel.cfg")!r})
         threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
         begin = time.monotonic()
