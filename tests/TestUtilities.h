@@ -8,8 +8,10 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <random>
+#include <string>
 
 namespace cirrt_test
 {
@@ -28,6 +30,20 @@ obstacles:
 )";
 
     /** Uniform random 3-vector in [-r, r]^3. */
+    /** \brief The message of the exception \e f throws, or "(no error)". */
+    inline std::string errorOf(const std::function<void()> &f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const std::exception &e)
+        {
+            return e.what();
+        }
+        return "(no error)";
+    }
+
     inline Vector3 uniformVector(std::mt19937_64 &rng, double r)
     {
         std::uniform_real_distribution<double> u(-r, r);

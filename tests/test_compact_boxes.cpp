@@ -25,18 +25,7 @@ using cirrt_test::Vector3;
 
 namespace
 {
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const std::exception &e)
-        {
-            return e.what();
-        }
-        return "";
-    }
+    using cirrt_test::errorOf;
 
     /** Points around a box: uniform in twice its size, on its faces, edges and corners, and just off them. */
     std::vector<Vector3> pointsAround(const Vector3 &c, const Vector3 &h, std::mt19937_64 &rng)

@@ -1,6 +1,8 @@
 // OctoMap worlds: greedy merging of grid cells (the union of the boxes is the set of cells, each covered once), a
 // map written by the test read back as the same occupied space (sampled points against the boxes it was made
 // from), unknown space and bounds, the YAML entry and the problem file, and bad files refused with a message.
+#include "TestUtilities.h"
+
 #include "cirrt/collision/OctomapObstacles.h"
 #include "cirrt/collision/RapidCollisionDetector.h"
 #include "cirrt/collision/World.h"
@@ -23,6 +25,8 @@
 
 namespace
 {
+    using cirrt_test::errorOf;
+
     constexpr double kRes = 0.05;
 
     std::filesystem::path scratch()
@@ -79,18 +83,6 @@ namespace
         return path;
     }
 
-    std::string errorOf(const std::function<void()> &f)
-    {
-        try
-        {
-            f();
-        }
-        catch (const ompl::Exception &e)
-        {
-            return e.what();
-        }
-        return "(no error)";
-    }
 }  // namespace
 
 TEST(Octomap, MergedCellsCoverEachCellExactlyOnce)

@@ -42,13 +42,17 @@ void cirrt::World::addObstacles(std::vector<ConvexObstacle> obstacles)
 
 namespace
 {
-    /** The box, checked: finite corners, min < max on every axis. */
-    void checkBox(const Eigen::AlignedBox3d &box, const std::string &name)
+    /** Finite corners, min < max on every axis. */
+    bool validBox(const Eigen::AlignedBox3d &box)
     {
-        if (!box.min().allFinite() || !box.max().allFinite() || !(box.min().array() < box.max().array()).all())
-            throw ompl::Exception("obstacle '" + name + "': a box needs finite corners with min < max on every " +
-                                  "axis, got min " + cirrt::formatVector(box.min(), 3) + " max " +
-                                  cirrt::formatVector(box.max(), 3));
+        return box.min().allFinite() && box.max().allFinite() && (box.min().array() < box.max().array()).all();
+    }
+
+    [[noreturn]] void refuseBox(const Eigen::AlignedBox3d &box, const std::string &name)
+    {
+        throw ompl::Exception("obstacle '" + name + "': a box needs finite corners with min < max on every " +
+                              "axis, got min " + cirrt::formatVector(box.min(), 3) + " max " +
+                              cirrt::formatVector(box.max(), 3));
     }
 }  // namespace
 
@@ -75,9 +79,8 @@ void cirrt::World::addBoxes(const std::vector<Eigen::AlignedBox3d> &boxes, const
     if (boxes.size() >= shapeBit - 1 - first)
         throw ompl::Exception("World: more than " + std::to_string(shapeBit - 1) + " obstacles");
     for (std::size_t k = 0; k < boxes.size(); ++k)
-        if (!boxes[k].min().allFinite() || !boxes[k].max().allFinite() ||
-            !(boxes[k].min().array() < boxes[k].max().array()).all())
-            checkBox(boxes[k], prefix.empty() ? "obstacle_" + std::to_string(first + k)
+        if (!validBox(boxes[k]))
+            refuseBox(boxes[k], prefix.empty() ? "obstacle_" + std::to_string(first + k)
                                               : prefix + "_" + std::to_string(k));
     boxes_.reserve(boxes_.size() + boxes.size());
     slots_.reserve(slots_.size() + boxes.size());

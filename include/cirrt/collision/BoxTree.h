@@ -113,8 +113,10 @@ namespace cirrt
                 return true;
             const double lo[3] = {box.min().x(), box.min().y(), box.min().z()};
             const double hi[3] = {box.max().x(), box.max().y(), box.max().z()};
-            if (!overlaps(root_, lo, hi) || (root_.count > most && inside(root_, lo, hi)))
-                return !(root_.count > most && inside(root_, lo, hi));
+            if (!overlaps(root_, lo, hi))
+                return true;
+            if (root_.count > most && inside(root_, lo, hi))
+                return false;  // every box meets the query
             const Child *stack[maxDepth];
             unsigned int top = 0;
             std::size_t found = 0;
