@@ -19,6 +19,7 @@ option(CIRRT_BUILD_SIM "Build cirrt::sim, plans flown in MuJoCo (needs libmujoco
 option(CIRRT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CIRRT_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset: CIRRTstar's threads)" OFF)
 option(CIRRT_BUILD_TOOLS "Build the command-line tools (cirrt_plan, cirrt_benchmark, ...)" ON)
+option(CIRRT_VIEWER "Build the tools with the interactive viewer (--html; downloads three.js from npm once)" ON)
 option(CIRRT_BUILD_PYTHON "Build the Python module cirrt._cirrt (needs nanobind; pip install . turns it on)" OFF)
 
 include(GNUInstallDirs)
@@ -74,6 +75,7 @@ add_library(cirrt
     src/collision/MulticopterMotionValidator.cpp
     src/collision/MulticopterStateValidityChecker.cpp
     src/planners/MulticopterTrajectory.cpp
+    src/planners/TrajectorySampleGrid.cpp
     src/planners/NeighbourIndex.cpp
     src/planners/LinearNeighbourScan.cpp
     src/planners/IndexedNeighbourSearch.cpp
@@ -86,7 +88,11 @@ add_library(cirrt
     src/io/ProblemFileEntries.cpp
     src/io/PlannerSection.cpp
     src/io/ProblemFile.cpp
-    src/io/TrajectoryIO.cpp
+    src/io/TrajectoryJson.cpp
+    src/io/PlanFile.cpp
+    src/io/TrajectoryCsv.cpp
+    src/io/ViewerScene.cpp
+    src/io/ViewerPage.cpp
     src/setup/ProblemSetup.cpp
     src/setup/ControlSetup.cpp
     src/setup/PlannerRegistry.cpp
@@ -111,6 +117,7 @@ target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_
                             PRIVATE ${LIBYAML_LIBRARY} Qhull::qhull_r Boost::program_options Threads::Threads)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
 target_compile_options(cirrt PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
+set_source_files_properties(src/io/ViewerPage.cpp PROPERTIES COMPILE_DEFINITIONS CIRRT_VERSION_TEXT="${PROJECT_VERSION}")
 set_target_properties(cirrt PROPERTIES
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
@@ -164,12 +171,24 @@ if(CIRRT_BUILD_TOOLS)
     set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
     # and the dependencies where the build found them (an OMPL in /opt/ompl, say); system directories are left out
     set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+    if(CIRRT_VIEWER)
+        include(cmake/Viewer.cmake)
+    endif()
     add_subdirectory(tools)
     # cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
     install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
     install(FILES python/cirrt/plotting.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
     file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
     target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
+    # --html: the viewer's files, installed beside the tools' data, else the build tree's (cmake/Viewer.cmake)
+    if(CIRRT_VIEWER)
+        foreach(tool cirrt_plan cirrt_simulate)
+            if(TARGET ${tool})
+                target_compile_definitions(${tool} PRIVATE CIRRT_VIEWER_DIR="${CIRRT_VIEWER_BUILD_DIR}"
+                                           CIRRT_INSTALLED_VIEWER_DIR="${CIRRT_BIN_TO_DATA}/cirrt/viewer")
+            endif()
+        endforeach()
+    endif()
     if(TARGET cirrt_simulate)
         # cirrt_simulate --plot runs demos/plot_simulation.py, which imports plot_plan.py from its own folder
         install(FILES demos/plot_simulation.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)

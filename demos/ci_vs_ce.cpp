@@ -11,7 +11,7 @@
 //
 // writes OUTPUT_PREFIX-ci.json and OUTPUT_PREFIX-ce.json. Exit status 2 on bad input.
 
-#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/io/PlanFile.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/ProblemSetup.h"
 

@@ -212,7 +212,7 @@ TEST(GoalRegion, TheHysstProblemFile)
     EXPECT_TRUE(setup.inputs.hasJerkBounds());
     EXPECT_TRUE(setup.space->hasPositionSamplingBounds());
     // the stock planners get the same region, and the control planners the jerk bounds as their control box
-    const cirrt::PlannerEntry entry{"control_sst", "", {}, {}, 1};
+    const cirrt::PlannerEntry entry{"control_sst", "", {}, 1};
     const cirrt::PlannerSetup control = cirrt::makePlannerSetup(p, entry);
     const auto *stockRegion = dynamic_cast<const MulticopterGoalRegion *>(control.pdef->getGoal().get());
     ASSERT_NE(stockRegion, nullptr);
@@ -382,7 +382,6 @@ TEST(GoalRegion, SamplingDefaultsAreDerivedFromTheProblem)
     // in the paper's algorithm the paper's samples; a value set by the user is kept
     cirrt::Problem plain = cirrt::loadProblem(hysstConfig());
     plain.planners.front().parameters.clear();
-    plain.planners.front().parameterLines.clear();
     cirrt::PlannerSetup setup = cirrt::makePlannerSetup(plain, plain.planners.front());
     auto *planner = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
     ASSERT_NE(planner, nullptr);

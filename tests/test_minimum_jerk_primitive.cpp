@@ -75,6 +75,13 @@ TEST(MinimumJerkPrimitive, BoundaryConditionsHoldOnRandomCases)
         EXPECT_EQ(p.acceleration(0.0), c.a0);
         worst = std::max({worst, relativeError(p.position(c.T), c.pf), relativeError(p.velocity(c.T), c.vf),
                           relativeError(p.acceleration(c.T), c.af)});
+        // stateAt and endState: the boundary values the primitive was built from
+        const cirrt::KinematicState start = p.stateAt(0.0), end = p.endState();
+        EXPECT_EQ(start.position, c.p0);
+        EXPECT_EQ(start.velocity, c.v0);
+        EXPECT_EQ(start.acceleration, c.a0);
+        worst = std::max({worst, relativeError(end.position, c.pf), relativeError(end.velocity, c.vf),
+                          relativeError(end.acceleration, c.af)});
     }
     EXPECT_LT(worst, 1e-9);
 }

@@ -324,10 +324,10 @@ TEST(ProblemFile, PlannersFollowOmplAppRules)
     EXPECT_EQ(p.planners[0].type, "cirrtstar");
     EXPECT_EQ(p.planners[0].name, "CE");
     ASSERT_EQ(p.planners[0].parameters.size(), 1u);
-    EXPECT_EQ(p.planners[0].parameters[0].first, "collision_inclusive");
-    EXPECT_EQ(p.planners[0].parameters[0].second, "0");
+    EXPECT_EQ(p.planners[0].parameters[0].name, "collision_inclusive");
+    EXPECT_EQ(p.planners[0].parameters[0].value, "0");
     EXPECT_EQ(p.planners[0].line, 10);
-    EXPECT_EQ(p.planners[0].parameterLines, std::vector<int>({11}));
+    EXPECT_EQ(p.planners[0].parameters[0].line, 11);
 
     // A type listed twice: parameters go to the latest declaration before them; types are lower-cased.
     const std::string twice = problemText({}, {},
@@ -344,15 +344,13 @@ TEST(ProblemFile, PlannersFollowOmplAppRules)
     EXPECT_EQ(q.planners[0].type, "rrtconnect");
     EXPECT_EQ(q.planners[0].line, 10);
     EXPECT_EQ(q.planners[0].name, "");
-    EXPECT_EQ(q.planners[0].parameters, (std::vector<std::pair<std::string, std::string>>{{"range", "0.5"}}));
+    EXPECT_EQ(q.planners[0].parameters, (std::vector<cirrt::PlannerParameter>{{"range", "0.5", 11}}));
     EXPECT_EQ(q.planners[1].type, "cirrtstar");
-    EXPECT_EQ(q.planners[1].parameters, (std::vector<std::pair<std::string, std::string>>{{"goal_bias", "0.1"}}));
-    EXPECT_EQ(q.planners[1].parameterLines, std::vector<int>({16}));
+    EXPECT_EQ(q.planners[1].parameters, (std::vector<cirrt::PlannerParameter>{{"goal_bias", "0.1", 16}}));
     EXPECT_EQ(q.planners[2].type, "rrtconnect");
     EXPECT_EQ(q.planners[2].line, 13);
     EXPECT_EQ(q.planners[2].name, "RRTConnect 1.5");
-    EXPECT_EQ(q.planners[2].parameters, (std::vector<std::pair<std::string, std::string>>{{"range", "1.5"}}));
-    EXPECT_EQ(q.planners[2].parameterLines, std::vector<int>({14}));
+    EXPECT_EQ(q.planners[2].parameters, (std::vector<cirrt::PlannerParameter>{{"range", "1.5", 14}}));
 }
 
 namespace

@@ -3,7 +3,10 @@
 // JSON of planner data and worlds for the plot script.
 #include "TestUtilities.h"
 
-#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/io/PlanFile.h"
+#include "cirrt/io/TrajectoryCsv.h"
+#include "cirrt/io/TrajectoryJson.h"
+#include "cirrt/planners/TrajectorySampleGrid.h"
 #include "cirrt/setup/ProblemSetup.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
 
@@ -391,7 +394,12 @@ TEST_F(TrajectoryIO, RoundTripGivesTheSameTrajectory)
         const Json &json = testCase.json;
         // Through the text, as a file would carry it.
         const Json parsed = Json::parse(json.dump(2));
-        const cirrt::MulticopterTrajectoryPtr back = cirrt::trajectoryFromJson(parsed, si);
+        const cirrt::TrajectoryFile file = cirrt::trajectoryFromJson(parsed, si);
+        // the keys the reader returns as they were written
+        EXPECT_EQ(file.planner, json["planner"].get<std::string>());
+        EXPECT_EQ(file.solved, json["solved"].get<bool>());
+        EXPECT_EQ(file.gravity, gravity);
+        const cirrt::MulticopterTrajectoryPtr &back = file.trajectory;
         ASSERT_EQ(back->getSegments().size(), trajectory->getSegments().size());
         ASSERT_EQ(back->getCollisions().size(), trajectory->getCollisions().size());
         EXPECT_NEAR(back->getDuration(), trajectory->getDuration(), 1e-12);
@@ -669,6 +677,58 @@ TEST_F(TrajectoryIO, CsvRejectsBadSteps)
     }
 }
 
+TEST_F(TrajectoryIO, SampleGridCountsWhatItVisits)
+{
+    // the reference grid, written out plainly: start + i step while before the end (less 1e-9 s), then the end
+    const auto referenceTimes = [](double start, double end, double step)
+    {
+        std::vector<double> times;
+        for (std::size_t i = 0;; ++i)
+        {
+            const double t = start + static_cast<double>(i) * step;
+            if (t > end - 1e-9)
+                break;
+            times.push_back(t);
+        }
+        times.push_back(end);
+        return times;
+    };
+    for (const Case &testCase : cases_)
+    {
+        SCOPED_TRACE(testCase.dimension == 2 ? "planar" : "spatial");
+        const MulticopterTrajectory &trajectory = *testCase.trajectory;
+        const double start = trajectory.getStartTime(), end = trajectory.getEndTime(), span = end - start;
+        // steps that divide the duration, land within the snap of the end, or just outside it, and coarse ones
+        for (double step : {0.01, 0.1, span / 7.0, span / 3.0 + 2e-10, span / 3.0 - 2e-9, span, 2.0 * span, 0.0137})
+        {
+            SCOPED_TRACE("step " + std::to_string(step));
+            const cirrt::TrajectorySampleGrid grid(trajectory, step, gravity);
+            const std::vector<double> times = referenceTimes(start, end, step);
+            ASSERT_EQ(grid.size(), times.size());
+            std::size_t visited = 0;
+            int contacts = 0;
+            double previous = -std::numeric_limits<double>::infinity();
+            for (const cirrt::TrajectorySample &sample : grid)
+            {
+                ASSERT_LT(visited, times.size());
+                EXPECT_NEAR(sample.t, times[visited], 1e-9);
+                EXPECT_GT(sample.t, previous);
+                const KinematicState state = trajectory.stateAt(sample.t);
+                EXPECT_LT((sample.state.position - state.position).norm(), 1e-9);
+                previous = sample.t;
+                contacts += sample.contacts;
+                ++visited;
+            }
+            EXPECT_EQ(visited, grid.size());
+            EXPECT_EQ(static_cast<std::size_t>(contacts), trajectory.getCollisions().size());
+        }
+    }
+    const MulticopterTrajectory empty(makeSpaceInformation(3));
+    const cirrt::TrajectorySampleGrid none(empty, 0.1, gravity);
+    EXPECT_EQ(none.size(), 0u);
+    EXPECT_TRUE(none.begin() == none.end());
+}
+
 TEST_F(TrajectoryIO, UnsolvedTrajectoryHasNoSegments)
 {
     const auto si = makeSpaceInformation(3);
@@ -681,8 +741,10 @@ TEST_F(TrajectoryIO, UnsolvedTrajectoryHasNoSegments)
     EXPECT_EQ(j["jerk_cost"].get<double>(), 0.0);
     EXPECT_EQ(j["segments"], Json::array());
     EXPECT_EQ(j["collisions"], Json::array());
-    const cirrt::MulticopterTrajectoryPtr back = cirrt::trajectoryFromJson(j, si);
-    EXPECT_TRUE(back->getSegments().empty());
+    const cirrt::TrajectoryFile back = cirrt::trajectoryFromJson(j, si);
+    EXPECT_TRUE(back.trajectory->getSegments().empty());
+    EXPECT_EQ(back.planner, "RRTstar");
+    EXPECT_FALSE(back.solved);
     std::ostringstream out;
     cirrt::writeTrajectoryCsv(empty, out, 0.1, gravity);
     EXPECT_EQ(out.str(), "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision\n");

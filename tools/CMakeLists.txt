@@ -153,6 +153,35 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --remove ${out}/tunnel.png --remove ${out}/tunnel.png.json
                 --png ${out}/tunnel.png --json ${out}/tunnel.png.json
                 -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 1500 --plot ${out}/tunnel.png --seed 2)
+    if(CIRRT_VIEWER)
+        # the interactive viewer in a real browser (tests/cli/viewer_page_test.py: headless Chromium, software
+        # WebGL): drawn, the trajectory's colours and the vehicle on the screen, the slider moves the vehicle to the
+        # trajectory's end, no console error; on corridor3d (walls, floor and ceiling hit) and on the noisy hall
+        # (365 836 boxes, the large-world case)
+        set(viewer_test /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/viewer_page_test.py)
+        add_test(NAME CirrtPlan.HtmlViewerOfCorridor3d
+            COMMAND ${run_and_check} --remove ${out}/corridor3d.html --remove ${out}/corridor3d-view.png
+                    --output "corridor3d: solved" --output "drawn, slider moves the vehicle, no console errors"
+                    --text ${out}/corridor3d.html --png ${out}/corridor3d-view.png
+                    --rows "${out}/corridor3d.html,<script type=.application/json. id=.cirrt-scene.>[{].*cirrt.viewer.v1.*,=1"
+                    -- $<TARGET_FILE:cirrt_plan> ${configs}/corridor3d.cfg --time 60 --iterations 3000 --seed 1
+                    --html ${out}/corridor3d.html
+                    --and ${viewer_test} ${out}/corridor3d.html --screenshot ${out}/corridor3d-view.png)
+        add_test(NAME CirrtPlan.HtmlViewerOfTheNoisyHall
+            COMMAND ${run_and_check} --remove ${out}/hall.html --output "hall: solved"
+                    --output "drawn, slider moves the vehicle, no console errors" --text ${out}/hall.html
+                    -- $<TARGET_FILE:cirrt_plan> ${configs}/hall.cfg --time 60 --iterations 500 --seed 1
+                    --html ${out}/hall.html
+                    --and ${viewer_test} ${out}/hall.html)
+        set_tests_properties(CirrtPlan.HtmlViewerOfCorridor3d CirrtPlan.HtmlViewerOfTheNoisyHall
+            PROPERTIES RESOURCE_LOCK chromium TIMEOUT 600)
+        # a directory that cannot be written: exit 2, no page
+        add_test(NAME CirrtPlan.HtmlToAMissingDirectoryExits2
+            COMMAND ${run_and_check} --exit 2 --output "cannot open '/nonexistent/dir/plan.html' for writing"
+                    --absent /nonexistent/dir/plan.html
+                    -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 600 --seed 1
+                    --html /nonexistent/dir/plan.html --quiet)
+    endif()
     if(TARGET cirrt_simulate)
         set(sim_header "run,t,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,plan_x,plan_y,plan_z,tracking_error,roll,pitch,yaw,wx,wy,wz,thrust,contact,boost")
         # the tunnel's collision-inclusive plan (fixed seed and iterations) flown twice: both reach the goal, the
@@ -200,6 +229,23 @@ if(CIRRT_BUILD_TESTS)
                 "stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrtstar|plans with cirrtstar or cerrtstar"
                 "option|${configs}/tunnel.cfg|--bogus|--bogus: unknown option"
                 "missing_problem|/nonexistent.cfg|nonexistent.cfg")
+        if(CIRRT_VIEWER)
+            # a simulation's viewer: the plan and three perturbed runs' executed paths
+            add_test(NAME CirrtSimulate.HtmlViewerWithRuns
+                COMMAND ${run_and_check} --remove ${out}/sim-view.html --exit 0,1 --output "tunnel: runs=3 "
+                        --output "drawn, slider moves the vehicle, no console errors" --text ${out}/sim-view.html
+                        -- $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg --time 60 --iterations 1500 --runs 3
+                        --perturb --html ${out}/sim-view.html --quiet
+                        --and ${viewer_test} ${out}/sim-view.html --runs 3)
+            set_tests_properties(CirrtSimulate.HtmlViewerWithRuns PROPERTIES RESOURCE_LOCK chromium TIMEOUT 600)
+            # bad plans exit 2 before any page is written
+            cirrt_bad_input_tests(PREFIX CirrtSimulateHtml FILES ${out}/sim_bad.html
+                COMMAND $<TARGET_FILE:cirrt_simulate> --html ${out}/sim_bad.html
+                CASES
+                    "plan_for_another_problem|${configs}/tunnel.cfg|${data}/gap_plan_stub.json|problem.name': the plan is for problem \"gap\", not 'tunnel'"
+                    "not_a_plan|${configs}/tunnel.cfg|${data}/not_a_plan.json|key 'format': expected \"cirrt.trajectory.v1\""
+                    "not_json|${configs}/tunnel.cfg|${configs}/tunnel.cfg|tunnel.cfg: not JSON")
+        endif()
         add_test(NAME PlotSimulation.DrawsAndRefusesBadInput
             COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/test_plot_simulation.py
                     ${PROJECT_SOURCE_DIR}/demos/plot_simulation.py $<TARGET_FILE:cirrt_plan> ${configs})

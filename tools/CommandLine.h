@@ -42,6 +42,19 @@ namespace cirrt_tools
         return source;
     }
 
+    /** \brief The directory of the viewer's files (--html): share/cirrt/viewer/ beside the tools when installed,
+        else the build tree's; empty when the tools were built without the viewer (CIRRT_VIEWER=OFF). */
+    inline std::string viewerDirectory()
+    {
+#if defined(CIRRT_VIEWER_DIR) && defined(CIRRT_INSTALLED_VIEWER_DIR)
+        const std::string page =
+            toolDataFile(CIRRT_INSTALLED_VIEWER_DIR "/viewer.html", CIRRT_VIEWER_DIR "/viewer.html");
+        return std::filesystem::path(page).parent_path().string();
+#else
+        return "";
+#endif
+    }
+
     /** \brief \e text as one word for /bin/sh: in single quotes, each ' written as '\\'' . */
     inline std::string shellQuote(const std::string &text)
     {

@@ -4,14 +4,17 @@
  *********************************************************************/
 
 // cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--json FILE] [--csv FILE]
-//            [--plot FILE]
+//            [--plot FILE] [--html FILE]
 //
 // Solves a problem file once and prints one summary line. Exit status: 0 solved, 1 not solved in time, 2 bad
 // input (the message names the option, key or file).
 
 #include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
-#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/io/PlanFile.h"
+#include "cirrt/io/TrajectoryCsv.h"
+#include "cirrt/io/ViewerPage.h"
+#include "cirrt/io/ViewerScene.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/PlanningRun.h"
@@ -45,7 +48,7 @@ namespace
 
     const char *usage =
         "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--threads N]\n"
-        "                  [--json FILE] [--csv FILE] [--csv-step SEC] [--plot FILE] [--quiet]\n"
+        "                  [--json FILE] [--csv FILE] [--csv-step SEC] [--plot FILE] [--html FILE] [--quiet]\n"
         "  --planner NAME  cirrtstar (collision-inclusive, default), cerrtstar (collision-exclusive), or an OMPL\n"
         "                  planner by its benchmark name (geometric_rrtstar, control_sst; a unique short name works)\n"
         "  --time SEC      planning time (default 1)\n"
@@ -58,7 +61,10 @@ namespace
         "                  same on every run\n"
         "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
         "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
-        "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib)\n"
+        "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib); 3D problems:\n"
+        "                  a top and a side view\n"
+        "  --html FILE     the interactive 3D viewer: one HTML file (no network needed) with the world, the tree,\n"
+        "                  the trajectory coloured by speed, its contacts and a time slider\n"
         "exit status: 0 solved (exactly: OMPL's planners within goal.threshold), 1 not solved in time or only\n"
         "approximately, 2 bad input\n";
 
@@ -71,7 +77,7 @@ namespace
 
 int main(int argc, char **argv)
 {
-    std::string problemPath, plannerName = "cirrtstar", jsonPath, csvPath, plotPath;
+    std::string problemPath, plannerName = "cirrtstar", jsonPath, csvPath, plotPath, htmlPath;
     double time = 1.0, csvStep = 0.01;
     bool haveSeed = false, quiet = false;
     unsigned long seed = 0;
@@ -110,6 +116,8 @@ int main(int argc, char **argv)
                 csvStep = args.number(1e-4, 1e3, "number of seconds");
             else if (arg == "--plot")
                 plotPath = args.value();
+            else if (arg == "--html")
+                htmlPath = args.value();
             else if (arg == "--quiet")
                 quiet = true;
             else if (args.isOption())
@@ -133,8 +141,12 @@ int main(int argc, char **argv)
             throw BadInput("--threads: only cirrtstar and cerrtstar plan with threads, not '" + type + "'");
         if (threads)
             cirrt::setPlannerParameter(entry, "threads", std::to_string(*threads));
-        if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty()) && cirrt::isControlPlanner(type))
-            throw BadInput("--json, --csv and --plot write minimum-jerk trajectories; control planner '" + type +
+        if (!htmlPath.empty() && cirrt_tools::viewerDirectory().empty())
+            throw BadInput("--html: this cirrt_plan was built without the viewer (CMake option CIRRT_VIEWER=OFF)");
+        if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty() || !htmlPath.empty()) &&
+            cirrt::isControlPlanner(type))
+            throw BadInput("--json, --csv, --plot and --html write minimum-jerk trajectories; control planner '" +
+                           type +
                            "' returns piecewise-constant jerk (use cirrt_benchmark for its figures)");
         setup.emplace(cirrt::makePlannerSetup(problem, entry));
         planner = setup->planner;
@@ -182,6 +194,15 @@ int main(int argc, char **argv)
             if (!out)
                 throw ompl::Exception(csvPath + ": cannot write the CSV file");
             cirrt::writeTrajectoryCsv(*trajectory, out, csvStep, gravity);
+        }
+        if (!htmlPath.empty())
+        {
+            cirrt::ViewerContent content;
+            content.trajectory = trajectory.get();
+            content.planner = planner->getName();
+            content.solved = run->solved;
+            content.tree = run->tree.get();
+            cirrt::writeViewerPage(cirrt::viewerScene(problem, content), cirrt_tools::viewerDirectory(), htmlPath);
         }
         if (!plotPath.empty())
         {

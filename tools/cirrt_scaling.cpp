@@ -121,8 +121,7 @@ int main(int argc, char **argv)
     std::string parameters;  // as the CSV names them
     for (const auto &[key, value] : settings)
     {
-        entry.parameters.emplace_back(key, value);
-        entry.parameterLines.push_back(0);
+        entry.parameters.push_back({key, value, 0});
         parameters += (parameters.empty() ? "" : ";") + key + "=" + value;
     }
     if (parameters.empty())

@@ -4,7 +4,7 @@
  *********************************************************************/
 
 // cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan] [--json OUT] [--csv OUT]
-//                [--plot OUT] ...
+//                [--plot OUT] [--html OUT] ...
 //
 // Flies a plan (cirrt_plan --json) in MuJoCo (cirrt::sim), or plans first when no plan is given, and prints one
 // line per run (up to 20 runs) and a summary. Exit status: 0 every run reached the goal and survived its contacts,
@@ -12,7 +12,10 @@
 
 #include "CommandLine.h"
 #include "cirrt/io/ProblemFile.h"
-#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/io/PlanFile.h"
+#include "cirrt/io/TrajectoryJson.h"
+#include "cirrt/io/ViewerPage.h"
+#include "cirrt/io/ViewerScene.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/primitive/Format.h"
 #include "cirrt/setup/PlannerRegistry.h"
@@ -53,7 +56,7 @@ namespace
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
         "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--json OUT]\n"
-        "                      [--csv OUT] [--plot OUT] [--quiet]\n"
+        "                      [--csv OUT] [--plot OUT] [--html OUT] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -74,11 +77,13 @@ namespace
         "  --json OUT           the results (cirrt.simulation.v1)\n"
         "  --csv OUT            the executed state at the control rate beside the reference and the plan\n"
         "  --plot OUT           a PNG of planned and executed paths and the tracking error (python3-matplotlib)\n"
+        "  --html OUT           the interactive 3D viewer (one HTML file): the world, the plan with its contacts\n"
+        "                       and a time slider, and the executed paths of the first 20 runs\n"
         "exit status: 0 every run reached the goal and survived its contacts, 1 some did not, 2 bad input\n";
 
     struct Options
     {
-        std::string problemPath, planPath, jsonPath, csvPath, plotPath, planner{"cirrtstar"};
+        std::string problemPath, planPath, jsonPath, csvPath, plotPath, htmlPath, planner{"cirrtstar"};
         unsigned long runs{1}, seed{1};
         double time{1.0};
         std::optional<unsigned long> iterations, threads;
@@ -127,6 +132,8 @@ namespace
                 o.csvPath = args.value();
             else if (arg == "--plot")
                 o.plotPath = args.value();
+            else if (arg == "--html")
+                o.htmlPath = args.value();
             else if (arg == "--quiet")
                 o.quiet = true;
             else if (args.isOption())
@@ -140,6 +147,8 @@ namespace
         }
         if (o.problemPath.empty())
             throw BadInput("missing the problem file");
+        if (!o.htmlPath.empty() && cirrt_tools::viewerDirectory().empty())
+            throw BadInput("--html: this cirrt_simulate was built without the viewer (CMake option CIRRT_VIEWER=OFF)");
         if (o.runs > 100000)
             throw BadInput("--runs: at most 100000, got " + std::to_string(o.runs));
         return o;
@@ -200,7 +209,7 @@ namespace
         cirrt::MulticopterTrajectoryPtr trajectory;
         try
         {
-            trajectory = cirrt::trajectoryFromJson(plan, setup.si);
+            trajectory = cirrt::trajectoryFromJson(plan, setup.si).trajectory;
         }
         catch (const ompl::Exception &e)
         {
@@ -269,7 +278,7 @@ int main(int argc, char **argv)
         ompl::RNG::setSeed(o.seed);
         ompl::msg::setLogLevel(o.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
         o.settings.replanPlanner = o.planner;
-        o.settings.recordSamples = !o.csvPath.empty() || !o.plotPath.empty();
+        o.settings.recordSamples = !o.csvPath.empty() || !o.plotPath.empty() || !o.htmlPath.empty();
         problem = cirrt::loadProblem(o.problemPath);
         if (o.threads)  // (the entry the first plan and the replans take)
             cirrt::setPlannerParameter(problem, o.planner, "threads", std::to_string(*o.threads));
@@ -329,6 +338,8 @@ int main(int argc, char **argv)
         cirrt::writeSimulationCsvHeader(csv);
     }
     std::vector<cirrt::SimulationRun> runs;
+    std::vector<cirrt::ViewerRun> executed;  // the viewer's paths: the first runs'
+    constexpr std::size_t viewerRuns = 20;
     const auto started = std::chrono::steady_clock::now();
     double simulated = 0.0;
     for (unsigned long i = 0; i < o.runs; ++i)
@@ -339,6 +350,13 @@ int main(int argc, char **argv)
             printRun(runs.back());
         if (csv.is_open())
             cirrt::writeSimulationCsvRows(runs.back(), i, csv);
+        if (!o.htmlPath.empty() && executed.size() < viewerRuns)
+        {
+            cirrt::ViewerRun path{"run seed " + std::to_string(runs.back().seed), runs.back().success(), {}};
+            for (const cirrt::SimulationSample &sample : runs.back().samples)
+                path.positions.push_back(sample.position);
+            executed.push_back(std::move(path));
+        }
         runs.back().samples.clear();
         runs.back().samples.shrink_to_fit();
     }
@@ -367,6 +385,17 @@ int main(int argc, char **argv)
         if (!jsonPath.empty())
             cirrt::writeJsonFile(cirrt::simulationToJson(o.problemPath, problem.name, planPath, *simulator, runs),
                                  jsonPath);
+        if (!o.htmlPath.empty())
+        {
+            cirrt::ViewerContent content;
+            content.trajectory = plan.get();
+            content.planner = o.planPath.empty() ? o.planner : "plan " + std::filesystem::path(o.planPath).filename().string();
+            content.solved = true;
+            content.runs = std::move(executed);
+            content.title = problem.name + ": " + std::to_string(runs.size()) + " simulated run" +
+                            (runs.size() == 1 ? "" : "s");
+            cirrt::writeViewerPage(cirrt::viewerScene(problem, content), cirrt_tools::viewerDirectory(), o.htmlPath);
+        }
         if (!o.plotPath.empty())
         {
             const std::string label = problem.name + " " + o.planner;

@@ -10,9 +10,12 @@
 #include "Conversions.h"
 #include "Interrupt.h"
 
+#include "cirrt/io/PlanFile.h"
 #include "cirrt/io/ProblemFile.h"
+#include "cirrt/io/TrajectoryJson.h"
+#include "cirrt/planners/CIRRTstar.h"
+#include "cirrt/planners/TrajectorySampleGrid.h"
 #include "cirrt/primitive/Format.h"
-#include "cirrt/io/TrajectoryIO.h"
 #include "cirrt/setup/PlannerRegistry.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/PlanningRun.h"
@@ -239,7 +242,8 @@ namespace cirrt_python
         nb::dict samples(const Trajectory &trajectory, double dt)
         {
             constexpr std::size_t maxSamples = 10000000;
-            const std::size_t n = cirrt::countTrajectorySamples(*trajectory.path, dt);
+            const cirrt::TrajectorySampleGrid grid(*trajectory.path, dt, trajectory.gravity);
+            const std::size_t n = grid.size();
             if (n > maxSamples)
                 throw nb::value_error(("sample(): dt = " + cirrt::formatNumber(dt) + " s gives " + std::to_string(n) +
                                        " samples of the " + cirrt::formatNumber(trajectory.path->getDuration()) +
@@ -258,29 +262,23 @@ namespace cirrt_python
             std::size_t i = 0;
             {
                 nb::gil_scoped_release release;
-                cirrt::visitTrajectorySamples(*trajectory.path, dt, trajectory.gravity,
-                                              [&](const cirrt::TrajectorySample &r)
-                                              {
-                                                  if (i == n)
-                                                      return;  // cannot happen: countTrajectorySamples() agrees
-                                                  tData[i] = r.t;
-                                                  for (int k = 0; k < 3; ++k)
-                                                  {
-                                                      pData[3 * i + k] = r.state.position[k];
-                                                      vData[3 * i + k] = r.state.velocity[k];
-                                                      aData[3 * i + k] = r.state.acceleration[k];
-                                                      jData[3 * i + k] = r.jerk[k];
-                                                  }
-                                                  thrustData[i] = r.thrust;
-                                                  rateData[i] = r.bodyRateBound;
-                                                  segmentData[i] = static_cast<std::int64_t>(r.segment);
-                                                  collisionData[i] = r.contacts;
-                                                  ++i;
-                                              });
+                for (const cirrt::TrajectorySample &r : grid)  // exactly n samples: the grid's size
+                {
+                    tData[i] = r.t;
+                    for (int k = 0; k < 3; ++k)
+                    {
+                        pData[3 * i + k] = r.state.position[k];
+                        vData[3 * i + k] = r.state.velocity[k];
+                        aData[3 * i + k] = r.state.acceleration[k];
+                        jData[3 * i + k] = r.jerk[k];
+                    }
+                    thrustData[i] = r.thrust;
+                    rateData[i] = r.bodyRateBound;
+                    segmentData[i] = static_cast<std::int64_t>(r.segment);
+                    collisionData[i] = r.contacts;
+                    ++i;
+                }
             }
-            if (i != n)
-                throw std::logic_error("sample(): " + std::to_string(i) + " samples for " + std::to_string(n) +
-                                       " counted");
             nb::dict d;
             d["t"] = t;
             d["p"] = p;
@@ -312,10 +310,11 @@ namespace cirrt_python
                                           .c_str());
             const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
             Trajectory t;
-            t.path = cirrt::trajectoryFromJson(json, setup.si);
-            t.planner = json.value("planner", std::string());
-            t.solved = json.value("solved", false);
-            t.gravity = gravityOf(problem);
+            cirrt::TrajectoryFile file = cirrt::trajectoryFromJson(json, setup.si);
+            t.path = std::move(file.trajectory);
+            t.planner = std::move(file.planner);
+            t.solved = file.solved;
+            t.gravity = file.gravity;
             return t;
         }
     }  // namespace
@@ -355,11 +354,11 @@ namespace cirrt_python
             .def_ro("primitive", &cirrt::TrajectorySegment::primitive,
                     "The MinimumJerkPrimitive (its time runs from 0 at t0).")
             .def_prop_ro(
-                "start", [](const cirrt::TrajectorySegment &s) { return stateAt(s.primitive, 0.0); },
+                "start", [](const cirrt::TrajectorySegment &s) { return s.primitive.stateAt(0.0); },
                 "The start state.")
             .def_prop_ro(
                 "end", [](const cirrt::TrajectorySegment &s)
-                { return stateAt(s.primitive, s.primitive.getDuration()); },
+                { return s.primitive.endState(); },
                 "The end state (before the contact when it ends in one).")
             .def_prop_ro(
                 "coefficients",
@@ -431,11 +430,14 @@ namespace cirrt_python
                 "parents", [](const Tree &t) { return toIndexArray(t.parents); },
                 "Index of each node's parent, (N,); -1 for a root.", nb::rv_policy::move)
             .def_prop_ro_static(
-                "REGULAR", [](nb::handle) { return 0; }, "Tag of a regular node.")
+                "REGULAR", [](nb::handle) { return static_cast<int>(cirrt::CIRRTstar::REGULAR); },
+                "Tag of a regular node.")
             .def_prop_ro_static(
-                "COLLISION", [](nb::handle) { return 1; }, "Tag of a collision (pre-collision) node.")
+                "COLLISION", [](nb::handle) { return static_cast<int>(cirrt::CIRRTstar::COLLISION); },
+                "Tag of a collision (pre-collision) node.")
             .def_prop_ro_static(
-                "POST_COLLISION", [](nb::handle) { return 2; }, "Tag of a post-collision node.")
+                "POST_COLLISION", [](nb::handle) { return static_cast<int>(cirrt::CIRRTstar::POST_COLLISION); },
+                "Tag of a post-collision node.")
             .def("__len__", [](const Tree &t) { return t.states.size(); });
 
         nb::class_<Plan>(m, "Plan", "The result of Problem.plan(): what cirrt_plan prints and writes.")

@@ -154,10 +154,10 @@ namespace cirrt_python
                 [](const Primitive &p) { return coefficientsArray(p); },
                 "Position polynomial coefficients, a (3, 6) array: row i is axis i, column k the coefficient of t^k.", nb::rv_policy::move)
             .def_prop_ro(
-                "start", [](const Primitive &p) { return stateAt(p, 0.0); },
+                "start", [](const Primitive &p) { return p.stateAt(0.0); },
                 "The start state.")
             .def_prop_ro(
-                "end", [](const Primitive &p) { return stateAt(p, p.getDuration()); },
+                "end", [](const Primitive &p) { return p.endState(); },
                 "The end state.")
             .def(
                 "position", [](const Primitive &p, const nb::handle &t)

@@ -80,12 +80,6 @@ namespace cirrt_python
     /** \brief The position polynomial of \e p as a (3, 6) array (row i: axis i; column k: the coefficient of t^k). */
     Array coefficientsArray(const cirrt::MinimumJerkPrimitive &p);
 
-    /** \brief The state of \e p at its time \e t (0: its start state; its duration: its end state). */
-    inline cirrt::KinematicState stateAt(const cirrt::MinimumJerkPrimitive &p, double t)
-    {
-        return {p.position(t), p.velocity(t), p.acceleration(t)};
-    }
-
     /** \brief A 3-vector given as a sequence or array of 3 numbers (2 numbers: z = 0, for planar problems).
         \throws nb::value_error naming \e what and the shape for anything else. */
     Eigen::Vector3d toVector(const nb::handle &v, const char *what);

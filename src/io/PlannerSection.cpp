@@ -48,13 +48,12 @@ void cirrt::problem_file::readPlanners(const std::string &source, const std::vec
             planner->name = e.value;
             continue;
         }
-        for (std::size_t i = 0; i < planner->parameters.size(); ++i)
-            if (planner->parameters[i].first == parameter)
+        for (const PlannerParameter &given : planner->parameters)
+            if (given.name == parameter)
                 throw ProblemFileError(where + "given twice for the planner of line " +
                                               std::to_string(planner->line) + " (first at line " +
-                                              std::to_string(planner->parameterLines[i]) + " with '" +
-                                              planner->parameters[i].second + "'), got '" + e.value + "' again");
-        planner->parameters.emplace_back(parameter, e.value);
-        planner->parameterLines.push_back(e.line);
+                                              std::to_string(given.line) + " with '" + given.value + "'), got '" +
+                                              e.value + "' again");
+        planner->parameters.push_back({parameter, e.value, e.line});
     }
 }

@@ -597,7 +597,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
         if (!feasible(p))
             continue;
         if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
-            arrival = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
+            arrival = p.endState();
         node.parent = &parent;
         node.cost = parent.cost + c.primitiveCost;
         node.edgeCost = c.primitiveCost;
@@ -1131,7 +1131,7 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
     Node g;
     g.time = node.time + *T;
     const MinimumJerkPrimitive p = connect(from, node.time, to, g.time, goal_.constraint);
-    g.state = {p.position(*T), p.velocity(*T), p.acceleration(*T)};
+    g.state = p.stateAt(*T);
     g.state.position = to.position;  // (exactly the region's point)
     g.constraint = goal_.constraint;
     g.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;

@@ -147,7 +147,7 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
     auto push = [&](const MinimumJerkPrimitive &p, double time) {
         Waypoint w;
         const double T = p.getDuration();
-        w.state = {p.position(T), p.velocity(T), p.acceleration(T)};
+        w.state = p.stateAt(T);
         w.time = time;
         chain.push_back(w);
     };

@@ -17,17 +17,6 @@
 
 namespace
 {
-    cirrt::KinematicState endState(const cirrt::MinimumJerkPrimitive &p)
-    {
-        const double T = p.getDuration();
-        return {p.position(T), p.velocity(T), p.acceleration(T)};
-    }
-
-    cirrt::KinematicState startState(const cirrt::MinimumJerkPrimitive &p)
-    {
-        return {p.position(0.0), p.velocity(0.0), p.acceleration(0.0)};
-    }
-
     bool near(const cirrt::KinematicState &a, const cirrt::KinematicState &b, double tolerance)
     {
         return (a.position - b.position).norm() <= tolerance && (a.velocity - b.velocity).norm() <= tolerance &&
@@ -124,7 +113,7 @@ cirrt::KinematicState cirrt::MulticopterTrajectory::stateAt(double t) const
 {
     const TrajectorySegment &s = segments_[segmentAt(t)];
     const double tau = std::clamp(t - s.t0, 0.0, s.primitive.getDuration());
-    return {s.primitive.position(tau), s.primitive.velocity(tau), s.primitive.acceleration(tau)};
+    return s.primitive.stateAt(tau);
 }
 
 Eigen::Vector3d cirrt::MulticopterTrajectory::jerkAt(double t) const
@@ -144,8 +133,8 @@ ompl::base::Cost cirrt::MulticopterTrajectory::cost(const ompl::base::Optimizati
     ompl::base::State *a = si_->allocState(), *b = si_->allocState();
     for (const auto &s : segments_)
     {
-        setState(a, startState(s.primitive), s.t0);
-        setState(b, endState(s.primitive), s.t1());
+        setState(a, s.primitive.stateAt(0.0), s.t0);
+        setState(b, s.primitive.endState(), s.t1());
         total = obj->combineCosts(total, obj->motionCost(a, b));
     }
     si_->freeState(a);
@@ -165,11 +154,11 @@ bool cirrt::MulticopterTrajectory::check() const
         {
             const TrajectorySegment &previous = segments_[k - 1];
             const KinematicState joint = previous.endsInCollision ? collisions_[previous.collision].after
-                                                                  : endState(previous.primitive);
-            if (std::abs(s.t0 - previous.t1()) > 1e-9 || !near(joint, startState(s.primitive), 1e-6))
+                                                                  : previous.primitive.endState();
+            if (std::abs(s.t0 - previous.t1()) > 1e-9 || !near(joint, s.primitive.stateAt(0.0), 1e-6))
                 return false;
         }
-        if (s.endsInCollision && !near(collisions_[s.collision].before, endState(s.primitive), 1e-6))
+        if (s.endsInCollision && !near(collisions_[s.collision].before, s.primitive.endState(), 1e-6))
             return false;
         if (validator == nullptr)
             continue;  // no multicopter validator: only continuity can be checked
@@ -195,7 +184,7 @@ void cirrt::MulticopterTrajectory::print(std::ostream &out) const
         << getDuration() << " s, jerk cost " << getJerkCost() << "\n";
     for (const auto &s : segments_)
     {
-        const KinematicState a = startState(s.primitive), b = endState(s.primitive);
+        const KinematicState a = s.primitive.stateAt(0.0), b = s.primitive.endState();
         out << "  [" << s.t0 << ", " << s.t1() << "] s: p " << a.position.transpose() << " -> "
             << b.position.transpose() << (s.endsInCollision ? " (ends in collision with " +
                                                                   collisions_[s.collision].obstacle + ")"
@@ -218,8 +207,7 @@ ompl::geometric::PathGeometric cirrt::MulticopterTrajectory::toPathGeometric(dou
         for (std::size_t i = 0; i <= n; ++i)
         {
             const double tau = std::min(T, static_cast<double>(i) * step);
-            setState(state, {s.primitive.position(tau), s.primitive.velocity(tau), s.primitive.acceleration(tau)},
-                     s.t0 + tau);
+            setState(state, s.primitive.stateAt(tau), s.t0 + tau);
             path.append(state);
         }
     }

@@ -181,11 +181,11 @@ bool cirrt::TrajectoryRefiner::subdivide(std::vector<Waypoint> &chain, std::size
     const MinimumJerkPrimitive p = segment(chain, longest);
     const double half = p.getDuration() / 2;
     Waypoint middle;
-    middle.state = {p.position(half), p.velocity(half), p.acceleration(half)};
+    middle.state = p.stateAt(half);
     middle.time = chain[longest - 1].time + half;
     // the segment into the old end is the rest of the same primitive only if that end's state is fixed whole
     if (chain[longest].constraint != EndStateConstraint::PositionVelocityAcceleration)
-        chain[longest].state = {p.position(p.getDuration()), p.velocity(p.getDuration()), p.acceleration(p.getDuration())};
+        chain[longest].state = p.endState();
     chain.insert(chain.begin() + static_cast<std::ptrdiff_t>(longest), middle);
     return true;
 }

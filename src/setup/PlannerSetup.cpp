@@ -109,10 +109,10 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
     // the problem's contact time tolerance is CIRRTstar's (an entry's parameter may still override it)
     if (auto *ours = dynamic_cast<cirrt::CIRRTstar *>(r.planner.get()))
         ours->setContactTimeTolerance(problem.contactTimeTolerance);
-    for (std::size_t k = 0; k < entry.parameters.size(); ++k)
+    for (const PlannerParameter &parameter : entry.parameters)
     {
-        const auto &[key, value] = entry.parameters[k];
-        const int line = k < entry.parameterLines.size() ? entry.parameterLines[k] : entry.line;
+        const std::string &key = parameter.name, &value = parameter.value;
+        const int line = parameter.line;
         std::string why;
         try
         {
@@ -200,16 +200,14 @@ cirrt::PlannerEntry cirrt::findPlannerEntry(const Problem &problem, const std::s
 
 void cirrt::setPlannerParameter(PlannerEntry &entry, const std::string &name, const std::string &value)
 {
-    entry.parameterLines.resize(entry.parameters.size(), entry.line);
-    for (std::size_t k = 0; k < entry.parameters.size(); ++k)
-        if (entry.parameters[k].first == name)
+    for (PlannerParameter &parameter : entry.parameters)
+        if (parameter.name == name)
         {
-            entry.parameters[k].second = value;
-            entry.parameterLines[k] = 0;
+            parameter.value = value;
+            parameter.line = 0;
             return;
         }
-    entry.parameters.emplace_back(name, value);
-    entry.parameterLines.push_back(0);
+    entry.parameters.push_back({name, value, 0});
 }
 
 void cirrt::setPlannerParameter(Problem &problem, const std::string &planner, const std::string &name,

@@ -255,7 +255,8 @@ void cirrt::MulticopterStateSpace::interpolate(const ompl::base::State *from, co
         const double tau = t * p.getDuration();
         const double time = a->getTime() + tau;
         auto *s = state->as<StateType>();
-        s->setFromVectors(p.position(tau), p.velocity(tau), p.acceleration(tau));
+        const KinematicState at = p.stateAt(tau);
+        s->setFromVectors(at.position, at.velocity, at.acceleration);
         s->setTime(time);
     }
     else

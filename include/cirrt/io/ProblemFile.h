@@ -42,16 +42,30 @@ namespace cirrt
         \endcode
         The parser does not know the planners: the caller checks the type and the parameters and can name
         the line. */
+    /** \brief One <tt>type.param=value</tt> of a planner entry: the parameter's name as written, its value (the
+        text OMPL's setParam() reads) and its line in the file (1-based; 0 when set by a program, such as a
+        command-line option or a keyword argument in Python). */
+    struct PlannerParameter
+    {
+        std::string name;
+        std::string value;
+        int line{0};
+
+        bool operator==(const PlannerParameter &other) const
+        {
+            return name == other.name && value == other.value && line == other.line;
+        }
+    };
+
     struct PlannerEntry
     {
         /** \brief The key, lower-cased: "cirrtstar", "cerrtstar", "geometric_rrtstar", ... */
         std::string type;
         /** \brief Display name: the value of the <tt>type.name</tt> parameter, or empty. */
         std::string name;
-        /** \brief Every other <tt>type.param=value</tt> of this planner, in file order (param as written). */
-        std::vector<std::pair<std::string, std::string>> parameters;
-        /** \brief Line of each parameter in the file (same order as \e parameters). */
-        std::vector<int> parameterLines;
+        /** \brief Every other <tt>type.param=value</tt> of this planner, in file order, and the overrides set
+            since (setPlannerParameter()). */
+        std::vector<PlannerParameter> parameters;
         /** \brief Line of the <tt>type=</tt> entry in the file (1-based). */
         int line{0};
     };

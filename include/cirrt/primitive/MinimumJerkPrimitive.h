@@ -182,6 +182,19 @@ namespace cirrt
             return gamma_ + t * (beta_ + t * alpha_ / 2);
         }
 
+        /** \brief The state (position, velocity, acceleration) at time t: position(t), velocity(t) and
+            acceleration(t) in one value. */
+        KinematicState stateAt(double t) const
+        {
+            return {position(t), velocity(t), acceleration(t)};
+        }
+
+        /** \brief stateAt(getDuration()): the state the primitive ends in. */
+        KinematicState endState() const
+        {
+            return stateAt(T_);
+        }
+
         /** \brief Position polynomial, \f$p_i(t) = \sum_{k=0}^{5} c_{ik} t^k\f$: the coefficients
             \f$(p_0, v_0, a_0/2, \gamma/6, \beta/24, \alpha/120)\f$ per axis, as the collision detector
             reads them. */

@@ -3,7 +3,7 @@
  * BSD 3-Clause License.
  *********************************************************************/
 
-#include "cirrt/io/TrajectoryIO.h"
+#include "cirrt/io/TrajectoryJson.h"
 
 #include "cirrt/primitive/Format.h"
 #include "cirrt/spaces/MulticopterStateSpace.h"
@@ -11,23 +11,13 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <functional>
-#include <iomanip>
-#include <limits>
-#include <sstream>
+#include <optional>
+#include <utility>
 
 namespace
 {
     using Json = nlohmann::json;
-
-    Json toJson(const Eigen::Vector3d &v)
-    {
-        return Json::array({v.x(), v.y(), v.z()});
-    }
 
     std::string describe(const Json &value)
     {
@@ -193,12 +183,6 @@ namespace
                              ", rebuilt " + format(rebuilt(i, k)));
     }
 
-    cirrt::KinematicState endState(const cirrt::MinimumJerkPrimitive &p)
-    {
-        const double T = p.getDuration();
-        return {p.position(T), p.velocity(T), p.acceleration(T)};
-    }
-
     const cirrt::MulticopterStateSpace &multicopterSpace(const ompl::base::SpaceInformationPtr &si,
                                                          const char *function)
     {
@@ -210,6 +194,11 @@ namespace
     }
 }  // namespace
 
+nlohmann::json cirrt::vectorToJson(const Eigen::Vector3d &v)
+{
+    return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+
 nlohmann::json cirrt::trajectoryToJson(const MulticopterTrajectory &trajectory, const std::string &planner, bool solved,
                                        const Eigen::Vector3d &gravity)
 {
@@ -217,55 +206,56 @@ nlohmann::json cirrt::trajectoryToJson(const MulticopterTrajectory &trajectory, 
     for (const TrajectorySegment &s : trajectory.getSegments())
     {
         const MinimumJerkPrimitive &p = s.primitive;
-        const KinematicState end = endState(p);
+        const KinematicState end = p.endState();
         const MinimumJerkPrimitive::Coefficients c = p.getPositionCoefficients();
         Json coefficients = Json::array();
         for (int i = 0; i < 3; ++i)
             coefficients.push_back(Json::array({c(i, 0), c(i, 1), c(i, 2), c(i, 3), c(i, 4), c(i, 5)}));
         segments.push_back({{"t0", s.t0},
                             {"t1", s.t1()},
-                            {"p0", toJson(p.getInitialPosition())},
-                            {"v0", toJson(p.getInitialVelocity())},
-                            {"a0", toJson(p.getInitialAcceleration())},
-                            {"p1", toJson(end.position)},
-                            {"v1", toJson(end.velocity)},
-                            {"a1", toJson(end.acceleration)},
+                            {"p0", cirrt::vectorToJson(p.getInitialPosition())},
+                            {"v0", cirrt::vectorToJson(p.getInitialVelocity())},
+                            {"a0", cirrt::vectorToJson(p.getInitialAcceleration())},
+                            {"p1", cirrt::vectorToJson(end.position)},
+                            {"v1", cirrt::vectorToJson(end.velocity)},
+                            {"a1", cirrt::vectorToJson(end.acceleration)},
                             {"coefficients", coefficients},
                             {"ends_in_collision", s.endsInCollision}});
     }
     Json collisions = Json::array();
     for (const TrajectoryCollision &c : trajectory.getCollisions())
         collisions.push_back({{"t", c.time},
-                              {"position", toJson(c.before.position)},
-                              {"point", toJson(c.point)},
-                              {"normal", toJson(c.normal)},
-                              {"velocity_before", toJson(c.before.velocity)},
-                              {"velocity_after", toJson(c.after.velocity)},
-                              {"acceleration_after", toJson(c.after.acceleration)},
+                              {"position", cirrt::vectorToJson(c.before.position)},
+                              {"point", cirrt::vectorToJson(c.point)},
+                              {"normal", cirrt::vectorToJson(c.normal)},
+                              {"velocity_before", cirrt::vectorToJson(c.before.velocity)},
+                              {"velocity_after", cirrt::vectorToJson(c.after.velocity)},
+                              {"acceleration_after", cirrt::vectorToJson(c.after.acceleration)},
                               {"obstacle", c.obstacle}});
     return {{"format", TRAJECTORY_JSON_FORMAT},
             {"planner", planner},
             {"solved", solved},
             {"duration", trajectory.getDuration()},
             {"jerk_cost", trajectory.getJerkCost()},
-            {"gravity", toJson(gravity)},
+            {"gravity", cirrt::vectorToJson(gravity)},
             {"segments", segments},
             {"collisions", collisions}};
 }
 
-cirrt::MulticopterTrajectoryPtr cirrt::trajectoryFromJson(const nlohmann::json &json,
-                                                          const ompl::base::SpaceInformationPtr &si)
+cirrt::TrajectoryFile cirrt::trajectoryFromJson(const nlohmann::json &json,
+                                                const ompl::base::SpaceInformationPtr &si)
 {
     const unsigned int dimension = multicopterSpace(si, "trajectoryFromJson").getSpatialDimension();
     requireObject(json, "");
     const std::string formatName = readString(json, "format", "");
     if (formatName != TRAJECTORY_JSON_FORMAT)
         fail("format", std::string("must be \"") + TRAJECTORY_JSON_FORMAT + "\", got \"" + formatName + "\"");
-    readString(json, "planner", "");
-    readBool(json, "solved", "");
+    TrajectoryFile file;
+    file.planner = readString(json, "planner", "");
+    file.solved = readBool(json, "solved", "");
     const double duration = readNumber(json, "duration", "");
     const double jerkCost = readNumber(json, "jerk_cost", "");
-    readVector(json, "gravity", "");
+    file.gravity = readVector(json, "gravity", "");
     const Json &segments = readArray(json, "segments", "");
     const Json &collisions = readArray(json, "collisions", "");
 
@@ -333,212 +323,6 @@ cirrt::MulticopterTrajectoryPtr cirrt::trajectoryFromJson(const nlohmann::json &
     if (!agree(jerkCost, trajectory.getJerkCost(), 1e-6))
         fail("jerk_cost",
              "disagrees with the segments (" + format(trajectory.getJerkCost()) + "), got " + format(jerkCost));
-    return result;
-}
-
-nlohmann::json cirrt::worldToJson(const World &world)
-{
-    Json bounds = nullptr;
-    if (world.getBounds())
-        bounds = {{"min", toJson(world.getBounds()->min())}, {"max", toJson(world.getBounds()->max())}};
-    Json obstacles = Json::array();
-    for (std::size_t k = 0; k < world.getObstacleCount(); ++k)
-    {
-        const ConvexObstacle &o = world.getObstacle(k);
-        switch (o.getShape())
-        {
-            case ConvexObstacle::Shape::Box:
-            {
-                const Eigen::Matrix3d &R = o.getRotation();
-                Json rotation = Json::array();
-                for (int i = 0; i < 3; ++i)
-                    rotation.push_back(Json::array({R(i, 0), R(i, 1), R(i, 2)}));
-                obstacles.push_back({{"name", o.getName()},
-                                     {"type", "box"},
-                                     {"center", toJson(o.getCenter())},
-                                     {"size", toJson(2.0 * o.getHalfExtents())},
-                                     {"rotation", rotation}});
-                break;
-            }
-            case ConvexObstacle::Shape::Sphere:
-                obstacles.push_back({{"name", o.getName()},
-                                     {"type", "sphere"},
-                                     {"center", toJson(o.getCenter())},
-                                     {"radius", o.getHalfExtents().x()}});
-                break;
-            case ConvexObstacle::Shape::Hull:
-            {
-                Json vertices = Json::array();
-                for (const Eigen::Vector3d &v : o.getVertices())
-                    vertices.push_back(toJson(v));
-                Json triangles = Json::array();
-                for (const Eigen::Vector3i &t : o.getTriangles())
-                    triangles.push_back(Json::array({t.x(), t.y(), t.z()}));
-                obstacles.push_back(
-                    {{"name", o.getName()}, {"type", "convex"}, {"vertices", vertices}, {"triangles", triangles}});
-                break;
-            }
-        }
-    }
-    return {{"bounds", bounds}, {"obstacles", obstacles}};
-}
-
-nlohmann::json cirrt::plannerDataToJson(const ompl::base::PlannerData &data)
-{
-    multicopterSpace(data.getSpaceInformation(), "plannerDataToJson");
-    Json vertices = Json::array();
-    Json edges = Json::array();
-    std::vector<unsigned int> targets;
-    for (unsigned int i = 0; i < data.numVertices(); ++i)
-    {
-        const ompl::base::PlannerDataVertex &v = data.getVertex(i);
-        const auto *state = v.getState()->as<MulticopterStateSpace::StateType>();
-        vertices.push_back({{"position", toJson(state->position3())}, {"time", state->getTime()}, {"tag", v.getTag()}});
-        targets.clear();
-        data.getEdges(i, targets);
-        for (unsigned int j : targets)
-        {
-            ompl::base::Cost weight(std::numeric_limits<double>::quiet_NaN());
-            data.getEdgeWeight(i, j, &weight);
-            // nlohmann writes a non-finite double as null
-            edges.push_back(Json::array({i, j, weight.value()}));
-        }
-    }
-    Json start = Json::array(), goal = Json::array();
-    for (unsigned int k = 0; k < data.numStartVertices(); ++k)
-        start.push_back(data.getStartIndex(k));
-    for (unsigned int k = 0; k < data.numGoalVertices(); ++k)
-        goal.push_back(data.getGoalIndex(k));
-    return {{"vertices", vertices}, {"edges", edges}, {"start", start}, {"goal", goal}};
-}
-
-namespace
-{
-    constexpr double sampleSnap = 1e-9;
-
-    void checkStep(double step, const char *who)
-    {
-        if (!(step > 0.0) || !std::isfinite(step))
-            throw ompl::Exception(std::string(who) + ": the step must be positive and finite, got " + format(step));
-    }
-}  // namespace
-
-std::size_t cirrt::countTrajectorySamples(const MulticopterTrajectory &trajectory, double step)
-{
-    checkStep(step, "countTrajectorySamples");
-    if (trajectory.getSegments().empty())
-        return 0;
-    const double span = trajectory.getEndTime() - trajectory.getStartTime();
-    if (span / step > 1e15)
-        throw ompl::Exception("countTrajectorySamples: a step of " + format(step) + " s of " + format(span) +
-                              " s gives more than 10^15 samples");
-    // the grid times at or before the end less the snap, then the end: the first grid index beyond it is found
-    // with visitTrajectorySamples' own test (the same rounding), from an estimate
-    const double start = trajectory.getStartTime(), end = trajectory.getEndTime();
-    const auto beyond = [&](std::size_t i) { return start + static_cast<double>(i) * step > end - sampleSnap; };
-    const double estimate = std::floor((end - sampleSnap - start) / step) + 1.0;
-    std::size_t first = estimate > 0.0 ? static_cast<std::size_t>(estimate) : 0;
-    while (first > 0 && beyond(first - 1))
-        --first;
-    while (!beyond(first))
-        ++first;
-    return first + 1;
-}
-
-void cirrt::visitTrajectorySamples(const MulticopterTrajectory &trajectory, double step, const Eigen::Vector3d &gravity,
-                                   const std::function<void(const TrajectorySample &)> &visit)
-{
-    checkStep(step, "visitTrajectorySamples");
-    const auto &segments = trajectory.getSegments();
-    if (segments.empty())
-        return;
-    const auto &collisions = trajectory.getCollisions();
-    const double start = trajectory.getStartTime(), end = trajectory.getEndTime();
-    std::size_t nextCollision = 0;
-    for (std::size_t i = 0;; ++i)
-    {
-        // grid times, the end snapped to (or appended)
-        double t = start + static_cast<double>(i) * step;
-        const bool last = t > end - sampleSnap;
-        if (last)
-            t = end;
-        std::size_t k = trajectory.segmentAt(t);
-        // Samples next to a segment boundary are taken at it (the later segment's start at a joint).
-        if (std::abs(t - segments[k].t0) <= sampleSnap)
-            t = segments[k].t0;
-        else if (std::abs(t - segments[k].t1()) <= sampleSnap)
-        {
-            t = segments[k].t1();
-            k = trajectory.segmentAt(t);
-        }
-        const TrajectorySegment &s = segments[k];
-        const double tau = std::clamp(t - s.t0, 0.0, s.primitive.getDuration());
-        TrajectorySample sample;
-        sample.t = t;
-        sample.state = {s.primitive.position(tau), s.primitive.velocity(tau), s.primitive.acceleration(tau)};
-        sample.jerk = s.primitive.jerk(tau);
-        sample.thrust = (sample.state.acceleration - gravity).norm();
-        sample.bodyRateBound = s.primitive.bodyRateBound(tau, gravity);
-        sample.segment = k;
-        while (nextCollision < collisions.size() && (last || collisions[nextCollision].time <= t + sampleSnap))
-        {
-            ++sample.contacts;
-            ++nextCollision;
-        }
-        visit(sample);
-        if (last)
-            break;
-    }
-}
-
-void cirrt::writeTrajectoryCsv(const MulticopterTrajectory &trajectory, std::ostream &out, double step,
-                               const Eigen::Vector3d &gravity)
-{
-    checkStep(step, "writeTrajectoryCsv");
-    out << "t,x,y,z,vx,vy,vz,ax,ay,az,jx,jy,jz,thrust,body_rate_bound,segment,collision\n";
-    const std::ios_base::fmtflags flags = out.flags();
-    const std::streamsize precision = out.precision();
-    out << std::setprecision(17);
-    visitTrajectorySamples(trajectory, step, gravity,
-                           [&out](const TrajectorySample &s)
-                           {
-                               out << s.t;
-                               for (const Eigen::Vector3d *x :
-                                    {&s.state.position, &s.state.velocity, &s.state.acceleration, &s.jerk})
-                                   out << ',' << x->x() << ',' << x->y() << ',' << x->z();
-                               out << ',' << s.thrust << ',' << s.bodyRateBound << ',' << s.segment << ','
-                                   << s.contacts << '\n';
-                           });
-    out.flags(flags);
-    out.precision(precision);
-}
-
-void cirrt::writeJsonFile(const nlohmann::json &json, const std::string &path)
-{
-    std::ofstream file(path);
-    if (!file)
-        throw ompl::Exception("writeJsonFile: cannot open '" + path + "' for writing: " + std::strerror(errno));
-    file << json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
-    file.close();
-    if (!file)
-        throw ompl::Exception("writeJsonFile: cannot write '" + path + "'");
-}
-
-nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
-                                 const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
-                                 const ompl::base::PlannerData &tree)
-{
-    const MulticopterTrajectory empty(si);
-    nlohmann::json plan = trajectoryToJson(trajectory != nullptr ? *trajectory : empty, planner, solved,
-                                           Eigen::Vector3d(0, 0, -problem.gravity));
-    plan["world"] = worldToJson(*problem.world);
-    plan["tree"] = plannerDataToJson(tree);
-    const auto vec = [](const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
-    plan["problem"] = {{"name", problem.name},
-                       {"dimension", problem.dimension},
-                       {"start", vec(problem.start.position)},
-                       {"goal", vec(problem.goal.position)},
-                       {"goal_tolerance", problem.goalTolerance},
-                       {"vehicle_radius", problem.vehicleRadius}};
-    return plan;
+    file.trajectory = std::move(result);
+    return file;
 }
