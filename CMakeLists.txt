@@ -146,10 +146,15 @@ if(CIRRT_BUILD_SIM)
         src/sim/Replanner.cpp
         src/sim/TrajectorySimulator.cpp
         src/sim/SimulationOutput.cpp
+        src/sim/FlightVideo.cpp
     )
     add_library(cirrt::sim ALIAS cirrt_sim)
     target_include_directories(cirrt_sim SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
     target_link_libraries(cirrt_sim PUBLIC cirrt ${MUJOCO_LIBRARY})
+    # flight videos (FlightVideo.cpp): MuJoCo's renderer in an EGL context without a display (Debian's libegl-dev;
+    # Mesa's libegl-mesa0 and libgl1-mesa-dri render it in software)
+    find_package(OpenGL REQUIRED COMPONENTS EGL)
+    target_link_libraries(cirrt_sim PRIVATE OpenGL::EGL)
     target_compile_options(cirrt_sim PRIVATE ${CIRRT_WARNINGS} -fno-math-errno)
     set_target_properties(cirrt_sim PROPERTIES
         VERSION ${PROJECT_VERSION}

@@ -65,13 +65,16 @@ test: build $(PLANNERARENA)
 
 # The paper's two scenes, collision-inclusive (CIRRTstar) against collision-exclusive (CERRTstar): the tunnel after
 # 0.1 s of planning side by side (Fig. 5: regular nodes green, collision nodes red, trajectory blue, contacts
-# marked), and the gap's two trajectories on one plot (Fig. 7).
+# marked), and the gap's two trajectories on one plot (Fig. 7). Then a 3D problem, corridor3d: its top and side
+# views, and the interactive viewer (one HTML file: open it in a browser, turn the scene, move the time slider).
 demo: build
 	$(BUILD_DIR)/demos/ci_vs_ce benchmark_configs/tunnel.cfg build/tunnel --time 0.1
 	$(PYTHON) demos/plot_plan.py build/tunnel.png build/tunnel-ci.json build/tunnel-ce.json
 	$(BUILD_DIR)/demos/ci_vs_ce benchmark_configs/gap.cfg build/gap --time 1
 	$(PYTHON) demos/plot_plan.py build/gap.png build/gap-ci.json build/gap-ce.json --overlay
-	@echo "wrote build/tunnel.png and build/gap.png"
+	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/corridor3d.cfg --seed 1 --iterations 3000 --time 10 \
+		--plot build/corridor3d.png --html build/corridor3d.html --quiet
+	@echo "wrote build/tunnel.png, build/gap.png, build/corridor3d.png and build/corridor3d.html (the 3D viewer)"
 
 # One primitive, its cost and feasibility verdict, and a plot of its inputs.
 primitive-demo: build

@@ -9,7 +9,8 @@ simulator's summary in the format "cirrt.simulation.v1": "runs" (per run "reache
 "summary.success_rate"; SIM.csv one row per controller step of each run, with at least the columns
 run,t,x,y,z,tracking_error (run is the index into the runs, t the time in s, x..z the executed position).
 
-Each case is a row of two panels. Left, the x-y plane (3D problems seen from above): the plan's obstacles and
+Each case is a row of two panels (a 3D problem's: three, a top view and a side view as plot_plan.py draws them,
+obstacles cut there as well, then the tracking error). Left, the x-y plane: the plan's obstacles and
 bounds, the planned trajectory (blue, dashed), the executed paths of the first K runs (default 1: the first in
 orange, the others thin and translucent), the planned contacts (black open circles), the executed contacts of the
 drawn runs (red crosses), start and goal. Right: the tracking error against time of the drawn runs, with dotted
@@ -158,7 +159,7 @@ def load_steps(path, sim):
             raise plot_plan.PlanError(f"'{path}': column 'run': no rows of run {k}")
         a = np.array(r)
         a = a[np.argsort(a[:, 0], kind="stable")]
-        steps.append({"t": a[:, 0], "x": a[:, 1], "y": a[:, 2], "tracking_error": a[:, 4]})
+        steps.append({"t": a[:, 0], "x": a[:, 1], "y": a[:, 2], "z": a[:, 3], "tracking_error": a[:, 4]})
     return steps
 
 
@@ -183,23 +184,35 @@ def row_title(case):
     return text
 
 
-def draw_plane(ax, case):
+def draw_plane(ax, case, view=None):
+    """Planned and executed paths in the x-y plane (a planar case), or in one of the 3D views of plot_plan.py
+    (`view`: the (horizontal, vertical, depth) axes; obstacles cut as there)."""
     plan, sim = case["plan"], case["sim"]
-    plot_plan.draw_world(ax, plan["world"])
+    a, b = (0, 1) if view is None else view[:2]
     planned = plot_plan.sample_trajectory(plan["segments"])
+    if view is None:
+        plot_plan.draw_world(ax, plan["world"])
+    else:
+        plot_plan.plotting.draw_world_view(ax, plan["world"], planned, view,
+                                           plan["problem"].get("vehicle_radius", 0.0) or 0.0)
     if len(planned):
-        ax.plot(planned[:, 0], planned[:, 1], zorder=6, **PLANNED_STYLE)  # dashed over the executed paths
+        ax.plot(planned[:, a], planned[:, b], zorder=6, **PLANNED_STYLE)  # dashed over the executed paths
     for k, steps in reversed(list(enumerate(case["steps"]))):  # run 0 on top
-        ax.plot(steps["x"], steps["y"], **executed_style(k))
+        ax.plot(steps["xyz"[a]], steps["xyz"[b]], **executed_style(k))
     if plan["contacts"]:
         c = np.array(plan["contacts"])
-        ax.plot(c[:, 0], c[:, 1], zorder=7, **PLANNED_CONTACT_STYLE)
+        ax.plot(c[:, a], c[:, b], zorder=7, **PLANNED_CONTACT_STYLE)
     executed = [point for run in sim["runs"] for _, point in run["contacts"]]
     if executed:
         c = np.array(executed)
-        ax.plot(c[:, 0], c[:, 1], zorder=8, **EXECUTED_CONTACT_STYLE)
-    plot_plan.draw_start_goal(ax, plan)
-    plot_plan.finish_axes(ax, plan["world"])
+        ax.plot(c[:, a], c[:, b], zorder=8, **EXECUTED_CONTACT_STYLE)
+    if view is None:
+        plot_plan.draw_start_goal(ax, plan)
+        plot_plan.finish_axes(ax, plan["world"])
+    else:
+        plot_plan.plotting.draw_start_goal_view(ax, plan, view)
+        plot_plan.plotting.finish_view(ax, plan["world"], view, "top view" if view == plot_plan.plotting.TOP_VIEW
+                                       else "side view")
 
 
 def draw_tracking(ax, case):
@@ -236,12 +249,19 @@ def legend_handles(cases):
 
 def plot_cases(cases, title):
     heights = [plot_plan.axes_size(c["plan"]["world"], LEFT_WIDTH)[1] + 0.9 for c in cases]
-    fig = plt.figure(figsize=(LEFT_WIDTH + RIGHT_WIDTH + 1.6, sum(heights) + (0.5 if title else 0) + 0.9),
+    width = LEFT_WIDTH * (2 if any(plot_plan.plotting.is_spatial(c["plan"]) for c in cases) else 1) + RIGHT_WIDTH
+    fig = plt.figure(figsize=(width + 1.6, sum(heights) + (0.5 if title else 0) + 0.9),
                      layout="constrained")
     rows = fig.subfigures(len(cases), 1, height_ratios=heights, squeeze=False)[:, 0]
     for row, case in zip(rows, cases):
-        left, right = row.subplots(1, 2, width_ratios=[LEFT_WIDTH, RIGHT_WIDTH])
-        draw_plane(left, case)
+        if plot_plan.plotting.is_spatial(case["plan"]):  # 3D: a top view and a side view, then the error
+            views = (plot_plan.plotting.TOP_VIEW, plot_plan.plotting.side_view([case["plan"]]))
+            top, side, right = row.subplots(1, 3, width_ratios=[LEFT_WIDTH, LEFT_WIDTH, RIGHT_WIDTH])
+            draw_plane(top, case, views[0])
+            draw_plane(side, case, views[1])
+        else:
+            left, right = row.subplots(1, 2, width_ratios=[LEFT_WIDTH, RIGHT_WIDTH])
+            draw_plane(left, case)
         draw_tracking(right, case)
         row.suptitle(row_title(case), fontsize="medium")
     if title:

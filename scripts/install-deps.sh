@@ -30,6 +30,9 @@ packages=(
     # integration tests (tests/integration): a one-node Slurm cluster for the documented array job, and headless
     # Chromium to load Planner Arena's page
     munge slurmctld slurmd slurm-client chromium
+    # flight videos (cirrt_simulate --video): MuJoCo's renderer in an EGL context without a display, Mesa's
+    # software renderer, and the encoder
+    libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg
 )
 
 missing=()

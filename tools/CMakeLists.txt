@@ -228,6 +228,7 @@ if(CIRRT_BUILD_TESTS)
                 "replan_time|${configs}/tunnel.cfg|--replan-time|0|--replan-time"
                 "stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrtstar|plans with cirrtstar or cerrtstar"
                 "option|${configs}/tunnel.cfg|--bogus|--bogus: unknown option"
+                "video_speed|${configs}/tunnel.cfg|--video-speed|0|--video-speed"
                 "missing_problem|/nonexistent.cfg|nonexistent.cfg")
         if(CIRRT_VIEWER)
             # a simulation's viewer: the plan and three perturbed runs' executed paths
@@ -238,6 +239,24 @@ if(CIRRT_BUILD_TESTS)
                         --perturb --html ${out}/sim-view.html --quiet
                         --and ${viewer_test} ${out}/sim-view.html --runs 3)
             set_tests_properties(CirrtSimulate.HtmlViewerWithRuns PROPERTIES RESOURCE_LOCK chromium TIMEOUT 600)
+        endif()
+        # the first run filmed off screen (EGL, Mesa's software renderer; ffmpeg): the frames its duration gives,
+        # none blank, the contact flashed (tests/cli/check_video.py, against the simulation's JSON)
+        add_test(NAME CirrtSimulate.VideoOfCorridor3d
+            COMMAND ${run_and_check} --remove ${out}/corridor3d.mp4 --remove ${out}/corridor3d-video.json
+                    --exit 0,1 --output "video .*corridor3d.mp4: [0-9]+ frames of run seed=1"
+                    --output "none blank, [1-9] contact\\(s\\) flashed" --json ${out}/corridor3d-video.json
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/corridor3d.cfg --time 60 --iterations 3000
+                    --video ${out}/corridor3d.mp4 --json ${out}/corridor3d-video.json --quiet
+                    --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_video.py ${out}/corridor3d.mp4
+                    ${out}/corridor3d-video.json)
+        set_tests_properties(CirrtSimulate.VideoOfCorridor3d PROPERTIES TIMEOUT 600 RESOURCE_LOCK chromium)
+        add_test(NAME CirrtSimulate.VideoToAMissingDirectoryExits2
+            COMMAND ${run_and_check} --exit 2 --output "video: writeFlightVideo: cannot write ./nonexistent/dir/flight.mp4.: No such file"
+                    --absent /nonexistent/dir/flight.mp4
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg --time 60 --iterations 1500
+                    --video /nonexistent/dir/flight.mp4 --video-speed 20 --quiet)
+        if(CIRRT_VIEWER)
             # bad plans exit 2 before any page is written
             cirrt_bad_input_tests(PREFIX CirrtSimulateHtml FILES ${out}/sim_bad.html
                 COMMAND $<TARGET_FILE:cirrt_simulate> --html ${out}/sim_bad.html

@@ -4,7 +4,7 @@
  *********************************************************************/
 
 // cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan] [--json OUT] [--csv OUT]
-//                [--plot OUT] [--html OUT] ...
+//                [--plot OUT] [--html OUT] [--video OUT.mp4] ...
 //
 // Flies a plan (cirrt_plan --json) in MuJoCo (cirrt::sim), or plans first when no plan is given, and prints one
 // line per run (up to 20 runs) and a summary. Exit status: 0 every run reached the goal and survived its contacts,
@@ -22,6 +22,7 @@
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/setup/PlanningRun.h"
 #include "cirrt/setup/ProblemSetup.h"
+#include "cirrt/sim/FlightVideo.h"
 #include "cirrt/sim/SimulationOutput.h"
 #include "cirrt/sim/TrajectorySimulator.h"
 
@@ -56,7 +57,7 @@ namespace
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
         "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--json OUT]\n"
-        "                      [--csv OUT] [--plot OUT] [--html OUT] [--quiet]\n"
+        "                      [--csv OUT] [--plot OUT] [--html OUT] [--video OUT.mp4] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -79,11 +80,15 @@ namespace
         "  --plot OUT           a PNG of planned and executed paths and the tracking error (python3-matplotlib)\n"
         "  --html OUT           the interactive 3D viewer (one HTML file): the world, the plan with its contacts\n"
         "                       and a time slider, and the executed paths of the first 20 runs\n"
+        "  --video OUT.mp4      the first run filmed with MuJoCo's renderer off screen (EGL, no display needed;\n"
+        "                       ffmpeg encodes it): a camera tracking the vehicle, the contacts flashed, at half\n"
+        "                       speed (--video-speed F: simulated seconds per second of video)\n"
         "exit status: 0 every run reached the goal and survived its contacts, 1 some did not, 2 bad input\n";
 
     struct Options
     {
-        std::string problemPath, planPath, jsonPath, csvPath, plotPath, htmlPath, planner{"cirrtstar"};
+        std::string problemPath, planPath, jsonPath, csvPath, plotPath, htmlPath, videoPath, planner{"cirrtstar"};
+        cirrt::FlightVideoSettings video;
         unsigned long runs{1}, seed{1};
         double time{1.0};
         std::optional<unsigned long> iterations, threads;
@@ -134,6 +139,10 @@ namespace
                 o.plotPath = args.value();
             else if (arg == "--html")
                 o.htmlPath = args.value();
+            else if (arg == "--video")
+                o.videoPath = args.value();
+            else if (arg == "--video-speed")
+                o.video.speed = args.number(0.01, 100.0, "factor");
             else if (arg == "--quiet")
                 o.quiet = true;
             else if (args.isOption())
@@ -278,7 +287,8 @@ int main(int argc, char **argv)
         ompl::RNG::setSeed(o.seed);
         ompl::msg::setLogLevel(o.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN);
         o.settings.replanPlanner = o.planner;
-        o.settings.recordSamples = !o.csvPath.empty() || !o.plotPath.empty() || !o.htmlPath.empty();
+        o.settings.recordSamples =
+            !o.csvPath.empty() || !o.plotPath.empty() || !o.htmlPath.empty() || !o.videoPath.empty();
         problem = cirrt::loadProblem(o.problemPath);
         if (o.threads)  // (the entry the first plan and the replans take)
             cirrt::setPlannerParameter(problem, o.planner, "threads", std::to_string(*o.threads));
@@ -350,6 +360,21 @@ int main(int argc, char **argv)
             printRun(runs.back());
         if (csv.is_open())
             cirrt::writeSimulationCsvRows(runs.back(), i, csv);
+        if (!o.videoPath.empty() && i == 0)
+        {
+            try
+            {
+                const std::size_t frames = cirrt::writeFlightVideo(problem, simulator->getVehicle(), runs.back(),
+                                                                   plan.get(), o.videoPath, o.video);
+                std::printf("video %s: %zu frames of run seed=%llu\n", o.videoPath.c_str(), frames,
+                            static_cast<unsigned long long>(runs.back().seed));
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "cirrt_simulate: --video: " << e.what() << "\n";
+                return 2;
+            }
+        }
         if (!o.htmlPath.empty() && executed.size() < viewerRuns)
         {
             cirrt::ViewerRun path{"run seed " + std::to_string(runs.back().seed), runs.back().success(), {}};

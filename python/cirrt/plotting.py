@@ -3,7 +3,10 @@
 A plan is a trajectory in the JSON format "cirrt.trajectory.v1" (cirrt::trajectoryToJson, what
 `cirrt_plan --json` writes) with three optional keys: "world" (cirrt::worldToJson), "tree"
 (cirrt::plannerDataToJson) and "problem": {"name": .., "start": [x, y, z], "goal": [x, y, z], "goal_tolerance": r}.
-Plans are drawn in the x-y plane (3D problems seen from above).
+Planar plans are drawn in the x-y plane; 3D plans (problem.dimension 3) in a top view and a side view sharing the
+horizontal axis (x-z, or y-z when the trajectory spans more in y), the trajectory coloured by speed, the contacts
+with their normals, and in each view only the obstacles that the trajectory passes at their depth (so that a
+floor or a ceiling does not cover a top view, nor a side wall a side view).
 
 `load_plan(path)` reads and checks a plan file, `check_plan(doc)` checks a plan already parsed (both raise
 PlanError naming the key); `plot_panels` (a panel per plan, the seed paper's Fig. 5) and `plot_overlay` (all
@@ -18,7 +21,8 @@ import sys
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.collections import LineCollection
+from matplotlib.collections import LineCollection, PatchCollection, PolyCollection
+from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon, Rectangle
 from matplotlib.transforms import offset_copy
@@ -92,6 +96,22 @@ def _read_contact_times(doc):
     return [float(t) if isinstance(t, (int, float)) and not isinstance(t, bool) else None for t in times]
 
 
+def _read_contact_details(doc):
+    """Per collision its position, and the obstacle's surface point and normal where the entry has them (the 3D
+    views draw the normals)."""
+    details = []
+    for k, c in enumerate(doc["collisions"]):
+        key = f"collisions[{k}]"
+        entry = {"position": _vector(c["position"], key + ".position")}
+        if "point" in c and "normal" in c:
+            entry["point"] = _vector(c["point"], key + ".point")
+            entry["normal"] = _vector(c["normal"], key + ".normal")
+        else:
+            entry["point"], entry["normal"] = entry["position"], np.zeros(3)
+        details.append(entry)
+    return details
+
+
 def _read_world(doc):
     if doc.get("world") is None:
         return None
@@ -114,17 +134,19 @@ def _read_world(doc):
             R = np.array([_vector(r, f"{key}.rotation[{i}]") for i, r in enumerate(rotation)])
             signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
             corners = center + (signs * (size / 2)) @ R.T
-            obstacles.append(("polygon", name, _hull2d(corners[:, :2]), (corners[:, 2].min(), corners[:, 2].max())))
+            obstacles.append(("polygon", name, _hull2d(corners[:, :2]), (corners[:, 2].min(), corners[:, 2].max()),
+                              corners))
         elif kind == "sphere":
             center = _vector(_member(o, "center", key), key + ".center")
             radius = _number(_member(o, "radius", key), key + ".radius")
-            obstacles.append(("circle", name, (center[:2], radius), (center[2] - radius, center[2] + radius)))
+            obstacles.append(("circle", name, (center[:2], radius), (center[2] - radius, center[2] + radius),
+                              (center, radius)))
         elif kind == "convex":
             vertices = _array(_member(o, "vertices", key), key + ".vertices")
             if len(vertices) < 3:
                 raise PlanError(f"{key}.vertices: must hold at least 3 vertices")
             v = np.array([_vector(x, f"{key}.vertices[{i}]") for i, x in enumerate(vertices)])
-            obstacles.append(("polygon", name, _hull2d(v[:, :2]), (v[:, 2].min(), v[:, 2].max())))
+            obstacles.append(("polygon", name, _hull2d(v[:, :2]), (v[:, 2].min(), v[:, 2].max()), v))
         else:
             raise PlanError(f"{key}.type: must be box, sphere or convex, got {json.dumps(kind)[:40]}")
     return {"bounds": bounds, "obstacles": obstacles}
@@ -219,6 +241,7 @@ def check_plan(doc, source="<plan>"):
             "segments": _read_segments(doc),
             "contacts": _read_collisions(doc),
             "contact_times": _read_contact_times(doc),
+            "contact_details": _read_contact_details(doc),
             "world": _slice(_read_world(doc), _read_problem(doc)),
             "tree": _read_tree(doc),
             "problem": _read_problem(doc),
@@ -271,7 +294,7 @@ def draw_world(ax, world):
         lo, hi = world["bounds"]
         ax.add_patch(Rectangle(lo[:2], *(hi - lo)[:2], fill=False, edgecolor="black", linestyle="--",
                                linewidth=1.0, zorder=0))
-    for kind, _, shape, _ in world["obstacles"]:
+    for kind, _, shape, *_ in world["obstacles"]:
         if kind == "circle":
             ax.add_patch(Circle(shape[0], shape[1], **OBSTACLE_STYLE))
         elif len(shape) >= 3:
@@ -398,6 +421,8 @@ def draw_panel(ax, plan, title=None):
 def plot_panels(plans, title):
     """A new figure with a panel per checked plan, side by side (the seed paper's Fig. 5), the legend below them
     and `title` above (None: the problems' names)."""
+    if any(is_spatial(p) for p in plans):
+        return plot_views(plans, title)
     n = len(plans)
     width, height = axes_size(plans[0]["world"], PANEL_WIDTH)
     fig, axes = plt.subplots(1, n, figsize=((width + 0.6) * n, height + 1.6), squeeze=False)
@@ -419,11 +444,16 @@ def draw_plan(doc, ax=None, title=None):
     plot_panels draws a panel: the world, the tree, the trajectory with its contacts, start and goal, and the
     legend; returns the axes. The plan is checked first (check_plan: PlanError names the key).
 
+    A 3D plan is drawn in a top and a side view (plot_views): ax None makes a figure of both, a pair of axes gets
+    them, a single axes the top view; the axes drawn are returned (a pair for two views).
+
     ax: None draws into a new figure, sized as a panel of plot_panels, with the legend below the axes (the figure
     is plot_panels' of this one plan without its title line); an axes of your own gets the legend below its x-axis
     label, as the axes' legend, and its figure's layout is left alone (fig.tight_layout() makes room for it).
     title: the axes title; None is the plan's summary (planner, duration, contacts), as on a panel."""
     plan = check_plan(doc)
+    if is_spatial(plan):
+        return _draw_spatial_plan(plan, ax, title)
     handles = legend_handles(plan["tree"] is not None)
     if ax is None:
         width, height = axes_size(plan["world"], PANEL_WIDTH)
@@ -474,6 +504,8 @@ def fit_legend(fig, handles):
 def plot_overlay(plans, title):
     """A new figure with all checked plans' trajectories on one axes (the seed paper's Fig. 7), with a legend, the
     first world's obstacles and the first plan's start and goal; `title` None is the first problem's name."""
+    if any(is_spatial(p) for p in plans):
+        return plot_views(plans, title, overlay=True)
     world = next((p["world"] for p in plans if p["world"] is not None), None)
     width, height = axes_size(world, 6.0)
     fig, ax = plt.subplots(figsize=(width + 1.0, height + 1.2))
@@ -502,3 +534,270 @@ def save_figure(fig, path, dpi, prog):
         print(f"{prog}: cannot write '{path}': {e}", file=sys.stderr)
         return 1
     return 0
+
+
+# ---- 3D problems: a top view and a side view --------------------------------------------------------------------
+
+AXIS_NAMES = "xyz"
+TOP_VIEW = (0, 1, 2)  # (horizontal, vertical, depth) axes of a view
+SPEED_MAP = "plasma"
+
+
+def is_spatial(plan):
+    """True for a 3D problem's plan (problem.dimension 3)."""
+    return plan["problem"].get("dimension") == 3
+
+
+def sample_states(segments, per_second=400):
+    """Positions and speeds along the trajectory, from each segment's coefficients (the derivative's too)."""
+    points, speeds = [], []
+    for t0, t1, c in segments:
+        tau = np.linspace(0.0, t1 - t0, max(30, int(np.ceil((t1 - t0) * per_second))))
+        points.append(np.stack([np.polyval(c[i, ::-1], tau) for i in range(3)], axis=1))
+        derivative = c[:, 1:] * np.arange(1, 6)
+        speeds.append(np.linalg.norm(np.stack([np.polyval(derivative[i, ::-1], tau) for i in range(3)], axis=1),
+                                     axis=1))
+    if not points:
+        return np.zeros((0, 3)), np.zeros(0)
+    return np.concatenate(points), np.concatenate(speeds)
+
+
+def side_view(plans):
+    """The side view that shows the trajectories best: x-z (0, 2, 1) when they span more in x than in y, else y-z
+    (1, 2, 0); the start and goal count when there is no trajectory."""
+    points = [sample_states(p["segments"], 50)[0] for p in plans]
+    points += [np.array([x for x in start_and_goal(p) if x is not None]).reshape(-1, 3) for p in plans]
+    points = np.concatenate(points)
+    if len(points) == 0:
+        return (0, 2, 1)
+    extent = points.max(axis=0) - points.min(axis=0)
+    return (0, 2, 1) if extent[0] >= extent[1] else (1, 2, 0)
+
+
+def _obstacle_boxes(obstacles):
+    """Per obstacle its axis-aligned bounds (M, 3) low and high, from its corners, vertices or centre and radius."""
+    low = np.empty((len(obstacles), 3))
+    high = np.empty((len(obstacles), 3))
+    for k, o in enumerate(obstacles):
+        if o[0] == "circle":
+            center, radius = o[4]
+            low[k], high[k] = center - radius, center + radius
+        else:
+            low[k], high[k] = o[4].min(axis=0), o[4].max(axis=0)
+    return low, high
+
+
+def cut_obstacles(world, path, view, margin):
+    """The obstacles a view draws: those the path passes at their depth. An obstacle whose footprint in the view
+    (widened by `margin`, the vehicle's radius) holds path points is drawn when one of them lies within its depth
+    range: a floor or a ceiling under or over the whole path in a top view, or a side wall in a side view, would
+    only cover the path, and is left out (also where the path touches it: the other view shows that contact). An
+    obstacle off the path's footprint is drawn when its depth range meets the path's."""
+    obstacles = world["obstacles"] if world is not None else []
+    if not obstacles or len(path) == 0:
+        return list(obstacles)
+    a, b, d = view
+    low, high = _obstacle_boxes(obstacles)
+    points = path[:: max(1, len(path) // 300)]
+    band = (points[:, d].min() - margin, points[:, d].max() + margin)
+    keep = np.zeros(len(obstacles), dtype=bool)
+    for first in range(0, len(obstacles), 2000):  # (obstacles x points) booleans a chunk at a time
+        lo, hi = low[first:first + 2000, None, :] - margin, high[first:first + 2000, None, :] + margin
+        p = points[None, :, :]
+        over = (p[..., a] >= lo[..., a]) & (p[..., a] <= hi[..., a]) & (p[..., b] >= lo[..., b]) & \
+            (p[..., b] <= hi[..., b])
+        # at its depth: within the obstacle's own depth range (a contact touches it at the vehicle's radius)
+        at_depth = (p[..., d] >= lo[..., d] + margin) & (p[..., d] <= hi[..., d] - margin)
+        passed = (over & at_depth).any(axis=1)
+        beside = ~over.any(axis=1) & (high[first:first + 2000, d] >= band[0]) & (low[first:first + 2000, d] <= band[1])
+        keep[first:first + 2000] = passed | beside
+    return [o for o, k in zip(obstacles, keep) if k]
+
+
+def draw_world_view(ax, world, path, view, margin):
+    """The workspace bounds (dashed) and the obstacles of cut_obstacles, projected onto the view's plane."""
+    if world is None:
+        return
+    a, b, _ = view
+    if world["bounds"] is not None:
+        lo, hi = world["bounds"]
+        ax.add_patch(Rectangle((lo[a], lo[b]), hi[a] - lo[a], hi[b] - lo[b], fill=False, edgecolor="black",
+                               linestyle="--", linewidth=1.0, zorder=0))
+    polygons, circles = [], []
+    for o in cut_obstacles(world, path, view, margin):
+        if o[0] == "circle":
+            center, radius = o[4]
+            circles.append(Circle((center[a], center[b]), radius))
+        else:
+            hull = _hull2d(o[4][:, [a, b]])
+            if len(hull) >= 3:
+                polygons.append(hull)
+    style = {k: v for k, v in OBSTACLE_STYLE.items() if k != "zorder"}
+    if polygons:
+        ax.add_collection(PolyCollection(polygons, zorder=1, **style))
+    if circles:
+        ax.add_collection(PatchCollection(circles, zorder=1, **style))
+
+
+def draw_tree_view(ax, tree, view):
+    """The tree projected onto the view: edges in light grey, regular vertices green, collision nodes red."""
+    if tree is None or len(tree["positions"]) == 0:
+        return
+    a, b, _ = view
+    xy = tree["positions"][:, [a, b]]
+    if tree["edges"]:
+        ax.add_collection(LineCollection([(xy[i], xy[j]) for i, j in tree["edges"]], colors="0.6", linewidths=0.4,
+                                         alpha=0.5, zorder=2))
+    for tag, marker, color in ((0, "^", "tab:green"), (1, "o", "red")):
+        chosen = tree["tags"] == tag
+        ax.plot(xy[chosen, 0], xy[chosen, 1], linestyle="none", marker=marker, markersize=3, color=color, alpha=0.7,
+                zorder=3)
+
+
+def draw_trajectory_view(ax, plan, view, norm, color=None, label=None):
+    """The trajectory projected onto the view, coloured by speed (`norm` of SPEED_MAP; or in one `color`, an
+    overlay's), dashed when unsolved; its contacts as black crosses with their normals (red arrows) drawn from the
+    obstacle's surface point."""
+    a, b, _ = view
+    points, speeds = sample_states(plan["segments"])
+    if len(points) > 1:
+        xy = points[:, [a, b]]
+        lines = LineCollection(np.stack([xy[:-1], xy[1:]], axis=1), linewidths=2.4, zorder=5,
+                               linestyles="solid" if plan["solved"] else "dashed", label=label)
+        if color is None:
+            lines.set_cmap(SPEED_MAP)
+            lines.set_norm(norm)
+            lines.set_array((speeds[:-1] + speeds[1:]) / 2)
+        else:
+            lines.set_color(color)
+        ax.add_collection(lines)
+    contacts = plan.get("contact_details") or []
+    if contacts:
+        position = np.array([c["position"] for c in contacts])
+        ax.plot(position[:, a], position[:, b], linestyle="none", marker="x", markersize=9, markeredgewidth=2.2,
+                color="black", zorder=7)
+        point = np.array([c["point"] for c in contacts])
+        normal = np.array([c["normal"] for c in contacts])
+        ax.quiver(point[:, a], point[:, b], normal[:, a], normal[:, b], color="tab:red", angles="xy",
+                  scale_units="inches", scale=3.0, width=0.006, zorder=8)
+
+
+def draw_start_goal_view(ax, plan, view):
+    """Start (white dot), goal (gold star) and the goal tolerance's circle, projected onto the view."""
+    a, b, _ = view
+    start, goal = start_and_goal(plan)
+    if start is not None:
+        ax.plot(start[a], start[b], marker="o", markersize=9, markerfacecolor="white", markeredgecolor="black",
+                markeredgewidth=1.5, linestyle="none", zorder=9)
+    if goal is not None:
+        ax.plot(goal[a], goal[b], marker="*", markersize=15, markerfacecolor="gold", markeredgecolor="black",
+                linestyle="none", zorder=9)
+        tolerance = plan.get("problem", {}).get("goal_tolerance", 0.0)
+        if tolerance > 0:
+            ax.add_patch(Circle((goal[a], goal[b]), tolerance, fill=False, edgecolor="goldenrod", linestyle="--",
+                                linewidth=1.5, zorder=9))
+
+
+def finish_view(ax, world, view, name):
+    """Equal aspect, limits at the world's bounds projected (padded) or the drawing's, labels and the view's name."""
+    a, b, _ = view
+    ax.set_aspect("equal")
+    if world is not None and world["bounds"] is not None:
+        lo, hi = world["bounds"]
+        pad = 0.03 * max(hi[a] - lo[a], hi[b] - lo[b])
+        ax.set_xlim(lo[a] - pad, hi[a] + pad)
+        ax.set_ylim(lo[b] - pad, hi[b] + pad)
+    else:
+        ax.margins(0.08)
+        ax.autoscale_view()
+    ax.set_xlabel(f"{AXIS_NAMES[a]} (m)")
+    ax.set_ylabel(f"{AXIS_NAMES[b]} (m)")
+    ax.text(0.01, 0.99, name, transform=ax.transAxes, ha="left", va="top", fontsize="small", color="0.3",
+            zorder=10)
+
+
+def speed_norm(plans):
+    """One colour scale of speed for every plan drawn."""
+    speeds = np.concatenate([sample_states(p["segments"], 50)[1] for p in plans] + [np.zeros(1)])
+    return Normalize(vmin=0.0, vmax=max(float(speeds.max()), 1e-9))
+
+
+def draw_views(axes, plan, views, norm, title=None):
+    """A plan in each of `views` (top, side) onto `axes`: world, tree, trajectory by speed, contacts, start, goal."""
+    path = sample_states(plan["segments"], 100)[0]
+    margin = plan["problem"].get("vehicle_radius", 0.0) or 0.0
+    for ax, view, name in zip(axes, views, ("top view", "side view")):
+        draw_world_view(ax, plan["world"], path, view, margin)
+        draw_tree_view(ax, plan["tree"], view)
+        draw_trajectory_view(ax, plan, view, norm)
+        draw_start_goal_view(ax, plan, view)
+        finish_view(ax, plan["world"], view, name)
+    axes[0].set_title(describe(plan) if title is None else title, fontsize="medium")
+
+
+def _views_size(world, views, width):
+    """Heights (inches) of the top and side view's axes at `width` and equal aspect."""
+    if world is None or world["bounds"] is None:
+        return [width * 0.8, width * 0.5]
+    lo, hi = world["bounds"]
+    return [float(np.clip(width * (hi[b] - lo[b]) / (hi[a] - lo[a]), 0.25 * width, 1.6 * width))
+            for a, b, _ in views]
+
+
+def plot_views(plans, title, overlay=False):
+    """A new figure of 3D plans: per plan a column of a top view over a side view sharing the horizontal axis (the
+    side view of side_view()), the trajectories coloured by speed with a colour bar; `overlay` puts every
+    trajectory onto one column in its own colour, with a legend, the first world and the first start and goal."""
+    views = (TOP_VIEW, side_view(plans))
+    world = next((p["world"] for p in plans if p["world"] is not None), None)
+    heights = _views_size(world, views, PANEL_WIDTH)
+    columns = 1 if overlay else len(plans)
+    fig, axes = plt.subplots(2, columns, figsize=((PANEL_WIDTH + 0.9) * columns + 1.0, sum(heights) + 2.0),
+                             squeeze=False, height_ratios=heights, sharex="col" if views[1][0] == 0 else False,
+                             layout="constrained")
+    norm = speed_norm(plans)
+    if overlay:
+        top, side = axes[0, 0], axes[1, 0]
+        path = np.concatenate([sample_states(p["segments"], 100)[0] for p in plans])
+        margin = plans[0]["problem"].get("vehicle_radius", 0.0) or 0.0
+        for ax, view, name in zip((top, side), views, ("top view", "side view")):
+            draw_world_view(ax, world, path, view, margin)
+            for k, plan in enumerate(plans):
+                draw_trajectory_view(ax, plan, view, norm, OVERLAY_COLORS[k % len(OVERLAY_COLORS)],
+                                     label=describe(plan) if ax is top else None)
+            draw_start_goal_view(ax, plans[0], view)
+            finish_view(ax, world, view, name)
+        top.legend(loc="best", fontsize="small")
+        if title is None:
+            title = plans[0]["problem"].get("name") or None
+    else:
+        for k, plan in enumerate(plans):
+            draw_views(axes[:, k], plan, views, norm)
+        fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=SPEED_MAP), ax=axes, label="speed (m/s)", shrink=0.8)
+        handles = [h for h in legend_handles(any(p["tree"] is not None for p in plans))
+                   if h.get_label() != "trajectory"]
+        handles.insert(1, Line2D([], [], color="tab:red", marker=r"$\uparrow$", linestyle="none",
+                                 label="contact normal"))
+        legend = fit_legend(fig, handles)
+        bottom = (legend.get_window_extent(fig.canvas.get_renderer()).height + 6) / fig.bbox.height
+        fig.get_layout_engine().set(rect=(0, bottom, 1, 1 - bottom))
+        if title is None:
+            names = sorted({p["problem"].get("name", "") for p in plans} - {""})
+            title = ", ".join(names) if names else None
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def _draw_spatial_plan(plan, ax, title):
+    """draw_plan of a 3D plan: both views into a new figure (ax None) or a pair of axes, the top view into one."""
+    if ax is None:
+        fig = plot_views([plan], None)
+        top, side = fig.axes[0], fig.axes[1]
+        if title is not None:
+            top.set_title(title, fontsize="medium")
+        return top, side
+    pair = list(ax) if isinstance(ax, (list, tuple, np.ndarray)) else [ax]
+    views = (TOP_VIEW, side_view([plan]))[: len(pair)]
+    draw_views(pair, plan, views, speed_norm([plan]), title)
+    return tuple(pair) if len(pair) > 1 else pair[0]

@@ -1,6 +1,7 @@
 """cirrt.plot draws what cirrt_plan --plot draws (the same module, cirrt.plotting)."""
 import json
 
+import numpy as np
 import pytest
 
 import cirrt
@@ -40,3 +41,73 @@ def test_plot_refuses_a_bad_document():
 
     with pytest.raises(plotting.PlanError, match="format"):
         cirrt.plot({"format": "other"})
+
+
+@pytest.fixture(scope="module")
+def corridor_plan(configs):
+    """A 3D plan: corridor3d, whose duct has a floor, a ceiling and side walls around the trajectory."""
+    return cirrt.Problem.load(str(configs / "corridor3d.cfg")).plan(seed=1, time=600, iterations=3000)
+
+
+def _names_drawn(world, path, view):
+    from cirrt import plotting
+
+    return {o[1] for o in plotting.cut_obstacles(world, path, view, 0.1)}
+
+
+def test_3d_plot_has_a_top_and_a_side_view(corridor_plan, tmp_path):
+    top, side = cirrt.plot(corridor_plan)
+    assert (top.get_xlabel(), top.get_ylabel()) == ("x (m)", "y (m)")
+    # corridor3d's trajectory runs 3.5 m along x and 0.5 m in y: the side view is the x-z plane, sharing x
+    assert (side.get_xlabel(), side.get_ylabel()) == ("x (m)", "z (m)")
+    assert top.get_shared_x_axes().joined(top, side)
+    # coloured by speed: the line's values are the speeds, checked against finite differences of the samples
+    samples = corridor_plan.trajectory.sample(0.001)
+    speed = np.linalg.norm(np.gradient(samples["p"], samples["t"], axis=0), axis=1)
+    lines = [c for c in side.collections if c.get_array() is not None and len(c.get_array()) > 100]
+    assert len(lines) == 1
+    values = np.asarray(lines[0].get_array())
+    assert values.min() >= 0 and abs(values.max() - speed.max()) < 0.02 * speed.max()
+    side.figure.canvas.draw()  # (the colours are mapped when drawn)
+    assert len(np.unique(lines[0].get_colors(), axis=0)) > 20  # many colours along the path
+    # each contact's normal: an arrow per contact in each view
+    arrows = [c for c in side.collections if type(c).__name__ == "Quiver"]
+    assert len(arrows) == 1 and len(arrows[0].U) == len(corridor_plan.trajectory.contacts) > 0
+    top.figure.savefig(tmp_path / "corridor3d.png")
+    assert (tmp_path / "corridor3d.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    plt.close(top.figure)
+
+
+def test_3d_views_leave_out_what_would_cover_the_path(corridor_plan):
+    from cirrt import plotting
+
+    plan = plotting.check_plan(json.loads(corridor_plan.to_json()))
+    path = plotting.sample_states(plan["segments"])[0]
+    top = _names_drawn(plan["world"], path, plotting.TOP_VIEW)
+    side = _names_drawn(plan["world"], path, (0, 2, 1))
+    # from above: the floor and ceiling of the first leg lie under and over the whole path there (it touches the
+    # ceiling: the side view shows that), and so does the inner wall of the second leg, which the path passes
+    # under; the walls it flies between are drawn (the world file's names and extents, corridor3d.yaml)
+    assert {"floor", "ceiling", "inner_wall"}.isdisjoint(top)
+    assert {"side_low_leg1", "side_high_leg1", "side_low_leg2", "side_high_leg2", "bend_wall"} <= top
+    # from the side: the side walls lie beside the whole path; the floor, ceiling and bend wall are drawn
+    assert {"side_low_leg1", "side_high_leg1", "side_low_leg2", "side_high_leg2"}.isdisjoint(side)
+    assert {"floor", "ceiling", "bend_wall", "inner_wall", "top_cap"} <= side
+
+
+def test_3d_side_view_follows_the_longer_horizontal_extent():
+    from cirrt import plotting
+
+    def plan_along(direction):
+        c = np.zeros((3, 6))
+        c[:, 1] = direction  # p(t) = direction t for 2 s
+        return {"segments": [(0.0, 2.0, c)], "problem": {}, "tree": None}
+
+    assert plotting.side_view([plan_along([1.0, 0.2, 0.0])]) == (0, 2, 1)
+    assert plotting.side_view([plan_along([0.2, 1.0, 0.5])]) == (1, 2, 0)
+
+
+def test_planar_plots_stay_one_top_view(gap_plan):
+    ax = cirrt.plot(gap_plan)
+    assert len(ax.figure.axes) == 1 and (ax.get_xlabel(), ax.get_ylabel()) == ("x (m)", "y (m)")
+    plt.close(ax.figure)
