@@ -34,8 +34,14 @@ if(NOT actual STREQUAL CIRRT_THREEJS_SHA512)
 endif()
 set(unpacked ${CMAKE_BINARY_DIR}/_deps/three-${CIRRT_THREEJS_VERSION})
 if(NOT EXISTS ${unpacked}/package/build/three.module.min.js)
-    file(ARCHIVE_EXTRACT INPUT ${archive} DESTINATION ${unpacked}
-         PATTERNS package/build/three.module.min.js package/examples/jsm/controls/OrbitControls.js package/LICENSE)
+    # (cmake -E tar: file(ARCHIVE_EXTRACT) needs CMake 3.18, this project 3.16)
+    file(MAKE_DIRECTORY ${unpacked})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf ${archive} package/build/three.module.min.js
+                            package/examples/jsm/controls/OrbitControls.js package/LICENSE
+                    WORKING_DIRECTORY ${unpacked} RESULT_VARIABLE untar)
+    if(NOT untar EQUAL 0)
+        message(FATAL_ERROR "cannot unpack ${archive} (${untar})")
+    endif()
 endif()
 configure_file(${unpacked}/package/build/three.module.min.js ${CIRRT_VIEWER_BUILD_DIR}/three.module.min.js COPYONLY)
 configure_file(${unpacked}/package/examples/jsm/controls/OrbitControls.js ${CIRRT_VIEWER_BUILD_DIR}/OrbitControls.js

@@ -166,18 +166,18 @@ if(CIRRT_BUILD_TESTS)
                     --rows "${out}/corridor3d.html,<script type=.application/json. id=.cirrt-scene.>[{].*cirrt.viewer.v1.*,=1"
                     -- $<TARGET_FILE:cirrt_plan> ${configs}/corridor3d.cfg --time 60 --iterations 3000 --seed 1
                     --html ${out}/corridor3d.html
-                    --and ${viewer_test} ${out}/corridor3d.html --screenshot ${out}/corridor3d-view.png)
+                    --and ${viewer_test} ${out}/corridor3d.html --obstacles 10 --screenshot ${out}/corridor3d-view.png)
         add_test(NAME CirrtPlan.HtmlViewerOfTheNoisyHall
             COMMAND ${run_and_check} --remove ${out}/hall.html --output "hall: solved"
                     --output "drawn, slider moves the vehicle, no console errors" --text ${out}/hall.html
                     -- $<TARGET_FILE:cirrt_plan> ${configs}/hall.cfg --time 60 --iterations 500 --seed 1
                     --html ${out}/hall.html
-                    --and ${viewer_test} ${out}/hall.html)
+                    --and ${viewer_test} ${out}/hall.html --obstacles 365836)
         set_tests_properties(CirrtPlan.HtmlViewerOfCorridor3d CirrtPlan.HtmlViewerOfTheNoisyHall
             PROPERTIES RESOURCE_LOCK chromium TIMEOUT 600)
         # a directory that cannot be written: exit 2, no page
         add_test(NAME CirrtPlan.HtmlToAMissingDirectoryExits2
-            COMMAND ${run_and_check} --exit 2 --output "cannot open '/nonexistent/dir/plan.html' for writing"
+            COMMAND ${run_and_check} --exit 2 --output "html: cannot write '/nonexistent/dir/plan.html': No such file"
                     --absent /nonexistent/dir/plan.html
                     -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 600 --seed 1
                     --html /nonexistent/dir/plan.html --quiet)

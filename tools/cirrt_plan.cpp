@@ -25,9 +25,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -143,6 +145,8 @@ int main(int argc, char **argv)
             cirrt::setPlannerParameter(entry, "threads", std::to_string(*threads));
         if (!htmlPath.empty() && cirrt_tools::viewerDirectory().empty())
             throw BadInput("--html: this cirrt_plan was built without the viewer (CMake option CIRRT_VIEWER=OFF)");
+        if (!htmlPath.empty() && !std::ofstream(htmlPath, std::ios::app))  // before planning, not after it
+            throw BadInput("--html: cannot write '" + htmlPath + "': " + std::strerror(errno));
         if ((!jsonPath.empty() || !csvPath.empty() || !plotPath.empty() || !htmlPath.empty()) &&
             cirrt::isControlPlanner(type))
             throw BadInput("--json, --csv, --plot and --html write minimum-jerk trajectories; control planner '" +

@@ -57,7 +57,7 @@ namespace
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
         "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--json OUT]\n"
-        "                      [--csv OUT] [--plot OUT] [--html OUT] [--video OUT.mp4] [--quiet]\n"
+        "                      [--csv OUT] [--plot OUT] [--html OUT] [--video OUT.mp4] [--video-speed F] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -334,6 +334,11 @@ int main(int argc, char **argv)
     if (!jsonPath.empty() && !std::ofstream(jsonPath, std::ios::app))
     {
         std::cerr << "cirrt_simulate: " << jsonPath << ": cannot write the JSON file\n";
+        return 2;
+    }
+    if (!o.htmlPath.empty() && !std::ofstream(o.htmlPath, std::ios::app))  // before the runs, not after them
+    {
+        std::cerr << "cirrt_simulate: " << o.htmlPath << ": cannot write the viewer's page\n";
         return 2;
     }
     std::ofstream csv;

@@ -53,7 +53,7 @@ __all__ = [
 def plot(plan, ax=None, title=None):
     """Draw a plan as cirrt_plan --plot does (demos/plot_plan.py, the same code: cirrt.plotting): the world, the
     tree (regular nodes green, collision nodes red), the trajectory with its contacts, start and goal. A planar
-    problem is drawn in the x-y plane; a 3D problem in a top view and a side view sharing the horizontal axis, the
+    problem is drawn in the x-y plane; a 3D problem in a top view and a side view (x-z or y-z), the
     trajectory coloured by speed, the contacts with their normals, and in each view only the obstacles the
     trajectory passes at their depth. ``plan`` is a Plan or a plan file's parsed JSON (a dict); ``ax`` a matplotlib
     axes, for a 3D plan also a pair (top, side) (None: a new figure). Returns the axes drawn: a 3D plan's pair

@@ -3,8 +3,8 @@
 A plan is a trajectory in the JSON format "cirrt.trajectory.v1" (cirrt::trajectoryToJson, what
 `cirrt_plan --json` writes) with three optional keys: "world" (cirrt::worldToJson), "tree"
 (cirrt::plannerDataToJson) and "problem": {"name": .., "start": [x, y, z], "goal": [x, y, z], "goal_tolerance": r}.
-Planar plans are drawn in the x-y plane; 3D plans (problem.dimension 3) in a top view and a side view sharing the
-horizontal axis (x-z, or y-z when the trajectory spans more in y), the trajectory coloured by speed, the contacts
+Planar plans are drawn in the x-y plane; 3D plans (problem.dimension 3) in a top view and a side view (x-z,
+sharing the top view's x axis, or y-z when the trajectory spans more in y), the trajectory coloured by speed, the contacts
 with their normals, and in each view only the obstacles that the trajectory passes at their depth (so that a
 floor or a ceiling does not cover a top view, nor a side wall a side view).
 
@@ -745,8 +745,8 @@ def _views_size(world, views, width):
 
 
 def plot_views(plans, title, overlay=False):
-    """A new figure of 3D plans: per plan a column of a top view over a side view sharing the horizontal axis (the
-    side view of side_view()), the trajectories coloured by speed with a colour bar; `overlay` puts every
+    """A new figure of 3D plans: per plan a column of a top view over a side view (side_view(); an x-z side view
+    shares the top view's x axis), the trajectories coloured by speed with a colour bar; `overlay` puts every
     trajectory onto one column in its own colour, with a legend, the first world and the first start and goal."""
     views = (TOP_VIEW, side_view(plans))
     world = next((p["world"] for p in plans if p["world"] is not None), None)
@@ -800,4 +800,5 @@ def _draw_spatial_plan(plan, ax, title):
     pair = list(ax) if isinstance(ax, (list, tuple, np.ndarray)) else [ax]
     views = (TOP_VIEW, side_view([plan]))[: len(pair)]
     draw_views(pair, plan, views, speed_norm([plan]), title)
+    _legend_below(pair[-1], legend_handles(plan["tree"] is not None))  # as a planar plan's axes of your own
     return tuple(pair) if len(pair) > 1 else pair[0]

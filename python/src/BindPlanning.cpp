@@ -311,6 +311,10 @@ namespace cirrt_python
             const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
             Trajectory t;
             cirrt::TrajectoryFile file = cirrt::trajectoryFromJson(json, setup.si);
+            if ((file.gravity - gravityOf(problem)).norm() > 1e-9)  // its thrusts would be another vehicle's
+                throw nb::value_error(("Trajectory.from_json: gravity: " + cirrt::formatVector(file.gravity, 3) +
+                                       " is not the problem's " + cirrt::formatVector(gravityOf(problem), 3))
+                                          .c_str());
             t.path = std::move(file.trajectory);
             t.planner = std::move(file.planner);
             t.solved = file.solved;

@@ -52,10 +52,16 @@ std::string cirrt::viewerPage(const nlohmann::json &scene, const std::string &as
     { return "data:text/javascript;base64," + detail::base64(script.data(), script.size()); };
     const nlohmann::json importMap = {
         {"imports", {{"three", dataUrl(three)}, {"three/addons/controls/OrbitControls.js", dataUrl(orbit)}}}};
-    // JSON in a script element: "</" would end the element early, "<\/" is the same JSON string
-    std::string sceneText = scene.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    for (std::size_t at = sceneText.find("</"); at != std::string::npos; at = sceneText.find("</", at + 3))
-        sceneText.replace(at, 2, "<\\/");
+    // JSON in a script element: no '<' at all (it occurs only in strings, written \u003c: the same JSON), so that
+    // neither "</script" nor "<!--" can end or change the element
+    const std::string dumped = scene.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    std::string sceneText;
+    sceneText.reserve(dumped.size());
+    for (char c : dumped)
+        if (c == '<')
+            sceneText += "\\u003c";
+        else
+            sceneText += c;
     // the template's places, found in the template alone (a value may contain a place's name)
     const std::pair<const char *, std::string> values[] = {
         {"@CIRRT_VERSION@", CIRRT_VERSION_TEXT},

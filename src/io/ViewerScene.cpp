@@ -162,8 +162,8 @@ namespace
         std::size_t total = 0;
         for (unsigned int i = 0; i < data.numVertices(); ++i)
             total += data.getEdges(i, targets);
-        const std::size_t stride = maxEdges == 0 ? std::numeric_limits<std::size_t>::max()
-                                                 : std::max<std::size_t>(1, (total + maxEdges - 1) / maxEdges);
+        const std::size_t limit = maxEdges == 0 ? total : maxEdges;  // 0: every edge
+        const std::size_t stride = std::max<std::size_t>(1, (total + limit - 1) / std::max<std::size_t>(limit, 1));
         std::size_t seen = 0;
         for (unsigned int i = 0; i < data.numVertices(); ++i)
         {
@@ -173,7 +173,7 @@ namespace
             targets.clear();
             data.getEdges(i, targets);
             for (unsigned int j : targets)
-                if (seen++ % stride == 0 && edges.size() / 2 < maxEdges)
+                if (seen++ % stride == 0 && edges.size() / 2 < limit)
                 {
                     edges.push_back(i);
                     edges.push_back(j);
@@ -184,7 +184,6 @@ namespace
                 {"tags", cirrt::detail::base64(tags.data(), tags.size())},
                 {"total_edges", total},
                 {"shown_edges", edges.size() / 2},
-                {"edge_count", edges.size()},
                 {"edges", cirrt::detail::base64(edges.data(), edges.size() * sizeof(std::uint32_t))}};
     }
 
@@ -196,7 +195,8 @@ namespace
         {
             Floats positions;
             const std::size_t n = run.positions.size();
-            const std::size_t stride = std::max<std::size_t>(1, (n + maxPoints - 1) / maxPoints);
+            // every stride-th position and the last: at most maxPoints
+            const std::size_t stride = std::max<std::size_t>(1, (n + maxPoints - 2) / (maxPoints - 1));
             for (std::size_t i = 0; i < n; i += stride)
                 positions.add(run.positions[i]);
             if (n > 0 && (n - 1) % stride != 0)  // always the last point

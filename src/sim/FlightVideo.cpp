@@ -13,12 +13,14 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <mujoco/mujoco.h>
+#include <sys/wait.h>
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <csetjmp>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +36,43 @@ namespace
     [[noreturn]] void fail(const std::string &message)
     {
         throw ompl::Exception("writeFlightVideo: " + message);
+    }
+
+    /** MuJoCo's errors while a guarded call runs: its message, and where to jump back to (MuJoCo's own handler
+        would print "Press Enter to exit" and end the process). */
+    thread_local std::jmp_buf *mujocoJump = nullptr;
+    thread_local char mujocoMessage[512];
+
+    void onMujocoError(const char *message)
+    {
+        if (mujocoJump == nullptr)  // (not ours: as MuJoCo would, without waiting for a key)
+        {
+            std::fprintf(stderr, "MuJoCo error: %s\n", message);
+            std::_Exit(2);
+        }
+        std::snprintf(mujocoMessage, sizeof mujocoMessage, "%s", message);
+        std::longjmp(*mujocoJump, 1);
+    }
+
+    /** Calls \e call (MuJoCo's C functions only: the jump back skips no C++ destructor) with MuJoCo's errors
+        turned into an ompl::Exception naming \e what. mju_user_error is MuJoCo's global: one video at a time. */
+    template <typename Call>
+    void guarded(const char *what, Call call)
+    {
+        void (*previous)(const char *) = mju_user_error;
+        std::jmp_buf jump;
+        mujocoJump = &jump;
+        mju_user_error = onMujocoError;
+        if (setjmp(jump) == 0)
+            call();
+        else
+        {
+            mju_user_error = previous;
+            mujocoJump = nullptr;
+            fail(std::string(what) + ": MuJoCo: " + mujocoMessage);
+        }
+        mju_user_error = previous;
+        mujocoJump = nullptr;
     }
 
     std::string eglError(const char *call)
@@ -106,11 +145,20 @@ namespace
             mjv_defaultScene(&scene_);
             mjr_defaultContext(&context_);
             mjv_defaultOption(&option_);
-            mjv_makeScene(model, &scene_, model->ngeom + extraGeoms);
-            mjr_makeContext(model, &context_, mjFONTSCALE_150);
-            mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-            if (context_.currentBuffer != mjFB_OFFSCREEN)
-                fail("MuJoCo has no off-screen buffer in this OpenGL context");
+            try
+            {
+                guarded("mjv_makeScene", [&] { mjv_makeScene(model, &scene_, model->ngeom + extraGeoms); });
+                guarded("mjr_makeContext", [&] { mjr_makeContext(model, &context_, mjFONTSCALE_150); });
+                guarded("mjr_setBuffer", [&] { mjr_setBuffer(mjFB_OFFSCREEN, &context_); });
+                if (context_.currentBuffer != mjFB_OFFSCREEN)
+                    fail("MuJoCo has no off-screen buffer in this OpenGL context");
+            }
+            catch (...)  // (the destructor does not run for a constructor that throws)
+            {
+                mjr_freeContext(&context_);
+                mjv_freeScene(&scene_);
+                throw;
+            }
         }
         ~Renderer()
         {
@@ -139,7 +187,10 @@ namespace
             previous_ = std::signal(SIGPIPE, SIG_IGN);  // an encoder that stops: an error, not a signal
             pipe_ = popen(command_.c_str(), "w");
             if (pipe_ == nullptr)
-                fail("cannot start " + command_);
+            {
+                std::signal(SIGPIPE, previous_);
+                fail("cannot start " + command_ + ": " + std::strerror(errno));
+            }
         }
         ~Encoder()
         {
@@ -161,8 +212,10 @@ namespace
             const int status = pclose(pipe_);
             pipe_ = nullptr;
             if (status != 0)
-                fail("ffmpeg could not write '" + path + "' (exit status " + std::to_string(status) + "): " +
-                     command_);
+                fail("ffmpeg could not write '" + path + "' (" +
+                     (WIFEXITED(status) ? "exit status " + std::to_string(WEXITSTATUS(status))
+                                        : std::string("killed by a signal")) +
+                     "): " + command_);
         }
 
     private:
@@ -296,79 +349,89 @@ std::size_t cirrt::writeFlightVideo(const Problem &problem, const VehicleParamet
     if (!std::ofstream(path))  // (ffmpeg would say so only after the first frames)
         fail("cannot write '" + path + "': " + std::strerror(errno));
 
-    SimulationModel model(*problem.world, vehicle, run.calibration.parameters, problem.gravity, 1e-3);
-    const mjModel *m = model.getModel();
-    mjData *d = model.getData();
-    OffscreenContext gl;
-    Renderer renderer(m, planPoints + pathSegments + 64);
-    mjvScene &scene = renderer.scene_;
-    const mjrRect viewport = {0, 0, renderer.context_.offWidth, renderer.context_.offHeight};
-
-    mjvCamera camera;
-    mjv_defaultCamera(&camera);
-    camera.type = mjCAMERA_TRACKING;
-    camera.trackbodyid = mj_name2id(m, mjOBJ_BODY, "vehicle");
-    camera.distance = std::max(1.2, 14.0 * vehicle.cageRadius);
-    camera.elevation = -22.0;
-    camera.azimuth = 125.0;
-
-    std::vector<Eigen::Vector3d> planned;
-    if (plan != nullptr && !plan->getSegments().empty())
-        for (int i = 0; i <= planPoints; ++i)
-            planned.push_back(
-                plan->stateAt(plan->getStartTime() + plan->getDuration() * i / planPoints).position);
-
-    const double start = samples.front().time, end = samples.back().time;
-    const double step = settings.speed / settings.fps;
-    const auto frames = static_cast<std::size_t>(std::floor((end - start) / step + 1e-9)) + 1;
-    Encoder encoder(ffmpeg, path, viewport.width, viewport.height, settings.fps);
-    std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(viewport.width) * viewport.height);
-    const std::size_t stride = std::max<std::size_t>(1, samples.size() / pathSegments);
-    std::size_t k = 0;  // the sample shown: the last at or before the frame's time
-    for (std::size_t frame = 0; frame < frames; ++frame)
+    try  // (a failure leaves no partial video: the encoder is closed before the handler removes the file)
     {
-        const double t = start + static_cast<double>(frame) * step;
-        while (k + 1 < samples.size() && samples[k + 1].time <= t + 1e-12)
-            ++k;
-        const SimulationSample &s = samples[k];
-        model.setVehicleState(s.position, Eigen::Vector3d::Zero(), s.attitude);
-        mj_forward(m, d);
-        mjv_updateScene(m, d, &renderer.option_, nullptr, &camera, mjCAT_ALL, &scene);
-        // the obstacles light and see-through (the vehicle flies inside ducts), the cage too (the rotors inside)
-        for (int g = 0; g < scene.ngeom; ++g)
-            if (scene.geoms[g].objtype == mjOBJ_GEOM)
-            {
-                const bool cage = scene.geoms[g].objid == model.getCageGeom();
-                const float *rgba = cage ? cageColor : obstacleColor;
-                std::copy(rgba, rgba + 4, scene.geoms[g].rgba);
-            }
-        addLights(scene);
-        Overlay overlay(scene);
-        for (std::size_t i = 1; i < planned.size(); ++i)
-            overlay.line(planned[i - 1], planned[i], 0.006, planColor);
-        for (std::size_t i = stride; i <= k; i += stride)
-            overlay.line(samples[i - stride].position, samples[i].position, 0.008, pathColor);
-        const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
-        const double a = vehicle.armLength / std::sqrt(2.0);
-        const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
-        for (int i = 0; i < 4; ++i)
+        SimulationModel model(*problem.world, vehicle, run.calibration.parameters, problem.gravity, 1e-3);
+        const mjModel *m = model.getModel();
+        mjData *d = model.getData();
+        OffscreenContext gl;
+        Renderer renderer(m, planPoints + pathSegments + 64);
+        mjvScene &scene = renderer.scene_;
+        const mjrRect viewport = {0, 0, renderer.context_.offWidth, renderer.context_.offHeight};
+
+        mjvCamera camera;
+        mjv_defaultCamera(&camera);
+        camera.type = mjCAMERA_TRACKING;
+        camera.trackbodyid = mj_name2id(m, mjOBJ_BODY, "vehicle");
+        camera.distance = std::max(1.2, 14.0 * vehicle.cageRadius);
+        camera.elevation = -22.0;
+        camera.azimuth = 125.0;
+
+        std::vector<Eigen::Vector3d> planned;
+        if (plan != nullptr && !plan->getSegments().empty())
+            for (int i = 0; i <= planPoints; ++i)
+                planned.push_back(
+                    plan->stateAt(plan->getStartTime() + plan->getDuration() * i / planPoints).position);
+
+        const double start = samples.front().time, end = samples.back().time;
+        const double step = settings.speed / settings.fps;
+        const auto frames = static_cast<std::size_t>(std::floor((end - start) / step + 1e-9)) + 1;
+        Encoder encoder(ffmpeg, path, viewport.width, viewport.height, settings.fps);
+        std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(viewport.width) * viewport.height);
+        const std::size_t stride = std::max<std::size_t>(1, (samples.size() + pathSegments - 1) / pathSegments);
+        std::size_t k = 0;  // the sample shown: the last at or before the frame's time
+        for (std::size_t frame = 0; frame < frames; ++frame)
         {
-            const Eigen::Vector3d rotor = s.position + R * Eigen::Vector3d(sx[i] * a, sy[i] * a, 0.0);
-            overlay.line(s.position, rotor, 0.006, rotorColor);
-            overlay.disc(rotor, 0.45 * vehicle.armLength, R, rotorColor);
+            const double t = start + static_cast<double>(frame) * step;
+            while (k + 1 < samples.size() && samples[k + 1].time <= t + 1e-12)
+                ++k;
+            const SimulationSample &s = samples[k];
+            model.setVehicleState(s.position, Eigen::Vector3d::Zero(), s.attitude);
+            guarded("mj_forward", [&] { mj_forward(m, d); });
+            guarded("mjv_updateScene",
+                    [&] { mjv_updateScene(m, d, &renderer.option_, nullptr, &camera, mjCAT_ALL, &scene); });
+            // the obstacles light and see-through (the vehicle flies inside ducts), the cage too (the rotors inside)
+            for (int g = 0; g < scene.ngeom; ++g)
+                if (scene.geoms[g].objtype == mjOBJ_GEOM)
+                {
+                    const bool cage = scene.geoms[g].objid == model.getCageGeom();
+                    const float *rgba = cage ? cageColor : obstacleColor;
+                    std::copy(rgba, rgba + 4, scene.geoms[g].rgba);
+                }
+            addLights(scene);
+            Overlay overlay(scene);  // the vehicle's parts and the flash first: the paths may fill what is left
+            const Eigen::Matrix3d R = s.attitude.toRotationMatrix();
+            const double a = vehicle.armLength / std::sqrt(2.0);
+            const int sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+            for (int i = 0; i < 4; ++i)
+            {
+                const Eigen::Vector3d rotor = s.position + R * Eigen::Vector3d(sx[i] * a, sy[i] * a, 0.0);
+                overlay.line(s.position, rotor, 0.006, rotorColor);
+                overlay.disc(rotor, 0.45 * vehicle.armLength, R, rotorColor);
+            }
+            bool flashing = false;
+            for (const SimulatedContact &c : run.contacts)
+                flashing = flashing || (c.time <= t + 1e-12 && t < c.time + settings.flash);
+            if (flashing)
+                overlay.sphere(s.position, 1.6 * vehicle.cageRadius, flashColor);
+            for (std::size_t i = 1; i < planned.size(); ++i)
+                overlay.line(planned[i - 1], planned[i], 0.006, planColor);
+            for (std::size_t i = stride; i <= k; i += stride)
+                overlay.line(samples[i - stride].position, samples[i].position, 0.008, pathColor);
+            guarded("mjr_render", [&] { mjr_render(viewport, &scene, &renderer.context_); });
+            const std::string text = "t = " + formatNumber(std::round(t * 100.0) / 100.0, 4) + " s" +
+                                     (flashing ? "   CONTACT" : "");
+            mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &renderer.context_);
+            mjr_readPixels(rgb.data(), nullptr, viewport, &renderer.context_);
+            encoder.write(rgb);
         }
-        bool flashing = false;
-        for (const SimulatedContact &c : run.contacts)
-            flashing = flashing || (c.time <= t + 1e-12 && t < c.time + settings.flash);
-        if (flashing)
-            overlay.sphere(s.position, 1.6 * vehicle.cageRadius, flashColor);
-        mjr_render(viewport, &scene, &renderer.context_);
-        const std::string text = "t = " + formatNumber(std::round(t * 100.0) / 100.0, 4) + " s" +
-                                 (flashing ? "   CONTACT" : "");
-        mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, text.c_str(), nullptr, &renderer.context_);
-        mjr_readPixels(rgb.data(), nullptr, viewport, &renderer.context_);
-        encoder.write(rgb);
+        encoder.finish(path);
+        return frames;
     }
-    encoder.finish(path);
-    return frames;
+    catch (...)
+    {
+        std::error_code ignored;
+        std::filesystem::remove(path, ignored);
+        throw;
+    }
 }

@@ -1,16 +1,18 @@
 #!/usr/bin/python3
 """Opens a viewer page (cirrt_plan --html, cirrt_simulate --html) in headless Chromium and checks what a person sees.
 
-Usage: viewer_page_test.py PAGE.html [--runs N] [--screenshot OUT.png]
+Usage: viewer_page_test.py PAGE.html [--obstacles N] [--runs N] [--screenshot OUT.png]
 
 Chromium (Debian's, software WebGL: SwiftShader) is driven through the DevTools protocol on a pipe
 (--remote-debugging-pipe: JSON messages ended by NUL on file descriptors 3 and 4), so no network port and no
 websocket library are needed. The checks:
 - the page loads, its viewer reports ready and has drawn a frame;
 - no console error, no uncaught exception, no error in the browser's log;
-- the screenshot is not blank (many distinct colours, not one background), and holds pixels of the trajectory's
-  colour map (plasma) and of the vehicle (magenta);
-- the obstacles drawn are as many as the scene holds (the scene JSON in the page, read here);
+- the 3D canvas, shot with the page's panel and time bar hidden (their colour bar and legend have the same
+  colours), is not blank (many distinct colours, not one background) and holds pixels of the trajectory's colour
+  map (plasma, in sRGB as the colour bar shows it) and of the vehicle (magenta);
+- the obstacles drawn are as many as the scene holds (the scene JSON in the page, read here), and with
+  --obstacles N as many as the world has (the problem's own count, given by the caller);
 - moving the time slider (its value set and an input event sent, as a drag does) moves the vehicle: to the
   trajectory's end position, computed here from the scene's polynomials, and on the screen (the magenta pixels'
   centre moves);
@@ -135,7 +137,12 @@ class DevTools:
                           f"{result['exceptionDetails'].get('exception', {}).get('description', '')}")
         return result["result"].get("value")
 
-    def screenshot(self):
+    def screenshot(self, canvas_only=True):
+        """A PNG of the page, by default of the 3D canvas alone: the panel and the time bar hidden."""
+        visibility = "hidden" if canvas_only else "visible"
+        self.evaluate(f"for (const id of ['panel', 'timebar']) document.getElementById(id).style.visibility = "
+                      f"'{visibility}'")
+        self.drain(0.3)
         data = self.send("Page.captureScreenshot", {"format": "png"})["data"]
         png = base64.b64decode(data)
         image = mpimg.imread(io.BytesIO(png), format="png")
@@ -188,7 +195,7 @@ def plasma_pixels(image):
     return int(np.count_nonzero(distance < 12)) * step
 
 
-def check(page, runs, screenshot_path):
+def check(page, runs, obstacles, screenshot_path):
     failures = []
     scene = scene_of(page)
     counts = {k: scene["world"][k]["count"] for k in ("boxes", "rotated_boxes", "spheres")}
@@ -211,10 +218,10 @@ def check(page, runs, screenshot_path):
                 raise Failure("the viewer did not report ready and drawn within 120 s")
             tools.drain(0.5)
         tools.drain(1.0)
-        png, first = tools.screenshot()
-        if screenshot_path:
+        if screenshot_path:  # what a person sees: with the panel
             with open(screenshot_path, "wb") as f:
-                f.write(png)
+                f.write(tools.screenshot(canvas_only=False)[0])
+        png, first = tools.screenshot()
         distinct = len(np.unique(first.reshape(-1, 3)[::7], axis=0))
         if distinct < 50 or first.std() < 5:
             failures.append(f"the screenshot looks blank: {distinct} distinct colours, std {first.std():.1f}")
@@ -227,6 +234,9 @@ def check(page, runs, screenshot_path):
         instances = tools.evaluate("cirrtViewer.obstacleInstances()")
         if instances != expected_instances:
             failures.append(f"the viewer drew {instances} obstacle instances, the scene holds {expected_instances}")
+        held = sum(counts.values()) + scene["world"]["hulls"]["count"]
+        if obstacles is not None and held != obstacles:
+            failures.append(f"the scene holds {held} obstacles, the world has {obstacles}")
         if len(scene["runs"]) != runs:
             failures.append(f"the scene holds {len(scene['runs'])} executed paths, expected {runs}")
         if scene["trajectory"]["segments"]:
@@ -265,10 +275,11 @@ def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("page")
     parser.add_argument("--runs", type=int, default=0)
+    parser.add_argument("--obstacles", type=int)
     parser.add_argument("--screenshot")
     args = parser.parse_args(argv[1:])
     try:
-        failures = check(args.page, args.runs, args.screenshot)
+        failures = check(args.page, args.runs, args.obstacles, args.screenshot)
     except (Failure, OSError, ValueError, StopIteration) as e:
         failures = [f"{type(e).__name__}: {e}"]
     for f in failures:

@@ -104,6 +104,8 @@ def test_json_round_trip(tunnel, tunnel_plan):
         bad = dict(doc)
         bad["segments"] = [dict(doc["segments"][0], t1=-1.0)] + doc["segments"][1:]
         cirrt.Trajectory.from_json(json.dumps(bad), tunnel)
+    with pytest.raises(ValueError, match="gravity: .* is not the problem's"):
+        cirrt.Trajectory.from_json(json.dumps(dict(doc, gravity=[0.0, 0.0, -1.62])), tunnel)
     with pytest.raises(ValueError, match="not JSON"):
         cirrt.Trajectory.from_json("{", tunnel)
     with pytest.raises(ValueError, match="format"):

@@ -51,8 +51,9 @@ function speedColor(fraction) {
   const x = Math.min(Math.max(fraction, 0), 1) * (PLASMA.length - 1);
   const k = Math.min(Math.floor(x), PLASMA.length - 2), f = x - k;
   const a = PLASMA[k], b = PLASMA[k + 1];
-  return new THREE.Color((a[0] + f * (b[0] - a[0])) / 255, (a[1] + f * (b[1] - a[1])) / 255,
-                         (a[2] + f * (b[2] - a[2])) / 255);
+  // sRGB values, as the colour bar shows them (THREE.Color keeps linear values; the renderer writes sRGB)
+  return new THREE.Color().setRGB((a[0] + f * (b[0] - a[0])) / 255, (a[1] + f * (b[1] - a[1])) / 255,
+                                  (a[2] + f * (b[2] - a[2])) / 255, THREE.SRGBColorSpace);
 }
 
 // ---- the extent of everything drawn --------------------------------------------------------------------------
@@ -126,7 +127,7 @@ const obstacleLow = scene.bounds ? scene.bounds.min[2] : extent.min.z;
 const obstacleHigh = scene.bounds ? scene.bounds.max[2] : extent.max.z;
 function heightColor(z) {  // grey-blue, lighter higher up: depth in a voxel map
   const f = obstacleHigh > obstacleLow ? (z - obstacleLow) / (obstacleHigh - obstacleLow) : 0.5;
-  return new THREE.Color().setRGB(0.42 + 0.35 * f, 0.47 + 0.33 * f, 0.55 + 0.3 * f);
+  return new THREE.Color().setRGB(0.42 + 0.35 * f, 0.47 + 0.33 * f, 0.55 + 0.3 * f, THREE.SRGBColorSpace);
 }
 
 function instanced(geometry, count, place) {
@@ -175,6 +176,7 @@ if (shapes.hulls && shapes.hulls.count > 0) {  // one mesh of every hull's trian
   geometry.setIndex(new THREE.BufferAttribute(indicesOf(shapes.hulls.triangles), 1));
   geometry.computeVertexNormals();
   const material = obstacleMaterial.clone();
+  material.clippingPlanes = [cut];  // (clone() copies the plane: the cut slider moves this one)
   material.color = heightColor((obstacleLow + obstacleHigh) / 2);
   layers.obstacles.add(new THREE.Mesh(geometry, material));
 }
@@ -279,7 +281,7 @@ world.add(vehicle);
 const tree = scene.tree;
 if (tree && tree.vertex_count > 0) {
   const positions = floatsOf(tree.positions);
-  if (tree.edge_count > 0) {
+  if (tree.shown_edges > 0) {
     const edges = indicesOf(tree.edges);
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));

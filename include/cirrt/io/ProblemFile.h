@@ -29,19 +29,6 @@ namespace cirrt
         using ompl::Exception::Exception;
     };
 
-    /** \brief One planner of the [planner] section of a problem file.
-
-        As in OMPL.app's benchmark configurations, a key without a dot declares a planner (its value is
-        ignored) and <tt>type.param=value</tt> sets a parameter of the latest planner of that type declared
-        before it:
-        \code{.ini}
-        [planner]
-        cirrtstar=
-        cirrtstar.collision_inclusive=0
-        cirrtstar.name=CE-RRT*
-        \endcode
-        The parser does not know the planners: the caller checks the type and the parameters and can name
-        the line. */
     /** \brief One <tt>type.param=value</tt> of a planner entry: the parameter's name as written, its value (the
         text OMPL's setParam() reads) and its line in the file (1-based; 0 when set by a program, such as a
         command-line option or a keyword argument in Python). */
@@ -57,6 +44,19 @@ namespace cirrt
         }
     };
 
+    /** \brief One planner of the [planner] section of a problem file.
+
+        As in OMPL.app's benchmark configurations, a key without a dot declares a planner (its value is
+        ignored) and <tt>type.param=value</tt> sets a parameter of the latest planner of that type declared
+        before it:
+        \code{.ini}
+        [planner]
+        cirrtstar=
+        cirrtstar.collision_inclusive=0
+        cirrtstar.name=CE-RRT*
+        \endcode
+        The parser does not know the planners: the caller checks the type and the parameters and can name
+        the line. */
     struct PlannerEntry
     {
         /** \brief The key, lower-cased: "cirrtstar", "cerrtstar", "geometric_rrtstar", ... */

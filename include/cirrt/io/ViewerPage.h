@@ -16,9 +16,10 @@ namespace cirrt
         (viewer.js) and three.js with its OrbitControls, all in the file, so that it opens without a network.
 
         \e assets is the directory of the viewer's files, as the build and the installation lay them out
-        (share/cirrt/viewer/): viewer.html (the page, with the places @TITLE@, @IMPORTMAP@, @SCENE@ and
-        @VIEWER@), viewer.js, three.module.min.js and OrbitControls.js. three.js and OrbitControls go into the
-        page's import map as base64 data URLs; the scene as JSON in a script element ("</" written "<\/").
+        (share/cirrt/viewer/): viewer.html (the page, with the places @CIRRT_VERSION@, @TITLE@, @IMPORTMAP@,
+        @SCENE@ and @VIEWER@, in this order), viewer.js, three.module.min.js and OrbitControls.js. three.js and
+        OrbitControls go into the page's import map as base64 data URLs; the scene as JSON in a script element,
+        every '<' written \\u003c.
         \throws ompl::Exception naming the file when an asset cannot be read. */
     std::string viewerPage(const nlohmann::json &scene, const std::string &assets);
 

@@ -43,7 +43,7 @@ namespace cirrt
         std::vector<ViewerRun> runs;
         /** \brief Page title; empty: the problem's name. */
         std::string title;
-        /** \brief At most this many tree edges are kept (evenly spread over the tree's vertices). */
+        /** \brief At most this many tree edges are kept (every k-th in the tree's vertex order); 0 keeps all. */
         std::size_t maxTreeEdges{20000};
     };
 
