@@ -24,10 +24,21 @@ for tool in cirrt_plan cirrt_benchmark; do
     esac
 done
 
-# the installed tools run: a plan of the tunnel with every output, and the benchmark tool's help
+# the installed tools run: a plan of the tunnel with every output, and the benchmark tool's help; the viewer's page
+# from the installed viewer files (share/cirrt/viewer/, marked here: the build tree's would not carry the mark)
+viewer="$scratch/prefix/share/cirrt/viewer"
+if [ -d "$build/viewer" ]; then  # (a build with the viewer: CIRRT_VIEWER)
+    for f in viewer.html viewer.js three.module.min.js OrbitControls.js THREEJS-LICENSE; do
+        [ -s "$viewer/$f" ] || fail "the viewer's $f is not installed in $viewer"
+    done
+    echo '<!-- installed viewer -->' >>"$viewer/viewer.html"
+    html=(--html "$scratch/tunnel.html")
+else
+    html=()
+fi
 status=0
 "$bin/cirrt_plan" "$configs/tunnel.cfg" --iterations 1500 --time 60 --seed 1 --json "$scratch/tunnel.json" \
-    --csv "$scratch/tunnel.csv" --plot "$scratch/tunnel.png" >"$scratch/plan.out" 2>&1 || status=$?
+    --csv "$scratch/tunnel.csv" --plot "$scratch/tunnel.png" "${html[@]}" >"$scratch/plan.out" 2>&1 || status=$?
 cat "$scratch/plan.out"
 [ "$status" -eq 0 ] || fail "installed cirrt_plan exited with $status"
 grep -q '^tunnel: solved planner=CIRRTstar' "$scratch/plan.out" || fail "cirrt_plan did not report a solution"
@@ -40,6 +51,10 @@ rows = list(csv.reader(open(f"{d}/tunnel.csv")))
 assert len(rows) > 10 and rows[0][0] == "t", rows[:1]
 assert open(f"{d}/tunnel.png", "rb").read(8) == b"\x89PNG\r\n\x1a\n", "tunnel.png is no PNG"
 PY
+if [ ${#html[@]} -gt 0 ]; then
+    grep -q '<!-- installed viewer -->' "$scratch/tunnel.html" || fail "tunnel.html is not made of the installed viewer"
+    grep -q 'id="cirrt-scene">{' "$scratch/tunnel.html" || fail "tunnel.html holds no scene"
+fi
 "$bin/cirrt_benchmark" --help >/dev/null || fail "installed cirrt_benchmark --help exited with $?"
 
 # cirrt_simulate, when cirrt::sim was built: the plan flown, its picture by the installed plot_simulation.py
