@@ -251,6 +251,13 @@ if(CIRRT_BUILD_TESTS)
                     --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_video.py ${out}/corridor3d.mp4
                     ${out}/corridor3d-video.json)
         set_tests_properties(CirrtSimulate.VideoOfCorridor3d PROPERTIES TIMEOUT 600 RESOURCE_LOCK chromium)
+        if(CIRRT_SANITIZE)
+            # Mesa's software driver leaks a few hundred bytes of its own and is unloaded at exit, before
+            # LeakSanitizer could name it in a suppression ("<unknown module>"): leaks are not checked in this
+            # test of the sanitizer build (addresses and undefined behaviour still are)
+            set_property(TEST CirrtSimulate.VideoOfCorridor3d APPEND PROPERTY ENVIRONMENT
+                "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+        endif()
         add_test(NAME CirrtSimulate.VideoToAMissingDirectoryExits2
             COMMAND ${run_and_check} --exit 2 --output "video: writeFlightVideo: cannot write ./nonexistent/dir/flight.mp4.: No such file"
                     --absent /nonexistent/dir/flight.mp4
