@@ -16,6 +16,7 @@ websocket library are needed. The checks:
 - moving the time slider (its value set and an input event sent, as a drag does) moves the vehicle: to the
   trajectory's end position, computed here from the scene's polynomials, and on the screen (the magenta pixels'
   centre moves);
+- a map drawn as points (more than 50 000 boxes) switches to boxes without an error and keeps its count;
 - with --runs N, the scene holds N executed paths.
 Exit status 0 when every check holds, 1 otherwise (the failures are printed)."""
 import argparse
@@ -195,7 +196,7 @@ def plasma_pixels(image):
     return int(np.count_nonzero(distance < 12)) * step
 
 
-def check(page, runs, obstacles, screenshot_path):
+def check(page, runs, obstacles, screenshot_path, timings):
     failures = []
     scene = scene_of(page)
     counts = {k: scene["world"][k]["count"] for k in ("boxes", "rotated_boxes", "spheres")}
@@ -212,11 +213,14 @@ def check(page, runs, obstacles, screenshot_path):
         tools.send("Emulation.setDeviceMetricsOverride", {"width": WIDTH, "height": HEIGHT, "deviceScaleFactor": 1,
                                                           "mobile": False})
         tools.send("Page.navigate", {"url": "file://" + os.path.abspath(page)})
-        deadline = time.time() + 120
+        started = time.time()
+        deadline = started + 120
         while not tools.evaluate("!!(window.cirrtViewer && window.cirrtViewer.ready && window.cirrtViewer.frames() > 0)"):
             if time.time() > deadline:
                 raise Failure("the viewer did not report ready and drawn within 120 s")
             tools.drain(0.5)
+        timings["ready"] = time.time() - started  # loaded, parsed, built and drawn once
+        timings["frame"] = sorted(tools.evaluate("cirrtViewer.renderMilliseconds()") for _ in range(5))[2]
         tools.drain(1.0)
         if screenshot_path:  # what a person sees: with the panel
             with open(screenshot_path, "wb") as f:
@@ -264,6 +268,17 @@ def check(page, runs, obstacles, screenshot_path):
                 moved = np.linalg.norm(np.argwhere(after).mean(axis=0) - np.argwhere(before).mean(axis=0))
                 if moved < 10:
                     failures.append(f"the vehicle moved {moved:.1f} pixels on the screen when the slider moved")
+        if tools.evaluate("!!document.getElementById('as-boxes')"):  # a map drawn as points: switch to boxes
+            frames = tools.evaluate("cirrtViewer.frames()")
+            tools.evaluate("document.getElementById('as-boxes').click()")
+            deadline = time.time() + 120
+            while tools.evaluate("cirrtViewer.frames()") <= frames:
+                if time.time() > deadline:
+                    raise Failure("no frame drawn after switching the map to boxes")
+                tools.drain(0.5)
+            if tools.evaluate("cirrtViewer.obstacleInstances()") != expected_instances:
+                failures.append("after switching the map to boxes the viewer draws "
+                                f"{tools.evaluate('cirrtViewer.obstacleInstances()')} obstacles")
         failures += errors_of(tools.events)
     finally:
         tools.close()
@@ -279,13 +294,16 @@ def main(argv):
     parser.add_argument("--screenshot")
     args = parser.parse_args(argv[1:])
     try:
-        failures = check(args.page, args.runs, args.obstacles, args.screenshot)
+        timings = {}
+        failures = check(args.page, args.runs, args.obstacles, args.screenshot, timings)
     except (Failure, OSError, ValueError, StopIteration) as e:
         failures = [f"{type(e).__name__}: {e}"]
     for f in failures:
         print(f"viewer_page_test: {args.page}: {f}", file=sys.stderr)
     if not failures:
-        print(f"viewer_page_test: {args.page}: drawn, slider moves the vehicle, no console errors")
+        print(f"viewer_page_test: {args.page}: drawn, slider moves the vehicle, no console errors "
+              f"(first frame {timings['ready']:.1f} s after the page was opened, then {timings['frame']:.0f} ms a "
+              f"frame: median of 5)")
     return 1 if failures else 0
 
 

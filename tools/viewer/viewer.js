@@ -145,13 +145,71 @@ function instanced(geometry, count, place) {
 }
 
 const shapes = scene.world || {};
+// A voxel map's boxes as points: a long box (a merged run of voxels) as up to 8 squares along its longest edge, each
+// as wide as the box's shortest edge or an eighth of its longest (1 vertex a square against 24 a box: software
+// WebGL draws the hall's 3.7e5 boxes in about 16 s a frame, their points in about 1 s).
+function boxPoints(d, count) {
+  const positions = [], colors = [], sizes = [];
+  for (let i = 0; i < count; ++i) {
+    const c = [d[6 * i], d[6 * i + 1], d[6 * i + 2]], h = [d[6 * i + 3], d[6 * i + 4], d[6 * i + 5]];
+    const long = h.indexOf(Math.max(...h));
+    const pieces = Math.min(8, Math.max(1, Math.round(h[long] / Math.min(...h))));
+    const color = heightColor(c[2]);
+    for (let k = 0; k < pieces; ++k) {
+      const p = c.slice();
+      p[long] += h[long] * ((2 * k + 1) / pieces - 1);
+      positions.push(...p);
+      colors.push(color.r, color.g, color.b);
+      sizes.push(2 * Math.max(Math.min(...h), h[long] / pieces));
+    }
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(positions), 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(new Float32Array(colors), 3));
+  geometry.setAttribute('edge', new THREE.BufferAttribute(new Float32Array(sizes), 1));
+  geometry.userData.boxes = count;
+  const material = new THREE.ShaderMaterial({
+    uniforms: { scale: { value: 1 }, opacity: { value: 1 } },
+    vertexShader: `attribute float edge; uniform float scale; varying vec3 vColor;
+      #include <clipping_planes_pars_vertex>
+      void main() {
+        vColor = color;
+        vec4 mvPosition = modelViewMatrix * vec4(position, 1.0);
+        #include <clipping_planes_vertex>
+        gl_Position = projectionMatrix * mvPosition;
+        gl_PointSize = max(1.5, edge * scale / -mvPosition.z);
+      }`,
+    fragmentShader: `uniform float opacity; varying vec3 vColor;
+      #include <clipping_planes_pars_fragment>
+      void main() {
+        #include <clipping_planes_fragment>
+        gl_FragColor = vec4(vColor, opacity);
+        #include <colorspace_fragment>
+      }`,
+    vertexColors: true, clipping: true, clippingPlanes: [cut],
+  });
+  const points = new THREE.Points(geometry, material);
+  points.onBeforeRender = (r) => {  // pixels per metre at unit distance
+    material.uniforms.scale.value = r.getSize(new THREE.Vector2()).y * r.getPixelRatio() /
+                                    (2 * Math.tan(THREE.MathUtils.degToRad(camera.fov) / 2));
+  };
+  return points;
+}
+
+const POINTS_ABOVE = 50000;  // maps of more boxes start as points (the panel switches to boxes)
+let boxMesh = null, boxCloud = null;
 if (shapes.boxes && shapes.boxes.count > 0) {  // axis-aligned: centre, half extents
   const d = floatsOf(shapes.boxes.data);
-  layers.obstacles.add(instanced(new THREE.BoxGeometry(2, 2, 2), shapes.boxes.count, (i, p, q, s) => {
+  const makeBoxes = () => instanced(new THREE.BoxGeometry(2, 2, 2), shapes.boxes.count, (i, p, q, s) => {
     p.set(d[6 * i], d[6 * i + 1], d[6 * i + 2]);
     q.identity();
     s.set(d[6 * i + 3], d[6 * i + 4], d[6 * i + 5]);
-  }));
+  });
+  if (shapes.boxes.count > POINTS_ABOVE) {
+    boxCloud = boxPoints(d, shapes.boxes.count);
+    layers.obstacles.add(boxCloud);
+    boxMesh = { make: makeBoxes };  // built on the first switch to boxes
+  } else layers.obstacles.add(makeBoxes());
 }
 if (shapes.rotated_boxes && shapes.rotated_boxes.count > 0) {  // centre, half extents, quaternion (x, y, z, w)
   const d = floatsOf(shapes.rotated_boxes.data);
@@ -332,6 +390,7 @@ if (runs.length) html += '<div class="legend"><span class="swatch" style="backgr
 html += '<label><input type="checkbox" id="show-obstacles" checked> obstacles';
 const obstacleCount = ['boxes', 'rotated_boxes', 'spheres', 'hulls'].reduce((n, k) => n + (shapes[k] ? shapes[k].count : 0), 0);
 html += ` (${obstacleCount})</label>`;
+if (boxCloud) html += '<label><input type="checkbox" id="as-boxes"> the map\'s boxes as boxes, not points (slow without a GPU)</label>';
 if (tree) html += `<label><input type="checkbox" id="show-tree"${layers.tree.visible ? ' checked' : ''}> tree (${tree.vertex_count} nodes, ${tree.shown_edges === tree.total_edges ? tree.total_edges : `${tree.shown_edges} of ${tree.total_edges}`} edges)</label>`;
 if (runs.length) html += '<label><input type="checkbox" id="show-runs" checked> executed paths</label>';
 html += '<label>obstacle opacity <input type="range" id="opacity" min="5" max="100" style="width: 120px"></label>';
@@ -351,9 +410,18 @@ for (const [id, layer] of [['show-obstacles', layers.obstacles], ['show-tree', l
   const box = document.getElementById(id);
   if (box) box.addEventListener('change', () => { layer.visible = box.checked; redraw(); });
 }
+const asBoxes = document.getElementById('as-boxes');
+if (asBoxes)
+  asBoxes.addEventListener('change', () => {
+    if (!boxMesh.mesh) boxMesh.mesh = boxMesh.make();
+    layers.obstacles.remove(asBoxes.checked ? boxCloud : boxMesh.mesh);
+    layers.obstacles.add(asBoxes.checked ? boxMesh.mesh : boxCloud);
+    setOpacity(Number(opacitySlider.value));
+  });
 const opacitySlider = document.getElementById('opacity');
 function setOpacity(percent) {
   for (const m of [obstacleMaterial, ...layers.obstacles.children.map((o) => o.material)]) {
+    if (m.uniforms && m.uniforms.opacity) m.uniforms.opacity.value = percent / 100;
     m.opacity = percent / 100;
     m.transparent = percent < 100;
     m.depthWrite = percent >= 100;
@@ -434,6 +502,16 @@ window.cirrtViewer = {
   frames: () => frames,
   time: () => time,
   vehicle: () => vehicle.position.toArray(),
-  obstacleInstances: () => layers.obstacles.children.reduce((n, m) => n + (m.count !== undefined ? m.count : 1), 0),
+  // the obstacles drawn: an instanced mesh's instances, the boxes of a point cloud, one for a hull mesh
+  obstacleInstances: () => layers.obstacles.children.reduce(
+    (n, m) => n + (m.isInstancedMesh ? m.count : m.isPoints ? m.geometry.userData.boxes : 1), 0),
+  // one frame drawn now and waited for (ms): how interactive the view is on this machine
+  renderMilliseconds: () => {
+    const start = performance.now();
+    renderer.render(world, camera);
+    const gl = renderer.getContext();  // reading a pixel waits for the frame (finish() need not)
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+    return performance.now() - start;
+  },
   setTime,
 };
