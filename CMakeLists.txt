@@ -23,6 +23,10 @@ option(CIRRT_VIEWER "Build the tools with the interactive viewer (--html; downlo
 option(CIRRT_BUILD_PYTHON "Build the Python module cirrt._cirrt (needs nanobind; pip install . turns it on)" OFF)
 
 include(GNUInstallDirs)
+# Installed binaries (the libraries, the tools, the Python module) find the libraries they linked outside the system
+# directories where the build found them: an OMPL in /opt/ompl-2.0.2, say, needs no LD_LIBRARY_PATH. (System
+# directories are left out.)
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # OMPL 1.5.2 (Debian's libompl-dev) exports variables only, no imported target.
 find_package(ompl REQUIRED)
@@ -174,8 +178,6 @@ if(CIRRT_BUILD_TOOLS)
     # be moved and needs no LD_LIBRARY_PATH.
     file(RELATIVE_PATH CIRRT_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
     set(CMAKE_INSTALL_RPATH "$ORIGIN/${CIRRT_BIN_TO_LIB}")
-    # and the dependencies where the build found them (an OMPL in /opt/ompl, say); system directories are left out
-    set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
     if(CIRRT_VIEWER)
         include(cmake/Viewer.cmake)
     endif()

@@ -70,7 +70,8 @@ set_tests_properties(Layers.NoUpwardInclude Layers.CheckerFindsAnUpwardInclude P
 # An outside project links the installed cirrt::cirrt (not with sanitizers: their runtime is not exported).
 if(NOT CIRRT_SANITIZE)
     add_test(NAME ConsumerProject.FindPackageAndLink
-        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumer)
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumer
+                ${ompl_DIR} ${ompl_VERSION})
     # The installed tools run from a scratch prefix, with no LD_LIBRARY_PATH (their run path finds the library).
     add_test(NAME InstalledTools.RunFromAPrefix
         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_installed_tools.sh ${CMAKE_BINARY_DIR}

@@ -231,13 +231,14 @@ if(CIRRT_BUILD_TESTS)
                 "video_speed|${configs}/tunnel.cfg|--video-speed|0|--video-speed"
                 "missing_problem|/nonexistent.cfg|nonexistent.cfg")
         if(CIRRT_VIEWER)
-            # a simulation's viewer: the plan and three perturbed runs' executed paths
+            # a simulation's viewer: the plan and three perturbed runs' executed paths; the tunnel's walls drawn as
+            # points first (as a map of more than 50 000 boxes would be), then switched to boxes
             add_test(NAME CirrtSimulate.HtmlViewerWithRuns
                 COMMAND ${run_and_check} --remove ${out}/sim-view.html --exit 0,1 --output "tunnel: runs=3 "
                         --output "drawn, slider moves the vehicle, no console errors" --text ${out}/sim-view.html
                         -- $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg --time 60 --iterations 1500 --runs 3
                         --perturb --html ${out}/sim-view.html --quiet
-                        --and ${viewer_test} ${out}/sim-view.html --runs 3)
+                        --and ${viewer_test} ${out}/sim-view.html --runs 3 --points-above 1 --switch-to-boxes)
             set_tests_properties(CirrtSimulate.HtmlViewerWithRuns PROPERTIES RESOURCE_LOCK chromium TIMEOUT 600)
         endif()
         # the first run filmed off screen (EGL, Mesa's software renderer; ffmpeg): the frames its duration gives,

@@ -11,12 +11,14 @@ Plan a problem file and use the result as NumPy arrays::
 
 The classes come from the C++ library the command-line tools use (the module cirrt._cirrt): Problem, Plan,
 Trajectory, Segment, TrajectoryContact, Tree, State, MinimumJerkPrimitive, InputFeasibilityChecker, World,
-RapidCollisionDetector, Contact, RestitutionCollisionModel. Bad input raises ValueError with the message the
-command line prints (file, line, key, value).
+RapidCollisionDetector, Contact, RestitutionCollisionModel; OMPL_VERSION is the OMPL the module was compiled
+against (and loads). Bad input raises ValueError with the message the command line prints (file, line, key,
+value). cirrt.plot needs matplotlib: pip install 'cirrt[plot]'.
 """
 import json as _json
 
 from ._cirrt import (  # noqa: F401
+    OMPL_VERSION,
     Contact,
     InputFeasibilityChecker,
     MinimumJerkPrimitive,
@@ -33,6 +35,7 @@ from ._cirrt import (  # noqa: F401
 )
 
 __all__ = [
+    "OMPL_VERSION",
     "Contact",
     "InputFeasibilityChecker",
     "MinimumJerkPrimitive",
@@ -58,7 +61,13 @@ def plot(plan, ax=None, title=None):
     trajectory passes at their depth. ``plan`` is a Plan or a plan file's parsed JSON (a dict); ``ax`` a matplotlib
     axes, for a 3D plan also a pair (top, side) (None: a new figure). Returns the axes drawn: a 3D plan's pair
     when it drew both views. Needs matplotlib."""
-    from . import plotting
+    try:
+        from . import plotting
+    except ImportError as e:
+        if e.name is None or e.name.split(".")[0] != "matplotlib":
+            raise
+        raise ImportError("cirrt.plot needs matplotlib, which is not installed: pip install 'cirrt[plot]' (or "
+                          "Debian's python3-matplotlib)", name="matplotlib") from None
 
     doc = _json.loads(plan.to_json()) if isinstance(plan, Plan) else plan
     return plotting.draw_plan(doc, ax=ax, title=title)

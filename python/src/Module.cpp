@@ -7,6 +7,7 @@
 
 #include "Bindings.h"
 
+#include <ompl/config.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
@@ -15,6 +16,10 @@
 NB_MODULE(_cirrt, m)
 {
     m.doc() = "cirrt's C++ library (collision-inclusive RRT* for multicopters, on OMPL); import cirrt to use it.";
+    // the OMPL the module was compiled against (OMPL 1.5.2's OMPL_VERSION is empty: its parts are not)
+    const std::string omplVersion = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                                    "." + std::to_string(OMPL_PATCH_VERSION);
+    m.attr("OMPL_VERSION") = nanobind::str(omplVersion.c_str());
     // The library's bad-input errors (ompl::Exception and cirrt::ProblemFileError, which derives from it) name the
     // file, line, key and value: they become ValueError with that message. nanobind maps std::invalid_argument
     // (the setters' errors) to ValueError itself.

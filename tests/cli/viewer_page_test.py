@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Opens a viewer page (cirrt_plan --html, cirrt_simulate --html) in headless Chromium and checks what a person sees.
 
-Usage: viewer_page_test.py PAGE.html [--obstacles N] [--runs N] [--screenshot OUT.png]
+Usage: viewer_page_test.py PAGE.html [--obstacles N] [--runs N] [--points-above N --switch-to-boxes]
+                           [--screenshot OUT.png]
 
 Chromium (Debian's, software WebGL: SwiftShader) is driven through the DevTools protocol on a pipe
 (--remote-debugging-pipe: JSON messages ended by NUL on file descriptors 3 and 4), so no network port and no
@@ -16,7 +17,9 @@ websocket library are needed. The checks:
 - moving the time slider (its value set and an input event sent, as a drag does) moves the vehicle: to the
   trajectory's end position, computed here from the scene's polynomials, and on the screen (the magenta pixels'
   centre moves);
-- a map drawn as points (more than 50 000 boxes) switches to boxes without an error and keeps its count;
+- with --switch-to-boxes, a map drawn as points (more boxes than the page's #points-above=N, default 50 000)
+  switches to boxes without an error and keeps its count (a small world with --points-above: the hall's boxes take
+  16 s a frame in software WebGL);
 - with --runs N, the scene holds N executed paths.
 Exit status 0 when every check holds, 1 otherwise (the failures are printed)."""
 import argparse
@@ -106,7 +109,7 @@ class DevTools:
         message, self.buffer = self.buffer.split(b"\0", 1)
         return json.loads(message)
 
-    def send(self, method, params=None, timeout=60, session=True):
+    def send(self, method, params=None, timeout=300, session=True):
         self.next_id += 1
         message = {"id": self.next_id, "method": method, "params": params or {}}
         if session and self.session:
@@ -130,7 +133,7 @@ class DevTools:
         except Failure:
             pass
 
-    def evaluate(self, expression, timeout=60):
+    def evaluate(self, expression, timeout=300):  # (a frame of a large world in software WebGL takes seconds)
         result = self.send("Runtime.evaluate", {"expression": expression, "returnByValue": True,
                                                 "awaitPromise": True}, timeout)
         if "exceptionDetails" in result:
@@ -196,7 +199,7 @@ def plasma_pixels(image):
     return int(np.count_nonzero(distance < 12)) * step
 
 
-def check(page, runs, obstacles, screenshot_path, timings):
+def check(page, runs, obstacles, screenshot_path, timings, points_above=None, switch_to_boxes=False):
     failures = []
     scene = scene_of(page)
     counts = {k: scene["world"][k]["count"] for k in ("boxes", "rotated_boxes", "spheres")}
@@ -212,15 +215,16 @@ def check(page, runs, obstacles, screenshot_path, timings):
             tools.send(domain + ".enable")
         tools.send("Emulation.setDeviceMetricsOverride", {"width": WIDTH, "height": HEIGHT, "deviceScaleFactor": 1,
                                                           "mobile": False})
-        tools.send("Page.navigate", {"url": "file://" + os.path.abspath(page)})
+        url = "file://" + os.path.abspath(page) + (f"#points-above={points_above}" if points_above is not None else "")
+        tools.send("Page.navigate", {"url": url})
         started = time.time()
-        deadline = started + 120
+        deadline = started + 300  # (generous: a loaded 2-core machine renders the hall in software)
         while not tools.evaluate("!!(window.cirrtViewer && window.cirrtViewer.ready && window.cirrtViewer.frames() > 0)"):
             if time.time() > deadline:
-                raise Failure("the viewer did not report ready and drawn within 120 s")
+                raise Failure("the viewer did not report ready and drawn within 300 s")
             tools.drain(0.5)
         timings["ready"] = time.time() - started  # loaded, parsed, built and drawn once
-        timings["frame"] = sorted(tools.evaluate("cirrtViewer.renderMilliseconds()") for _ in range(5))[2]
+        timings["frame"] = sorted(tools.evaluate("cirrtViewer.renderMilliseconds()") for _ in range(3))[1]
         tools.drain(1.0)
         if screenshot_path:  # what a person sees: with the panel
             with open(screenshot_path, "wb") as f:
@@ -248,7 +252,7 @@ def check(page, runs, obstacles, screenshot_path, timings):
             frames = tools.evaluate("cirrtViewer.frames()")
             tools.evaluate("(() => { const s = document.getElementById('time'); s.value = s.max;"
                            " s.dispatchEvent(new Event('input', {bubbles: true})); })()")
-            deadline = time.time() + 30
+            deadline = time.time() + 300
             while tools.evaluate("cirrtViewer.frames()") <= frames:
                 if time.time() > deadline:
                     raise Failure("no frame drawn after the slider moved")
@@ -268,10 +272,12 @@ def check(page, runs, obstacles, screenshot_path, timings):
                 moved = np.linalg.norm(np.argwhere(after).mean(axis=0) - np.argwhere(before).mean(axis=0))
                 if moved < 10:
                     failures.append(f"the vehicle moved {moved:.1f} pixels on the screen when the slider moved")
-        if tools.evaluate("!!document.getElementById('as-boxes')"):  # a map drawn as points: switch to boxes
+        if switch_to_boxes:  # a map drawn as points: switch to boxes
+            if not tools.evaluate("!!document.getElementById('as-boxes')"):
+                raise Failure("the map is not drawn as points: no switch to boxes")
             frames = tools.evaluate("cirrtViewer.frames()")
             tools.evaluate("document.getElementById('as-boxes').click()")
-            deadline = time.time() + 120
+            deadline = time.time() + 300
             while tools.evaluate("cirrtViewer.frames()") <= frames:
                 if time.time() > deadline:
                     raise Failure("no frame drawn after switching the map to boxes")
@@ -291,11 +297,14 @@ def main(argv):
     parser.add_argument("page")
     parser.add_argument("--runs", type=int, default=0)
     parser.add_argument("--obstacles", type=int)
+    parser.add_argument("--points-above", type=int)
+    parser.add_argument("--switch-to-boxes", action="store_true")
     parser.add_argument("--screenshot")
     args = parser.parse_args(argv[1:])
     try:
         timings = {}
-        failures = check(args.page, args.runs, args.obstacles, args.screenshot, timings)
+        failures = check(args.page, args.runs, args.obstacles, args.screenshot, timings, args.points_above,
+                         args.switch_to_boxes)
     except (Failure, OSError, ValueError, StopIteration) as e:
         failures = [f"{type(e).__name__}: {e}"]
     for f in failures:
@@ -303,7 +312,7 @@ def main(argv):
     if not failures:
         print(f"viewer_page_test: {args.page}: drawn, slider moves the vehicle, no console errors "
               f"(first frame {timings['ready']:.1f} s after the page was opened, then {timings['frame']:.0f} ms a "
-              f"frame: median of 5)")
+              f"frame: median of 3)")
     return 1 if failures else 0
 
 

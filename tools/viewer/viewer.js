@@ -196,7 +196,8 @@ function boxPoints(d, count) {
   return points;
 }
 
-const POINTS_ABOVE = 50000;  // maps of more boxes start as points (the panel switches to boxes)
+// maps of more boxes start as points (the panel switches to boxes); the page's address may set it: #points-above=N
+const POINTS_ABOVE = Number(new URLSearchParams(location.hash.slice(1)).get('points-above') || 50000);
 let boxMesh = null, boxCloud = null;
 if (shapes.boxes && shapes.boxes.count > 0) {  // axis-aligned: centre, half extents
   const d = floatsOf(shapes.boxes.data);
