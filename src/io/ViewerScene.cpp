@@ -55,7 +55,7 @@ namespace
     {
         Floats boxes, rotated, spheres, hullVertices;
         std::vector<std::uint32_t> hullTriangles;
-        std::size_t boxCount = 0, rotatedCount = 0, sphereCount = 0, hullCount = 0;
+        std::size_t boxCount = 0, rotatedCount = 0, sphereCount = 0, hullCount = 0, hullVertexCount = 0;
         for (std::size_t k = 0; k < world.getObstacleCount(); ++k)
         {
             if (world.isAxisAlignedBox(k))
@@ -91,26 +91,19 @@ namespace
                     spheres.add(o.getHalfExtents().x());
                     ++sphereCount;
                     break;
-                case cirrt::ConvexObstacle::Shape::Hull:  // below, in one mesh
+                case cirrt::ConvexObstacle::Shape::Hull:  // one mesh of all hulls: vertices numbered on from 0
+                {
+                    const auto base = static_cast<std::uint32_t>(hullVertexCount);
+                    for (const Eigen::Vector3d &v : o.getVertices())
+                        hullVertices.add(v);
+                    for (const Eigen::Vector3i &t : o.getTriangles())
+                        for (int i = 0; i < 3; ++i)
+                            hullTriangles.push_back(base + static_cast<std::uint32_t>(t[i]));
+                    hullVertexCount += o.getVertices().size();
+                    ++hullCount;
                     break;
+                }
             }
-        }
-        // the hulls in a second pass: their vertices numbered from 0 in one mesh
-        std::uint32_t base = 0;
-        for (std::size_t k = 0; k < world.getObstacleCount(); ++k)
-        {
-            if (world.isAxisAlignedBox(k))
-                continue;
-            const cirrt::ConvexObstacle o = world.getObstacle(k);
-            if (o.getShape() != cirrt::ConvexObstacle::Shape::Hull)
-                continue;
-            for (const Eigen::Vector3d &v : o.getVertices())
-                hullVertices.add(v);
-            for (const Eigen::Vector3i &t : o.getTriangles())
-                for (int i = 0; i < 3; ++i)
-                    hullTriangles.push_back(base + static_cast<std::uint32_t>(t[i]));
-            base += static_cast<std::uint32_t>(o.getVertices().size());
-            ++hullCount;
         }
         return {{"boxes", packed(boxCount, boxes)},
                 {"rotated_boxes", packed(rotatedCount, rotated)},
