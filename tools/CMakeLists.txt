@@ -52,6 +52,15 @@ if(CIRRT_BUILD_TESTS)
                 --json ${out}/threads-a.json
                 --and $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --iterations 1200 --time 60 --seed 4
                 --threads 2 --json ${out}/threads-b.json)
+    # the plans of every benchmark problem (both planners, 1 and 2 threads, exchanges) byte for byte as recorded in
+    # tests/data/plan_oracle.csv (check_plan_oracle.py --record writes it anew when a change is meant to change plans);
+    # not in the sanitizer build, which runs the same code more slowly
+    if(NOT CIRRT_SANITIZE)
+        add_test(NAME CirrtPlan.EveryProblemsPlansAsRecorded
+            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_plan_oracle.py
+                    $<TARGET_FILE_DIR:cirrt_plan> ${configs} ${data}/plan_oracle.csv)
+        set_tests_properties(CirrtPlan.EveryProblemsPlansAsRecorded PROPERTIES TIMEOUT 900)
+    endif()
     add_test(NAME CirrtPlan.CollisionExclusiveByName
         COMMAND ${run_and_check} --output "solved planner=CERRTstar .* collision_nodes=0 contacts=0"
                 -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --planner cerrtstar --time 60 --iterations 1500 --seed 1)
