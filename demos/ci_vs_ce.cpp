@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ci_vs_ce: CIRRTstar against CERRTstar on one problem file for the same time, both plans written as JSON.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The paper's comparison in code: the collision-inclusive CIRRTstar and the collision-exclusive CERRTstar on the
 // same problem file, each for the same planning time, both plans written as JSON (trajectory, world, tree) for

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// make_room_map: the room and hall OctoMaps, built from simulated depth-sensor scans of each scene.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // make_room_map OUT.bt [--scene room|hall] [--resolution M] [--noise M]
 //

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// monte_carlo: CIRRTstar and CERRTstar over many seeds, best trajectory time and tree size per checkpoint.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The Monte Carlo experiment of the seed paper (Zha & Mueller, ICRA 2021, Sec. IV, Fig. 6): CIRRTstar (CI) and
 // CERRTstar (CE) on a problem file for many seeds, recording after every checkpoint of computation time the best

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// primitive_demo: one minimum-jerk primitive's duration, cost, feasibility verdict and CSV samples.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // primitive_demo: the minimum-jerk primitive between two multicopter states (Zha and Mueller, ICRA 2021,
 // Sec. II-A). Prints its duration, cost and input-feasibility verdict, and writes samples of position,

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_tools: BadInput, parseNumber(), parseInteger(), parseShard(), ArgumentReader and tool data paths.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // What the command-line tools share: the error of a bad argument (exit status 2), the number parsers and the
 // reader that walks argv.

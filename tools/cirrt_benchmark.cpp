@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_benchmark: configs checked, this shard's runs in worker processes, then the logs and database.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_benchmark CONFIG.cfg... [--output DIR] [--runs N] [--time SEC] [--jobs N] [--shard I/N] [--db FILE]
 //

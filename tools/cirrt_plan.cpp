@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_plan: one planning run of a problem file, its summary line and JSON, CSV, plot, HTML outputs.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--json FILE] [--csv FILE]
 //            [--plot FILE] [--html FILE]

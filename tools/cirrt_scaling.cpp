@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_scaling: one CIRRTstar run's tree size, iterations and best time at log-spaced times, as CSV.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_scaling PROBLEM.cfg --csv FILE [--time SEC] [--seed N] [--index on|off|default] [--planner NAME]
 //               [--set PARAM=VALUE ...]

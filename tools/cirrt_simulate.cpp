@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_simulate: a plan read or planned, flown in MuJoCo runs, with per-run lines and a summary.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan] [--json OUT] [--csv OUT]
 //                [--plot OUT] [--html OUT] [--video OUT.mp4] ...

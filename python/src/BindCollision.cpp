@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// bindCollision(): the nanobind bindings of the collision layer.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt.World, cirrt.RapidCollisionDetector (with cirrt.Contact) and cirrt.RestitutionCollisionModel
 // (include/cirrt/collision/).

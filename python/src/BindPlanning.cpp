@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// bindPlanning(): the nanobind bindings of problems, plans, trajectories and trees.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt.Problem (a problem file), Problem.plan() -> cirrt.Plan with its cirrt.Trajectory (cirrt.Segment,
 // cirrt.TrajectoryContact) and cirrt.Tree. Plans run through cirrt::solvePlanner(), as cirrt_plan's do.

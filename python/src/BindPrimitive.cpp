@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// bindPrimitive(): the nanobind bindings of the primitive layer.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt.State, cirrt.MinimumJerkPrimitive and cirrt.InputFeasibilityChecker (include/cirrt/primitive/).
 

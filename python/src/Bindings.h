@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// bindPrimitive(), bindCollision() and bindPlanning(): the binding parts of the module cirrt._cirrt.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The parts of the module cirrt._cirrt, one file each, called in this order by Module.cpp (the classes a part
 // uses in its signatures are bound by an earlier part).

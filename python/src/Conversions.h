@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_python's Array, toArray(), Times, toVector() and the in-use mark of World objects.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // What the binding files share: NumPy arrays made from C++ values, and the conversion of time arguments.
 

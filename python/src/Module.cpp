@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// NB_MODULE(_cirrt): OMPL_VERSION, the exception translator and the calls of the binding parts.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The module cirrt._cirrt: the library's errors as Python exceptions, then the bindings of each layer.
 

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterMotionValidator's checks: Bernstein and root tests of bounds and workspace, inputs, contacts.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "cirrt/collision/MulticopterMotionValidator.h"
 

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// World::parse() and World::load(): the YAML world format checked into a World, and OctoMap files.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // World files: the YAML world format and OctoMap files (World::parse(), World::load()).
 

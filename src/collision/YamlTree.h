@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt::yaml::Document, Node and Entry: the read-only YAML tree the world files are read with.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // A read-only YAML document tree for the world files (private to src/collision): libyaml's events (Debian's
 // libyaml-dev) into one compact array of nodes in pre-order. yaml-cpp's node tree took 2.9 s and 600 MB for a

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// problem_file::readPlanners(): the planner entries of a problem file and their parameters.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The [planner] section of a problem file, read as OMPL.app reads its benchmark configurations.
 

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// problem_file::readEntries(), trim() and lower(): a problem file's lines as entries.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The lines of a problem file as entries: boost::program_options reads the keys, a scan of the lines gives them
 // their sections and line numbers.

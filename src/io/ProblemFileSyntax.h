@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt::problem_file: Entry, readEntries(), Reader (typed, checked values) and readPlanners().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // Private to the problem file parser (src/io/): the file's lines as entries, the typed reader of their values,
 // and the [planner] section.

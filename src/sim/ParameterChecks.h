@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt::sim_checks::requirePositive() and requireNonNegative().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The checks of cirrt::sim's parameter structs (private to src/sim): an ompl::Exception naming the struct, the
 // field and the value.

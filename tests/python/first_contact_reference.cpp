@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// first_contact_reference: RapidCollisionDetector::firstContact() of primitives from standard input.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // The C++ side of tests/python/test_building_blocks.py's first-contact comparison: reads a world file, a vehicle
 // radius and a time tolerance, then primitives (p0 v0 a0 p1 v1 a1 as 18 numbers and T, one per line) from standard

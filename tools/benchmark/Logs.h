@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_benchmark::LogsWritten, writeLogs() and buildDatabase().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_benchmark's outputs: OMPL's benchmark log of each config (MulticopterBenchmark) and Planner Arena's
 // database built from them (Debian's ompl_benchmark_statistics).

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_benchmark::Config, Job, makeScratchDirectory(), loadConfigs() and planRuns().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // What cirrt_benchmark runs: the configs, read and checked before anything runs, and this shard's runs of them.
 

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// runJobs() over forked children (spawn(), inChild()): results, timeouts, interruptions.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "Workers.h"
 

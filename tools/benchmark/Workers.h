@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// cirrt_benchmark::catchInterruptions(), spawn(), inChild() and runJobs().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 // cirrt_benchmark's processes: each run is a fresh child process (fork) that writes its BenchmarkRun as JSON to a
 // file of the scratch directory; the parent runs --jobs of them at a time, stops the hung ones, and stops them all

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// BenchmarkRun and runBenchmarkOnce(): one run of a planner entry, with OMPL's run and progress properties.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_BENCHMARK_BENCHMARK_RUN_
 #define CIRRT_BENCHMARK_BENCHMARK_RUN_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// toJson() and benchmarkRunFromJson(): a BenchmarkRun as the JSON cirrt_benchmark's workers report.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_BENCHMARK_BENCHMARK_RUN_JSON_
 #define CIRRT_BENCHMARK_BENCHMARK_RUN_JSON_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterBenchmark: an ompl::tools::Benchmark log filled with runs made elsewhere.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_BENCHMARK_MULTICOPTER_BENCHMARK_
 #define CIRRT_BENCHMARK_MULTICOPTER_BENCHMARK_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// PathFigures and pathFigures(): a solution path's duration, jerk cost (seed Eq. 1) and contact count.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_BENCHMARK_PATH_FIGURES_
 #define CIRRT_BENCHMARK_PATH_FIGURES_

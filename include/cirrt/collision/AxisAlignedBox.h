@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// AxisAlignedBox: the compact box obstacle of voxel maps and unrotated boxes (closest point, support).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_AXIS_ALIGNED_BOX_
 #define CIRRT_COLLISION_AXIS_ALIGNED_BOX_

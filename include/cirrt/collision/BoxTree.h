@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// BoxTree: the flat SAH bounding-volume hierarchy over a World's obstacle boxes (its broad phase).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_BOX_TREE_
 #define CIRRT_COLLISION_BOX_TREE_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// CollisionModel: the interface of the post-collision state s+ = CollisionModel(s) (seed paper Sec. III-A).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_COLLISION_MODEL_
 #define CIRRT_COLLISION_COLLISION_MODEL_

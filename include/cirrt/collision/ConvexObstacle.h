@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ConvexObstacle: a box, sphere or convex hull obstacle; closest point, containment, support function.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_CONVEX_OBSTACLE_
 #define CIRRT_COLLISION_CONVEX_OBSTACLE_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MotionCheck and MulticopterMotionValidator: OMPL motion checks of primitives (inputs, bounds, contacts).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_MULTICOPTER_MOTION_VALIDATOR_
 #define CIRRT_COLLISION_MULTICOPTER_MOTION_VALIDATOR_

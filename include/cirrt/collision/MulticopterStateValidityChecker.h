@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// StateViolation and MulticopterStateValidityChecker: OMPL state checks (bounds, thrust, obstacles).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_MULTICOPTER_STATE_VALIDITY_CHECKER_
 #define CIRRT_COLLISION_MULTICOPTER_STATE_VALIDITY_CHECKER_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ObstacleNames: the names of a World's compact obstacles, by range or their own, computed on demand.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_OBSTACLE_NAMES_
 #define CIRRT_COLLISION_OBSTACLE_NAMES_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// OctomapSettings, mergeCells() and readOctomap(): an OctoMap file's occupied space as few merged boxes.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_OCTOMAP_OBSTACLES_
 #define CIRRT_COLLISION_OCTOMAP_OBSTACLES_

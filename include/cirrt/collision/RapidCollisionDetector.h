@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// RapidCollisionDetector: first contact of primitives with the obstacles (Bucki & Mueller, IROS 2019).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_RAPID_COLLISION_DETECTOR_
 #define CIRRT_COLLISION_RAPID_COLLISION_DETECTOR_

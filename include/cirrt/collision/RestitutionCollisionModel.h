@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// RestitutionCollisionModel: the seed paper's restitution and tangential-impulse model (Eqs. 3, 4) in 3D.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_COLLISION_RESTITUTION_COLLISION_MODEL_
 #define CIRRT_COLLISION_RESTITUTION_COLLISION_MODEL_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// worldToJson(), plannerDataToJson(), planToJson() and writeJsonFile(): the plan file and its parts.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_PLAN_FILE_
 #define CIRRT_IO_PLAN_FILE_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// Problem, PlannerEntry and ProblemFileError: the problem file, read by loadProblem() and parseProblem().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_PROBLEM_FILE_
 #define CIRRT_IO_PROBLEM_FILE_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// writeTrajectoryCsv(): a trajectory's samples (state, jerk, thrust, body-rate bound, contacts) as CSV.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_TRAJECTORY_CSV_
 #define CIRRT_IO_TRAJECTORY_CSV_

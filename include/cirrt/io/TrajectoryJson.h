@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// The trajectory JSON "cirrt.trajectory.v1": trajectoryToJson() and its checked inverse trajectoryFromJson().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_TRAJECTORY_JSON_
 #define CIRRT_IO_TRAJECTORY_JSON_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// viewerPage() and writeViewerPage(): the interactive viewer as one self-contained HTML page.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_VIEWER_PAGE_
 #define CIRRT_IO_VIEWER_PAGE_

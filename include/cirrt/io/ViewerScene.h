@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ViewerContent and viewerScene(): the viewer's scene format "cirrt.viewer.v1" (packed world, plan, tree, runs).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_IO_VIEWER_SCENE_
 #define CIRRT_IO_VIEWER_SCENE_

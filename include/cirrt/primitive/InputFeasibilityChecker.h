@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// InputFeasibilityChecker: the recursive thrust and body-rate test of primitives (T-RO 2015), optional jerk bounds.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_INPUT_FEASIBILITY_CHECKER_
 #define CIRRT_PRIMITIVE_INPUT_FEASIBILITY_CHECKER_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// KinematicState: position, velocity and acceleration at one instant (the seed paper's state s, Sec. III-A).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_KINEMATIC_STATE_
 #define CIRRT_PRIMITIVE_KINEMATIC_STATE_

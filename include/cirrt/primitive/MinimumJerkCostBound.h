@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// KinematicBox and MinimumJerkCostBound: lower bounds on the minimum-jerk cost between boxes of states.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_MINIMUM_JERK_COST_BOUND_
 #define CIRRT_PRIMITIVE_MINIMUM_JERK_COST_BOUND_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MinimumJerkPrimitive: the closed-form minimum-jerk primitive (T-RO 2015), its end-state variants and cost.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_MINIMUM_JERK_PRIMITIVE_
 #define CIRRT_PRIMITIVE_MINIMUM_JERK_PRIMITIVE_

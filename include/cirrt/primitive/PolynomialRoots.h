@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// Polynomial evaluation, the stable quadratic formula and real-root isolation up to degree 5.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_POLYNOMIAL_ROOTS_
 #define CIRRT_PRIMITIVE_POLYNOMIAL_ROOTS_

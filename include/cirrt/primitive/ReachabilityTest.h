@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ReachabilityTest: end-state conditions a primitive must meet to keep velocity, acceleration, jerk bounds.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PRIMITIVE_REACHABILITY_TEST_
 #define CIRRT_PRIMITIVE_REACHABILITY_TEST_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// jerkBound(), makeControlSpaceInformation() (jerk as the control) and makeGoalRegionProblemDefinition().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SETUP_CONTROL_SETUP_
 #define CIRRT_SETUP_CONTROL_SETUP_

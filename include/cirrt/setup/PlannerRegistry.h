@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// plannerNames(), resolvePlannerName() and allocatePlanner(): the planners accepted by name.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SETUP_PLANNER_REGISTRY_
 #define CIRRT_SETUP_PLANNER_REGISTRY_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// PlannerSetup and makePlannerSetup(): a problem file's planner entry, built and set up; entry lookup.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SETUP_PLANNER_SETUP_
 #define CIRRT_SETUP_PLANNER_SETUP_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// PlanningRun, planningBudget() and solvePlanner(): one planning run of a problem file and its result.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SETUP_PLANNING_RUN_
 #define CIRRT_SETUP_PLANNING_RUN_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ProblemSetup, makeProblemSetup() and makeGoalRegion(): the OMPL space, validators and goal of a Problem.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SETUP_PROBLEM_SETUP_
 #define CIRRT_SETUP_PROBLEM_SETUP_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ContactCalibration and calibrateContact(): MuJoCo contact damping and friction fitted to the model.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_CONTACT_CALIBRATION_
 #define CIRRT_SIM_CONTACT_CALIBRATION_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ContactParameters: MuJoCo's soft cage-obstacle contact (stiffness, damping, impedance, friction).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_CONTACT_PARAMETERS_
 #define CIRRT_SIM_CONTACT_PARAMETERS_

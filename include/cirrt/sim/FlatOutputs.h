@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// FlatOutputs, flatOutputs() and attitudeFromThrustAxis(): thrust, attitude and body rates by flatness.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_FLAT_OUTPUTS_
 #define CIRRT_SIM_FLAT_OUTPUTS_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// FlightVideoSettings and writeFlightVideo(): a simulated flight rendered off screen by MuJoCo, ffmpeg-encoded.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_FLIGHT_VIDEO_
 #define CIRRT_SIM_FLIGHT_VIDEO_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ImpactSensor: impacts sensed from the IMU, as spikes of the specific force over the modelled thrust.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_IMPACT_SENSOR_
 #define CIRRT_SIM_IMPACT_SENSOR_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// PlanReference: the tracking reference along a collision-inclusive plan, re-timed at each sensed contact.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_PLAN_REFERENCE_
 #define CIRRT_SIM_PLAN_REFERENCE_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// SimulationModel: the world and a caged quadrotor with first-order rotors as a MuJoCo model.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_SIMULATION_MODEL_
 #define CIRRT_SIM_SIMULATION_MODEL_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// The simulation results' JSON "cirrt.simulation.v1", their CSV samples, and percentiles().
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_SIMULATION_OUTPUT_
 #define CIRRT_SIM_SIMULATION_OUTPUT_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrackingController: cascaded SO(3) position and attitude control (Lee et al.), its gains and outputs.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_TRACKING_CONTROLLER_
 #define CIRRT_SIM_TRACKING_CONTROLLER_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrajectorySimulator: a plan flown in MuJoCo (tracking, impact sensing, perturbation, replanning).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_TRAJECTORY_SIMULATOR_
 #define CIRRT_SIM_TRAJECTORY_SIMULATOR_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// VehicleParameters: the simulated caged X quadrotor's mass, inertia, arm, rotors and thrust limits.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SIM_VEHICLE_PARAMETERS_
 #define CIRRT_SIM_VEHICLE_PARAMETERS_

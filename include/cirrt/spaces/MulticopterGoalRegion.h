@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterGoalRegion: goal position within a tolerance, velocity and acceleration fixed or free.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SPACES_MULTICOPTER_GOAL_REGION_
 #define CIRRT_SPACES_MULTICOPTER_GOAL_REGION_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterStateSpace: OMPL space of position, velocity, acceleration and time; distance, interpolation.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SPACES_MULTICOPTER_STATE_SPACE_
 #define CIRRT_SPACES_MULTICOPTER_STATE_SPACE_

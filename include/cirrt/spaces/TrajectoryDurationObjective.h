@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrajectoryDurationObjective: the minimum-time objective, each motion costing its duration t2 - t1.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SPACES_TRAJECTORY_DURATION_OBJECTIVE_
 #define CIRRT_SPACES_TRAJECTORY_DURATION_OBJECTIVE_

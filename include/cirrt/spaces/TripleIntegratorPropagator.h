@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TripleIntegratorPropagator: the jerk-controlled triple integrator of OMPL's control planners, and steering.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_SPACES_TRIPLE_INTEGRATOR_PROPAGATOR_
 #define CIRRT_SPACES_TRIPLE_INTEGRATOR_PROPAGATOR_
