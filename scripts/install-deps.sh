@@ -33,6 +33,13 @@ packages=(
     # flight videos (cirrt_simulate --video): MuJoCo's renderer in an EGL context without a display, Mesa's
     # software renderer, and the encoder
     libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg
+    # CMake's FindOpenGL (find_package(OpenGL COMPONENTS EGL)) requires GLVND's libOpenGL.so, and its OpenGL::EGL
+    # links it; libegl-dev does not pull it in (without it a fresh machine's configure stops: "Could NOT find
+    # OpenGL (missing: OPENGL_opengl_LIBRARY)"; tests/install/check_install_deps.py finds such a package)
+    libopengl-dev
+    # the viewer's three.js, downloaded from registry.npmjs.org at configure, and pip's packages from PyPI come
+    # over HTTPS: the certificate authorities (only python3-venv's pip wheel pulls them in)
+    ca-certificates
 )
 
 missing=()

@@ -80,3 +80,15 @@ endif()
 if(TARGET cirrt_benchmark)  # (the tsan preset builds no tools)
     add_subdirectory(integration)
 endif()
+
+# The Debian packages of every file this build used (headers, libraries, tools, CMake files) are installed by
+# scripts/install-deps.sh, listed or through their dependencies, so that a fresh machine builds; the checker finds
+# a package the script misses. (Skipped without dpkg: not a Debian system.)
+add_test(NAME InstallDeps.EveryPackageTheBuildFoundIsInstalledByTheScript
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install_deps.py ${CMAKE_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)
+add_test(NAME InstallDeps.CheckerFindsAMissingPackage
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install_deps.py --self-test
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/scripts/install-deps.sh)
+set_tests_properties(InstallDeps.EveryPackageTheBuildFoundIsInstalledByTheScript InstallDeps.CheckerFindsAMissingPackage
+                     PROPERTIES LABELS install SKIP_RETURN_CODE 77)
