@@ -88,6 +88,11 @@ add_library(cirrt
     src/planners/JerkProfileRefiner.cpp
     src/planners/TrajectoryRefiner.cpp
     src/planners/ThreadTeam.cpp
+    src/planners/PlannerTeam.cpp
+    src/planners/IncumbentRefiner.cpp
+    src/planners/CIRRTstarSettings.cpp
+    src/planners/GoalSpecification.cpp
+    src/planners/CIRRTstarPlannerData.cpp
     src/planners/CIRRTstar.cpp
     src/io/ProblemFileEntries.cpp
     src/io/PlannerSection.cpp

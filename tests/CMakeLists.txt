@@ -22,6 +22,8 @@ set(CIRRT_TEST_SOURCES
     test_paper_mode.cpp
     test_convergence.cpp
     test_jerk_profile_refiner.cpp
+    test_incumbent_refiner.cpp
+    test_cirrtstar_settings.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})
@@ -65,7 +67,14 @@ add_test(NAME Layers.NoUpwardInclude COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SO
                                              ${PROJECT_SOURCE_DIR})
 add_test(NAME Layers.CheckerFindsAnUpwardInclude
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
-set_tests_properties(Layers.NoUpwardInclude Layers.CheckerFindsAnUpwardInclude PROPERTIES LABELS layering)
+# The planner stays readable as Alg. 1-4 (CONTRIBUTING.md): CIRRTstar.cpp, the class's data members and the functions
+# of src/planners/ within their sizes; the checker finds an excess.
+add_test(NAME Layers.PlannerWithinItsSizes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_planner_size.py ${PROJECT_SOURCE_DIR})
+add_test(NAME Layers.SizeCheckerFindsAnExcess
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_planner_size.py --self-test)
+set_tests_properties(Layers.NoUpwardInclude Layers.CheckerFindsAnUpwardInclude Layers.PlannerWithinItsSizes
+                     Layers.SizeCheckerFindsAnExcess PROPERTIES LABELS layering)
 
 # An outside project links the installed cirrt::cirrt (not with sanitizers: their runtime is not exported).
 if(NOT CIRRT_SANITIZE)

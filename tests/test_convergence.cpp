@@ -306,7 +306,7 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_TRUE(p->params().setParam("paper", "0"));
     EXPECT_DOUBLE_EQ(p->getRefinementShare(), 0.5);
     EXPECT_TRUE(p->params().setParam("pruning", "0"));
-    EXPECT_FALSE(p->getPaper());  // (not every addition is off)
+    EXPECT_FALSE(p->getPaper());  // (the preset as set, whatever the additions)
     for (const auto &[key, value] : std::vector<std::pair<std::string, std::string>>{
              {"refinement_share", "0.95"}, {"refinement_share", "-0.1"}, {"informed_fraction", "1.5"}})
         EXPECT_FALSE(p->params().setParam(key, value)) << key << " = " << value;
@@ -315,14 +315,15 @@ TEST(Convergence, ParametersAndThePaperSwitch)
     EXPECT_THROW(p->setInformedFraction(-1.0), std::invalid_argument);
 
     // the share's default follows the problem at setup(): 0.8 under hysst_tunnel's jerk box, where the refinement
-    // moves the input (JerkProfileRefiner); paper mode's 0 stays when one addition is then switched back on
+    // moves the input (JerkProfileRefiner); the paper preset's 0 stays when one addition is switched back on
     cirrt::PlannerSetup jerk = planner("hysst_tunnel.cfg", "cirrtstar", 1);
     auto *q = dynamic_cast<cirrt::CIRRTstar *>(jerk.planner.get());
     EXPECT_DOUBLE_EQ(q->getRefinementShare(), 0.8);
     EXPECT_TRUE(q->params().setParam("paper", "1"));
     EXPECT_TRUE(q->params().setParam("restart_after", "300"));
     q->setup();
-    EXPECT_FALSE(q->getPaper());
+    EXPECT_TRUE(q->getPaper());
+    EXPECT_EQ(q->getRestartAfter(), 300u);
     EXPECT_EQ(q->getRefinementShare(), 0.0);
     EXPECT_TRUE(q->params().setParam("paper", "0"));
     q->setup();

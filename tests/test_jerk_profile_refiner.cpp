@@ -20,6 +20,7 @@
 #include <vector>
 
 using cirrt::JerkProfile;
+using cirrt::GoalSpecification;
 using cirrt::JerkProfileRefiner;
 using cirrt::Waypoint;
 using Vector3 = Eigen::Vector3d;
@@ -37,7 +38,7 @@ namespace
         cirrt::PlannerSetup setup;
         std::shared_ptr<cirrt::MulticopterMotionValidator> validator;
         Vector3 jerkLow, jerkHigh;
-        JerkProfileRefiner::Goal goal;
+        GoalSpecification goal;
         Waypoint start;
 
         explicit Fixture(const cirrt::Problem &problem = hysst())
@@ -71,7 +72,7 @@ namespace
                     collision = cirrt::TrajectoryCollision{chain[k].time, chain[k].point, chain[k].normal,
                                                            chain[k].state, chain[k].post,
                                                            world.getObstacle(chain[k].obstacle).getName()};
-                trajectory.append(chain[k - 1].time, cirrt::TrajectoryRefiner::segment(chain, k), collision);
+                trajectory.append(chain[k - 1].time, cirrt::segmentOf(chain, k), collision);
             }
             return trajectory.check();
         }
@@ -188,7 +189,7 @@ TEST(JerkProfileRefiner, AContactLiesOnTheFaceWithTheModelsStateAfterIt)
     const cirrt::KinematicState after = integrate(c.post, profile.jerk[0], end.time - c.time);
     EXPECT_LT((end.state.position - after.position).norm(), 1e-9);
     for (std::size_t k = 1; k < chain.size(); ++k)
-        EXPECT_LT(jerkExcess(cirrt::TrajectoryRefiner::segment(chain, k), f.jerkLow, f.jerkHigh), 1e-6) << k;
+        EXPECT_LT(jerkExcess(cirrt::segmentOf(chain, k), f.jerkLow, f.jerkHigh), 1e-6) << k;
     EXPECT_TRUE(f.check(chain));
     // the collision-exclusive refiner refuses the profile
     JerkProfileRefiner exclusive = f.refiner(false);

@@ -3,6 +3,11 @@
 // arrival-time search, refinement, restarts). The oracle is a fingerprint of that tree recorded from the code of
 // commit 64bed04 (before any of them existed): FNV-1a over every vertex of getPlannerData() (its state as reals, its
 // tag), every edge (ends and cost) and the best trajectory time, for three problems x three seeds.
+//
+// Under jerk bounds (hysst_tunnel.cfg) that commit's paper mode still drew half its samples free-end and 80 % of them
+// propagated within the jerk box; paper = 1 now means the paper's uniform full-state samples there too, and the
+// fingerprints of that tree are kept as "paper with the jerk-box samplers": paper = 1 with free_end_fraction = 0.5
+// and propagation_fraction = 0.8 set explicitly (which the preset never overrides).
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/PlannerSetup.h"
@@ -18,6 +23,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -51,14 +57,22 @@ namespace
     };
 
     /** The fingerprint of the tree \e planner of \e cfg builds in \e iterations iterations from \e seed. */
+    using Parameters = std::vector<std::pair<std::string, std::string>>;
+
+    /** The parameters of commit 64bed04's paper mode under jerk bounds beside paper = 1. */
+    const Parameters jerkBoxSamplers{{"free_end_fraction", "0.5"}, {"propagation_fraction", "0.8"}};
+
     std::string fingerprint(const std::string &cfg, const std::string &planner, std::uint_fast32_t seed,
-                            std::uint64_t iterations, std::size_t &nodes, double &best)
+                            std::uint64_t iterations, std::size_t &nodes, double &best,
+                            const Parameters &extra = {})
     {
         const cirrt::Problem problem = cirrt::loadProblem(config(cfg));
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, cirrt::findPlannerEntry(problem, planner));
         auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
         EXPECT_NE(p, nullptr);
         EXPECT_TRUE(p->params().setParam("paper", "1")) << "the planner has no 'paper' switch";
+        for (const auto &[name, value] : extra)
+            EXPECT_TRUE(p->params().setParam(name, value)) << name;
         p->setSeed(seed);
         p->solve(ompl::base::PlannerTerminationCondition([&] { return p->getIterationCount() >= iterations; }));
         ompl::base::PlannerData data(setup.si);
@@ -114,10 +128,35 @@ TEST(PaperMode, BuildsTheTreeOfThePapersAlgorithmBitForBit)
     {
         std::size_t nodes = 0;
         double best = 0.0;
-        const std::string f = fingerprint(c.cfg, c.planner, c.seed, c.iterations, nodes, best);
+        const bool jerkBounded = std::strcmp(c.cfg, "hysst_tunnel.cfg") == 0;
+        const std::string f = fingerprint(c.cfg, c.planner, c.seed, c.iterations, nodes, best,
+                                          jerkBounded ? jerkBoxSamplers : Parameters{});
         std::cout << "[ paper    ] {\"" << c.cfg << "\", \"" << c.planner << "\", " << c.seed << ", " << c.iterations
                   << ", \"" << f << "\"},  // " << nodes << " nodes, best " << best << std::endl;
         EXPECT_GT(nodes, 50u) << c.cfg;
         EXPECT_EQ(f, c.expected) << c.cfg << " " << c.planner << " seed " << c.seed;
     }
+}
+
+TEST(PaperMode, MeansThePapersSamplesUnderJerkBoundsToo)
+{
+    // paper = 1 on the jerk-bounded problem: uniform full-state samples (no free-end, no propagated ones), whatever
+    // the problem, and a tree other than the one with the jerk-box samplers
+    const cirrt::Problem problem = cirrt::loadProblem(config("hysst_tunnel.cfg"));
+    cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, cirrt::findPlannerEntry(problem, "cirrtstar"));
+    auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
+    ASSERT_NE(p, nullptr);
+    p->setup();
+    EXPECT_EQ(p->getPropagationFraction(), 0.8);  // (the default preset under jerk bounds)
+    ASSERT_TRUE(p->params().setParam("paper", "1"));
+    p->setup();
+    EXPECT_EQ(p->getFreeEndFraction(), 0.0);
+    EXPECT_EQ(p->getPropagationFraction(), 0.0);
+    EXPECT_EQ(p->getRefinementShare(), 0.0);
+    std::size_t nodes = 0, nodesWithSamplers = 0;
+    double best = 0.0;
+    const std::string paper = fingerprint("hysst_tunnel.cfg", "cirrtstar", 1, 300, nodes, best);
+    const std::string samplers =
+        fingerprint("hysst_tunnel.cfg", "cirrtstar", 1, 300, nodesWithSamplers, best, jerkBoxSamplers);
+    EXPECT_NE(paper, samplers);
 }

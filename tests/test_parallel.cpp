@@ -8,6 +8,7 @@
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/planners/MulticopterTrajectory.h"
 #include "cirrt/planners/ThreadTeam.h"
+#include "cirrt/primitive/Format.h"
 #include "cirrt/setup/PlannerSetup.h"
 #include "cirrt/spaces/TrajectoryDurationObjective.h"
 
@@ -23,10 +24,12 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 using cirrt::CIRRTstar;
@@ -398,7 +401,7 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
     const auto compare = [&p] {
         std::map<std::string, std::string> mine;
         p.params().getParams(mine);
-        for (const auto &w : p.team_)
+        for (const auto &w : p.team_.others())
         {
             std::map<std::string, std::string> theirs;
             w->params().getParams(theirs);
@@ -415,9 +418,9 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
     };
     p.setMaxIterations(150);
     p.solve(ompl::base::plannerNonTerminatingCondition());
-    ASSERT_EQ(p.team_.size(), 2u);
+    ASSERT_EQ(p.team_.others().size(), 2u);
     EXPECT_EQ(compare(), values.size() + 1);  // (and "paper", which follows from the others)
-    for (const auto &w : p.team_)
+    for (const auto &w : p.team_.others())
         EXPECT_EQ(w->getCollisionNodeCount(), 0u);  // (collision-exclusive trees; restarts and refinement off)
     // changed between two solve() calls, they reach the others too: collision-inclusive trees then make collision
     // nodes (collision_inclusive through setup(), which builds the bounds on time for it)
@@ -426,10 +429,58 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
     ASSERT_TRUE(p.params().setParam("threads", "2"));
     p.setMaxIterations(1000);
     p.solve(ompl::base::plannerNonTerminatingCondition());
-    ASSERT_EQ(p.team_.size(), 1u);
+    ASSERT_EQ(p.team_.others().size(), 1u);
     compare();
-    EXPECT_GT(p.team_[0]->getCollisionNodeCount(), 0u);
+    EXPECT_GT(p.team_.others()[0]->getCollisionNodeCount(), 0u);
     EXPECT_EQ(p.getIterationCount(), 150u - 50u + 1000u);  // (the third thread's 50 went with its tree)
+}
+
+TEST(Parallel, EveryParameterOfTheTableReachesEveryThread)
+{
+    // every parameter of CIRRTstarSettings' table (a new one included) set away from its value, generically: a flag
+    // flipped, a number to the middle of its range; the other threads' planners then have this planner's settings,
+    // as one value (each planner one thread, the budget split by the lead)
+    const cirrt::PlannerSetup s = setupFor("tunnel", {});
+    Exposed p(s.si);
+    p.setProblemDefinition(s.pdef);
+    std::size_t changed = 0;
+    for (const cirrt::CIRRTstarSettings::Parameter &parameter : cirrt::CIRRTstarSettings::parameters())
+    {
+        if (std::string(parameter.name) == "threads")
+            continue;
+        const std::string range = p.params()[parameter.name].getRangeSuggestion();
+        const std::string before = p.params()[parameter.name].getValue();
+        const double middle = parameter.low + 0.3 * (parameter.high - parameter.low);  // (no default is there)
+        using Settings = cirrt::CIRRTstarSettings;
+        const bool integer = std::holds_alternative<unsigned int Settings::*>(parameter.field) ||
+                             std::holds_alternative<std::optional<unsigned int> Settings::*>(parameter.field);
+        const std::string value = range == "0,1" ? (before == "1" ? "0" : "1")
+                                  : integer      ? std::to_string(static_cast<unsigned long long>(middle))
+                                                 : cirrt::formatNumber(middle);
+        ASSERT_TRUE(p.params().setParam(parameter.name, value)) << parameter.name << " = " << value;
+        EXPECT_NE(p.params()[parameter.name].getValue(), before) << parameter.name;
+        ++changed;
+    }
+    ASSERT_TRUE(p.params().setParam("threads", "3"));
+    p.setSeed(4);
+    p.setMaxIterations(60);
+    p.solve(ompl::base::plannerNonTerminatingCondition());
+    ASSERT_EQ(p.team_.others().size(), 2u);
+    cirrt::CIRRTstarSettings expected = p.getSettings();
+    expected.threads = 1;
+    expected.maxIterations = 0;
+    for (const auto &w : p.team_.others())
+    {
+        EXPECT_EQ(w->getSettings(), expected);
+        EXPECT_EQ(w->getResolvedSettings(), expected.resolved({false, false}));
+        for (const cirrt::CIRRTstarSettings::Parameter &parameter : cirrt::CIRRTstarSettings::parameters())
+            if (std::string(parameter.name) != "threads")
+            {
+                EXPECT_EQ(w->params()[parameter.name].getValue(), p.params()[parameter.name].getValue())
+                    << parameter.name;
+            }
+    }
+    EXPECT_EQ(changed + 1, cirrt::CIRRTstarSettings::parameters().size());
 }
 
 TEST(Parallel, AnyThreadsTrajectoryReachesTheProblemDefinitionAndTheThreshold)

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// JerkProfileRefiner: a profile's flight through its contacts to the goal, and the moves of the profile.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "cirrt/planners/JerkProfileRefiner.h"
 
@@ -45,7 +43,7 @@ namespace
 cirrt::JerkProfileRefiner::JerkProfileRefiner(const MulticopterMotionValidator *validator,
                                               const ReachabilityTest &reachability, const TimeBounds &bounds,
                                               const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,
-                                              unsigned int dimension, const Goal &goal, bool contacts,
+                                              unsigned int dimension, const GoalSpecification &goal, bool contacts,
                                               double horizon, double minimumDuration)
   : validator_(validator)
   , reachability_(reachability)
@@ -81,7 +79,7 @@ cirrt::JerkProfile cirrt::JerkProfileRefiner::profileOf(const std::vector<Waypoi
     const double longest = std::max(shortestPiece, whole / static_cast<double>(std::max<std::size_t>(pieces, 1)));
     for (std::size_t k = 1; k < chain.size(); ++k)
     {
-        const MinimumJerkPrimitive p = TrajectoryRefiner::segment(chain, k);
+        const MinimumJerkPrimitive p = segmentOf(chain, k);
         const double T = p.getDuration();
         const int n = std::max(1, static_cast<int>(std::ceil(T / longest - 1e-9)));
         for (int i = 0; i < n; ++i)
@@ -209,6 +207,11 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
             }
         }
     }
+    return connectToGoal(chain, score) ? chain : std::vector<Waypoint>{};
+}
+
+bool cirrt::JerkProfileRefiner::connectToGoal(std::vector<Waypoint> &chain, double &score)
+{
     // the goal (the closest point of a region), by the earliest feasible connection from the end of the last piece
     const KinematicState from = chain.back().departure();
     KinematicState to = goal_.state;
@@ -224,7 +227,7 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
                                                             goal_.constraint));
         });
     if (!T)
-        return {};
+        return false;
     const MinimumJerkPrimitive p(from.position, from.velocity, from.acceleration, to.position, to.velocity,
                                  to.acceleration, *T, goal_.constraint);
     Waypoint w;
@@ -233,7 +236,7 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
     w.constraint = goal_.constraint;
     chain.push_back(w);
     score = w.time;
-    return chain;
+    return true;
 }
 
 bool cirrt::JerkProfileRefiner::improve(const Waypoint &start, JerkProfile &profile, double &score, ompl::RNG &rng)

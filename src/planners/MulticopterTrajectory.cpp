@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterTrajectory: segments, contacts, states at a time, the check, and trajectories of other paths.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "cirrt/planners/MulticopterTrajectory.h"
 
@@ -242,4 +240,20 @@ cirrt::MulticopterTrajectory::fromPath(const ompl::base::PathPtr &path)
     if (const auto *controls = dynamic_cast<const ompl::control::PathControl *>(path.get()))
         return fromPathGeometric(controls->asGeometric());
     return nullptr;
+}
+
+std::shared_ptr<cirrt::MulticopterTrajectory> cirrt::MulticopterTrajectory::fromChain(
+    const ompl::base::SpaceInformationPtr &si, const std::vector<Waypoint> &chain, const World &world)
+{
+    auto trajectory = std::make_shared<MulticopterTrajectory>(si);
+    for (std::size_t k = 1; k < chain.size(); ++k)
+    {
+        const Waypoint &w = chain[k];
+        std::optional<TrajectoryCollision> collision;
+        if (w.collision)
+            collision =
+                TrajectoryCollision{w.time, w.point, w.normal, w.state, w.post, world.getObstacleName(w.obstacle)};
+        trajectory->append(chain[k - 1].time, segmentOf(chain, k), collision);
+    }
+    return trajectory;
 }

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrajectoryRefiner: retiming, shortcuts, waypoint moves (contacts sliding on their face) and subdivision.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "cirrt/planners/TrajectoryRefiner.h"
 
@@ -31,13 +29,6 @@ cirrt::TrajectoryRefiner::TrajectoryRefiner(const MulticopterMotionValidator *va
 {
 }
 
-cirrt::MinimumJerkPrimitive cirrt::TrajectoryRefiner::segment(const std::vector<Waypoint> &chain, std::size_t k)
-{
-    const KinematicState &from = chain[k - 1].departure(), &to = chain[k].state;
-    return MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position, to.velocity,
-                                to.acceleration, chain[k].time - chain[k - 1].time, chain[k].constraint);
-}
-
 bool cirrt::TrajectoryRefiner::feasible(const KinematicState &from, const KinematicState &to, double T,
                                         EndStateConstraint constraint)
 {
@@ -61,7 +52,7 @@ void cirrt::TrajectoryRefiner::followFreeEnd(std::vector<Waypoint> &chain)
     Waypoint &last = chain.back();
     if (chain.size() < 2 || last.constraint == EndStateConstraint::PositionVelocityAcceleration)
         return;
-    const MinimumJerkPrimitive p = segment(chain, chain.size() - 1);
+    const MinimumJerkPrimitive p = segmentOf(chain, chain.size() - 1);
     last.state.velocity = p.velocity(p.getDuration());
     last.state.acceleration = p.acceleration(p.getDuration());
 }
@@ -108,7 +99,8 @@ bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &
     {
         const Waypoint &before = chain[i - 1], &after = chain[i + 1];
         const double total = after.time - before.time;
-        const double lowAfter = std::max(minimumDuration_, bounds_.between(w.departure().position, after.state.position));
+        const double lowAfter =
+            std::max(minimumDuration_, bounds_.between(w.departure().position, after.state.position));
         const std::optional<double> into = earliest(before.departure(), w.state, w.constraint, total - lowAfter);
         const std::optional<double> out =
             into ? earliest(w.departure(), after.state, after.constraint, total - *into) : std::nullopt;
@@ -162,7 +154,8 @@ bool cirrt::TrajectoryRefiner::shortcut(std::vector<Waypoint> &chain)
                 continue;
             for (std::size_t k = j; k < chain.size(); ++k)
                 chain[k].time += *e - T;
-            chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i + 1), chain.begin() + static_cast<std::ptrdiff_t>(j));
+            chain.erase(chain.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                        chain.begin() + static_cast<std::ptrdiff_t>(j));
             followFreeEnd(chain);
             dropped = true;
             break;
@@ -178,7 +171,7 @@ bool cirrt::TrajectoryRefiner::subdivide(std::vector<Waypoint> &chain, std::size
     for (std::size_t k = 2; k < chain.size(); ++k)
         if (chain[k].time - chain[k - 1].time > chain[longest].time - chain[longest - 1].time)
             longest = k;
-    const MinimumJerkPrimitive p = segment(chain, longest);
+    const MinimumJerkPrimitive p = segmentOf(chain, longest);
     const double half = p.getDuration() / 2;
     Waypoint middle;
     middle.state = p.stateAt(half);

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// earliestFeasibleDuration(): the earliest feasible duration of a connection, by a grid scan and bisection.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_DURATION_SEARCH_
 #define CIRRT_PLANNERS_DURATION_SEARCH_

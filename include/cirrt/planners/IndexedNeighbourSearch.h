@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// IndexedNeighbourSearch: the searches of Alg. 2 and 3 on the exact NeighbourIndex, for large trees.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_INDEXED_NEIGHBOUR_SEARCH_
 #define CIRRT_PLANNERS_INDEXED_NEIGHBOUR_SEARCH_

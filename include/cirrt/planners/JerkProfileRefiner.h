@@ -1,12 +1,11 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// JerkProfileRefiner: a trajectory refined in its input, a piecewise-constant jerk within the jerk box.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_JERK_PROFILE_REFINER_
 #define CIRRT_PLANNERS_JERK_PROFILE_REFINER_
 
 #include "cirrt/collision/MulticopterMotionValidator.h"
+#include "cirrt/planners/GoalSpecification.h"
 #include "cirrt/planners/TrajectoryRefiner.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
@@ -26,13 +25,13 @@ namespace cirrt
         std::vector<double> duration;
     };
 
-    /** \brief Refinement of the best trajectory of a jerk-bounded vehicle in the space of its inputs (issue 21,
-        item 4, for problems with an explicit jerk box).
+    /** \brief Refinement of the best trajectory of a jerk-bounded vehicle in the space of its inputs (for problems
+        with an explicit jerk box; IncumbentRefiner uses it there).
 
         Under a jerk box the fastest trajectories are bang-bang in the jerk, and a chain of minimum-jerk
         primitives between fixed states (TrajectoryRefiner) is a poor basis for them: every segment that already
         touches the jerk bound refuses almost every move of its end states, so the waypoint moves stall well above
-        the best arrival (measured on hysst_tunnel: 10 s runs end 10 % above the best known time). Here the
+        the best arrival. Here the
         variables are the input itself, a JerkProfile, whose every value is feasible for the jerk box:
 
         - simulate(): the trajectory the profile flies from the start, each piece a cubic (the minimum-jerk
@@ -56,21 +55,13 @@ namespace cirrt
     class JerkProfileRefiner
     {
     public:
-        /** \brief The goal: \e state with its \e constraint, reached within \e tolerance of its position. */
-        struct Goal
-        {
-            KinematicState state;
-            double tolerance{0.0};
-            EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
-        };
-
         JerkProfileRefiner() = default;
 
         /** \brief A refiner for the jerk box [\e jerkLow, \e jerkHigh] (finite in the first \e dimension axes),
             checking with \e validator (kept by pointer: it must outlive the refiner). */
         JerkProfileRefiner(const MulticopterMotionValidator *validator, const ReachabilityTest &reachability,
                            const TimeBounds &bounds, const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,
-                           unsigned int dimension, const Goal &goal, bool contacts, double horizon,
+                           unsigned int dimension, const GoalSpecification &goal, bool contacts, double horizon,
                            double minimumDuration);
 
         /** \brief The profile of \e chain: each segment in pieces of at most a \e pieces-th of the whole duration,
@@ -112,6 +103,10 @@ namespace cirrt
         /** \brief The cubic of constant \e jerk from \e from over \e T, as a primitive between its end states. */
         static MinimumJerkPrimitive cubic(const KinematicState &from, const Eigen::Vector3d &jerk, double T);
 
+        /** \brief \e chain (a profile flown to its end) joined to the goal by the earliest feasible connection, \e score
+            its arrival time; false if there is none. */
+        bool connectToGoal(std::vector<Waypoint> &chain, double &score);
+
         /** \brief The earliest time in (0, T] at which \e p is in the goal region, or a negative number. */
         double goalEntry(const MinimumJerkPrimitive &p, double &closest) const;
 
@@ -120,7 +115,7 @@ namespace cirrt
         TimeBounds bounds_;
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
         unsigned int dimension_{3};
-        Goal goal_;
+        GoalSpecification goal_;
         bool freeEnd_{false};  // the goal is a region with velocity and acceleration free
         bool contacts_{true};  // a contact is a collision node (false: the profile is refused)
         double horizon_{0.0};  // the longest connection to a goal state

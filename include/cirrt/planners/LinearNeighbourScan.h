@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// LinearNeighbourScan: the searches of Alg. 2 and 3 as scans over every node (small trees, the test oracle).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_LINEAR_NEIGHBOUR_SCAN_
 #define CIRRT_PLANNERS_LINEAR_NEIGHBOUR_SCAN_

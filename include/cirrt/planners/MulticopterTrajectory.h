@@ -1,11 +1,11 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// MulticopterTrajectory: the piecewise minimum-jerk trajectory with its contacts, as an OMPL path.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_MULTICOPTER_TRAJECTORY_
 #define CIRRT_PLANNERS_MULTICOPTER_TRAJECTORY_
 
+#include "cirrt/collision/World.h"
+#include "cirrt/planners/Waypoint.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
@@ -131,6 +131,12 @@ namespace cirrt
             fromPathGeometric() of the states of a control planner's path (piecewise-constant jerk: the minimum-jerk
             primitive between the two ends of a constant-jerk arc is that arc). Null for any other path. */
         static std::shared_ptr<const MulticopterTrajectory> fromPath(const ompl::base::PathPtr &path);
+
+        /** \brief The trajectory of a chain of waypoints (a planner's nodes from the start): each waypoint joined to
+            the next by Connect() of Alg. 1, a collision waypoint's contact (its obstacle named by \e world) ending
+            the segment into it. */
+        static std::shared_ptr<MulticopterTrajectory> fromChain(const ompl::base::SpaceInformationPtr &si,
+                                                                const std::vector<Waypoint> &chain, const World &world);
 
         /** \brief States sampled every \e step seconds (and at every segment end and start). */
         ompl::geometric::PathGeometric toPathGeometric(double step) const;

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// NeighbourIndex: an exact index of tree nodes by lower bounds of the primitive cost (Alg. 2 and 3 searches).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_NEIGHBOUR_INDEX_
 #define CIRRT_PLANNERS_NEIGHBOUR_INDEX_

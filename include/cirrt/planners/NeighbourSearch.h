@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// NeighbourSearch: the interface of the closest-node, parent and rewiring searches of Alg. 2 and 3.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_NEIGHBOUR_SEARCH_
 #define CIRRT_PLANNERS_NEIGHBOUR_SEARCH_

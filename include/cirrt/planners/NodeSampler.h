@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// NodeSampler: Sample() of the seed paper (Sec. III-C) and its extensions: the next (state, time) pair.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_NODE_SAMPLER_
 #define CIRRT_PLANNERS_NODE_SAMPLER_

@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// ThreadTeam: workers in lockstep rounds with an exchange between rounds (the schedule of the planner's threads).
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_THREAD_TEAM_
 #define CIRRT_PLANNERS_THREAD_TEAM_

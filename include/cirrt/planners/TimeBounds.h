@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TimeBounds: lower bounds on the time from the start and to the goal that hold through contacts.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_TIME_BOUNDS_
 #define CIRRT_PLANNERS_TIME_BOUNDS_

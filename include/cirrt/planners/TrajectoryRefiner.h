@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrajectoryRefiner: a trajectory's waypoints retimed, shortcut and moved with its contacts kept.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_TRAJECTORY_REFINER_
 #define CIRRT_PLANNERS_TRAJECTORY_REFINER_
@@ -9,6 +7,7 @@
 #include "cirrt/collision/MulticopterMotionValidator.h"
 #include "cirrt/planners/DurationSearch.h"
 #include "cirrt/planners/TimeBounds.h"
+#include "cirrt/planners/Waypoint.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 #include "cirrt/primitive/ReachabilityTest.h"
@@ -20,28 +19,8 @@
 
 namespace cirrt
 {
-    /** \brief One node of a trajectory being refined: a (state, time) pair, for a collision node with its contact
-        and post-collision state, and the end-state constraint of the segment into it. */
-    struct Waypoint
-    {
-        KinematicState state;
-        double time{0.0};
-        EndStateConstraint constraint{EndStateConstraint::PositionVelocityAcceleration};
-        bool collision{false};
-        KinematicState post;  // the departure state of a collision node
-        std::size_t obstacle{0};
-        Eigen::Vector3d point{Eigen::Vector3d::Zero()};
-        Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
-
-        /** \brief The state the next segment leaves from. */
-        const KinematicState &departure() const
-        {
-            return collision ? post : state;
-        }
-    };
-
-    /** \brief Local improvement of a trajectory's arrival time with its sequence of contacts kept (issue 21, item
-        4; the seed paper's planner only refines by sampling): the trajectory is a chain of waypoints joined by
+    /** \brief Local improvement of a trajectory's arrival time with its sequence of contacts kept (not in the seed
+        paper, whose planner only refines by sampling): the trajectory is a chain of waypoints joined by
         minimum-jerk primitives whose durations are the differences of the waypoint times (Alg. 1 of the seed
         paper), so
 
@@ -117,9 +96,6 @@ namespace cirrt
             scale_ = step.scale;
             failures_ = step.failures;
         }
-
-        /** \brief The primitive into \e chain[k] from \e chain[k - 1] (the departure), over their time difference. */
-        static MinimumJerkPrimitive segment(const std::vector<Waypoint> &chain, std::size_t k);
 
         /** \brief Primitives checked by the validator so far. */
         std::uint64_t getCheckCount() const

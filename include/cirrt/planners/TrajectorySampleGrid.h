@@ -1,7 +1,5 @@
-/*********************************************************************
- * cirrt: collision-inclusive RRT* for multicopters, an OMPL plugin.
- * BSD 3-Clause License.
- *********************************************************************/
+// TrajectorySampleGrid: a trajectory's sample times every step (and at every segment end), counted and visited.
+// Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #ifndef CIRRT_PLANNERS_TRAJECTORY_SAMPLE_GRID_
 #define CIRRT_PLANNERS_TRAJECTORY_SAMPLE_GRID_
