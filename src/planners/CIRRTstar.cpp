@@ -712,8 +712,7 @@ void cirrt::CIRRTstar::setBounds(const Eigen::Vector3d &start)
                          JerkProfileRefiner(validator_.get(), reachability_, bounds_, jerkLow, jerkHigh, d, goal_,
                                             resolved_.collisionInclusive, horizon(), minimumDuration),
                          problem_.jerkBox);
-    sampler_ = NodeSampler(space_, goal_.state, goal_.tolerance, goal_.constraint, bounds_, boundsHold_, jerkLow,
-                           jerkHigh, minimumDuration);
+    sampler_ = NodeSampler(space_, goal_, bounds_, boundsHold_, jerkLow, jerkHigh, minimumDuration);
     for (Node &n : nodes_)
         n.reach = reachOf(n.state.position, n.time);
     updatePruning();

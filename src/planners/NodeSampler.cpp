@@ -7,14 +7,11 @@
 
 #include <algorithm>
 
-cirrt::NodeSampler::NodeSampler(const MulticopterStateSpace *space, const KinematicState &goal, double tolerance,
-                                EndStateConstraint constraint, const TimeBounds &bounds, bool boundsHold,
-                                const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,
-                                double minimumDuration)
+cirrt::NodeSampler::NodeSampler(const MulticopterStateSpace *space, const GoalSpecification &goal,
+                                const TimeBounds &bounds, bool boundsHold, const Eigen::Vector3d &jerkLow,
+                                const Eigen::Vector3d &jerkHigh, double minimumDuration)
   : space_(space)
   , goal_(goal)
-  , tolerance_(tolerance)
-  , constraint_(constraint)
   , bounds_(bounds)
   , boundsHold_(boundsHold)
   , jerkLow_(jerkLow)
@@ -36,11 +33,11 @@ cirrt::NodeSampler::Sample cirrt::NodeSampler::sample(ompl::RNG &rng, const Sett
     if (out.goal)
     {
         // a goal position uniform in the ball of the tolerance (the free components follow the parent)
-        state = goal_;
-        if (tolerance_ > 0.0)
-            state.position += MulticopterGoalRegion::sampleBall(rng, d, tolerance_);
-        out.constraint = constraint_;
-        out.leaf = constraint_ != EndStateConstraint::PositionVelocityAcceleration;
+        state = goal_.state;
+        if (goal_.tolerance > 0.0)
+            state.position += MulticopterGoalRegion::sampleBall(rng, d, goal_.tolerance);
+        out.constraint = goal_.constraint;
+        out.leaf = goal_.constraint != EndStateConstraint::PositionVelocityAcceleration;
         if (settings.informedFraction > 0.0 && boundsHold_ && rng.uniform01() < settings.informedFraction)
             out.time = rng.uniformReal(std::min(bounds_.fromStart(state.position), tEnd), tEnd);
         return out;

@@ -4,6 +4,7 @@
 #ifndef CIRRT_PLANNERS_NODE_SAMPLER_
 #define CIRRT_PLANNERS_NODE_SAMPLER_
 
+#include "cirrt/planners/GoalSpecification.h"
 #include "cirrt/planners/TimeBounds.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
@@ -81,13 +82,13 @@ namespace cirrt
 
         NodeSampler() = default;
 
-        /** \brief Samples in \e space (not owned: it must outlive the sampler) for the goal \e goal with position
-            tolerance \e tolerance and end constraint \e constraint, with \e bounds (no informed times unless \e
-            boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples unless it is finite); a
-            propagated arc must last longer than \e minimumDuration (the planner's shortest primitive). */
-        NodeSampler(const MulticopterStateSpace *space, const KinematicState &goal, double tolerance,
-                    EndStateConstraint constraint, const TimeBounds &bounds, bool boundsHold,
-                    const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh, double minimumDuration);
+        /** \brief Samples in \e space (not owned: it must outlive the sampler) for \e goal, with \e bounds (no
+            informed times unless \e boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples unless
+            it is finite); a propagated arc must last longer than \e minimumDuration (the planner's shortest
+            primitive). */
+        NodeSampler(const MulticopterStateSpace *space, const GoalSpecification &goal, const TimeBounds &bounds,
+                    bool boundsHold, const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,
+                    double minimumDuration);
 
         /** \brief The next sample, times in [0, \e tEnd] from the start. */
         Sample sample(ompl::RNG &rng, const Settings &settings, double tEnd, const Tree &tree) const;
@@ -101,9 +102,7 @@ namespace cirrt
         bool informedTime(ompl::RNG &rng, double tEnd, Sample &out) const;
 
         const MulticopterStateSpace *space_{nullptr};
-        KinematicState goal_;
-        double tolerance_{0.0};
-        EndStateConstraint constraint_{EndStateConstraint::PositionVelocityAcceleration};
+        GoalSpecification goal_;
         TimeBounds bounds_;
         bool boundsHold_{false};
         Eigen::Vector3d jerkLow_{Eigen::Vector3d::Zero()}, jerkHigh_{Eigen::Vector3d::Zero()};
