@@ -185,11 +185,7 @@ TEST(IncumbentRefiner, ASecondRefinerContinuesTheSearchMoveForMove)
             b.adopted(&keyB);
         }
     }
-    // a new key starts from the chain again; rekey() carries the refinement over; forget() drops it
-    int other = 0;
-    b.rekey(&keyB, &other);
-    EXPECT_TRUE(b.refining(&other));
-    EXPECT_FALSE(b.refining(&keyB));
+    // forget() drops the refinement: any key starts from its chain again
     b.forget();
-    EXPECT_FALSE(b.refining(&other));
+    EXPECT_FALSE(b.refining(&keyB));
 }

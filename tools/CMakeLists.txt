@@ -145,7 +145,7 @@ if(CIRRT_BUILD_TESTS)
             "tiny_csv_step|${configs}/tunnel.cfg|--csv-step|1e-300|--csv|${out}/bad_input.csv|--csv-step"
             "bad_real_parameter|${data}/bad_goal_bias.cfg|line 14: planner 'cirrtstar': parameter 'goal_bias' = 'abc'"
             "bad_bool_parameter|${data}/bad_bool.cfg|line 14: .*'prescreen' = 'maybe': expected 0 or 1"
-            "negative_unsigned_parameter|${data}/bad_unsigned.cfg|line 14: .*'neighbour_index_min_nodes' = '-1': CIRRTstar: neighbour_index_min_nodes must be in \\[0, 1000000000\\]"
+            "negative_unsigned_parameter|${data}/bad_unsigned.cfg|line 14: .*'neighbour_index_min_nodes' = '-1': the planner would read it as 4294967295: CIRRTstar: neighbour_index_min_nodes must be in \\[0, 1000000000\\]"
             "fractional_integer_parameter|${data}/bad_integer.cfg|line 14: .*'neighbour_index_min_nodes' = '1.5': the planner would read it as 1 \\(expected an integer\\)"
             "directory|${data}|is a directory"
             "too_many_threads|${configs}/tunnel.cfg|--threads|2000|parameter 'threads' = '2000': CIRRTstar: threads must be in \\[0, 1024\\]"

@@ -110,7 +110,8 @@ void cirrt::CIRRTstar::applySettings(const Settings &settings)
     const Settings before = settings_;
     settings_ = settings;
     resolved_ = settings.resolved(problem_);
-    // what setup() builds from them: the detector (its tolerance) and whether the bounds on time hold
+    // what setup() builds from them: the detector (its tolerance), whether the bounds on time hold, the refiners and
+    // searches (built anew after a setup(), as when the preset changes)
     if (validator_ && (settings.collisionInclusive != before.collisionInclusive ||
                        settings.contactTimeTolerance != before.contactTimeTolerance || settings.paper != before.paper))
         setup_ = false;
@@ -846,13 +847,15 @@ void cirrt::CIRRTstar::restart()
     // a new tree that holds the root and the best trajectory (already refined), the pruning bound its time: the
     // samples explore again, now only where an earlier arrival may be
     const std::vector<Waypoint> chain = bestChain();
-    const IncumbentRefiner::Key previous = best_;
+    const bool refining = incumbent_.refining(best_);  // (asked while its node lives)
     dropNodes();
     useLinearScans();
     Node root;
     static_cast<Waypoint &>(root) = chain.front();
     best_ = insertChain(chain, 1, addNode(root));
-    incumbent_.rekey(previous, best_);
+    incumbent_.forget();
+    if (refining)
+        incumbent_.adopted(best_);  // (the same trajectory: its refinement goes on)
     updatePruning();
     ++counters_.restarts;
     schedule_.lastRestart = counters_.iterations;

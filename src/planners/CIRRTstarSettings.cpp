@@ -68,7 +68,8 @@ void cirrt::CIRRTstarSettings::check(const std::string &planner) const
             [&](auto field) {
                 const auto &value = this->*field;
                 using V = std::decay_t<decltype(value)>;
-                if constexpr (std::is_same_v<V, std::optional<double>> || std::is_same_v<V, std::optional<unsigned int>>)
+                if constexpr (std::is_same_v<V, std::optional<double>> ||
+                              std::is_same_v<V, std::optional<unsigned int>>)
                 {
                     if (value)
                         p.check(planner, static_cast<double>(*value));
@@ -125,7 +126,14 @@ std::string cirrt::CIRRTstarSettings::Parameter::rangeSuggestion() const
 {
     if (std::holds_alternative<bool S::*>(field) || std::holds_alternative<std::optional<bool> S::*>(field))
         return "0,1";
-    return shortest(low) + ":" + step + ":" + shortest(high);
+    if (std::holds_alternative<unsigned int S::*>(field) ||
+        std::holds_alternative<std::optional<unsigned int> S::*>(field))
+        return shortest(low) + ":" + step + ":" + shortest(high);
+    // reals with a decimal point ("1." rather than "1"), as OMPL asks, so that their type is read from the range
+    const auto real = [](std::string text) {
+        return text.find_first_of(".en") == std::string::npos ? text + "." : text;
+    };
+    return real(shortest(low)) + ":" + real(step) + ":" + real(shortest(high));
 }
 
 double cirrt::CIRRTstarSettings::Parameter::check(const std::string &planner, double value) const

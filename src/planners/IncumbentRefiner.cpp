@@ -110,12 +110,6 @@ bool cirrt::IncumbentRefiner::passes(const std::vector<Waypoint> &chain) const
     return MulticopterTrajectory::fromChain(si_, chain, *validator->getDetector().getWorld())->check();
 }
 
-void cirrt::IncumbentRefiner::rekey(Key from, Key to)
-{
-    done_ = done_ == from ? to : nullptr;
-    refused_ = nullptr;
-}
-
 void cirrt::IncumbentRefiner::continueFrom(const IncumbentRefiner &source, Key sourceBest, Key best)
 {
     refined_ = source.refined_;

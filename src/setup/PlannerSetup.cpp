@@ -127,7 +127,13 @@ cirrt::PlannerSetup cirrt::makePlannerSetup(const Problem &problem, const Planne
                      value != "true" && value != "false")
                 why = "expected 0 or 1 (or true or false)";  // OMPL would read anything else as true
             else if (WarningCapture capture; !r.planner->params().setParam(key, value))
+            {
                 why = capture.reason();  // our setters' std::invalid_argument, which OMPL logs
+                // a value OMPL converted into another (a negative one into an unsigned parameter): say what it read
+                const std::size_t got = why.rfind(", got ");
+                if (got != std::string::npos && !readBackDiffers(value, why.substr(got + 6)).empty())
+                    why = "the planner would read it as " + why.substr(got + 6) + ": " + why.substr(0, got);
+            }
             else
                 why = readBackDiffers(value, r.planner->params()[key].getValue());
         }

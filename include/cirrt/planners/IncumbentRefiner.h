@@ -21,9 +21,10 @@ namespace cirrt
     /** \brief The refinement of CIRRTstar's incumbent, its best trajectory so far (not in the seed paper, whose
         samples refine a trajectory only when one happens to fall near it).
 
-        The incumbent is known by a key (the planner's best goal node) and its chain of waypoints. Each refine() call
-        spends at most \e share of all the checks made so far (the planner's and its own, counted in checks, not time,
-        so that a run with a seed and an iteration budget is reproducible) on one of two refiners:
+        The incumbent is known by a key (the planner's best goal node) and its chain of waypoints. refine() keeps the
+        checks it spends to about \e share of all the checks made so far (the planner's and its own, counted in checks,
+        not time, so that a run with a seed and an iteration budget is reproducible: the share is tested before each
+        move, and the start on a new incumbent and a move once begun run to their end), on one of two refiners:
         - by default TrajectoryRefiner: a new incumbent's segments at their earliest feasible durations and its
           shortcuts, then perturbations of its waypoints with its contacts kept (split into more waypoints once they
           have converged);
@@ -31,8 +32,9 @@ namespace cirrt
           piecewise-constant jerk, moved so that contacts come and go.
         A refined chain that arrives earlier than the incumbent is returned only once its trajectory passes
         MulticopterTrajectory::check() (independently of the refiners' own tests); the planner adds it to its tree and
-        tells adopted() the new incumbent's key, whose refinement then goes on from the same state. A chain the check
-        refused is not made again from the same incumbent (by the waypoint moves, which are deterministic from it).
+        tells adopted() the new incumbent's key, whose refinement then goes on from the same state. After the check
+        refused a chain of the waypoint moves, the same incumbent is not refined again (until another one comes); after
+        it refused a profile's chain, refinement starts again from the incumbent.
         Not thread-safe (one per planner and thread). */
     class IncumbentRefiner
     {
@@ -43,13 +45,14 @@ namespace cirrt
         /** \brief A refiner whose chains are checked in \e si (its motion validator; a MulticopterStateSpace). */
         explicit IncumbentRefiner(ompl::base::SpaceInformationPtr si);
 
-        /** \brief The two refiners (for the problem's bounds and goal), the profile's moves used when \e moveInputs;
-            the incumbent, its state and the count of checks stay. */
+        /** \brief The two refiners (for the problem's bounds and goal; their step sizes start again), the profile's
+            moves used when \e moveInputs; the incumbent, its chain and profile, and the count of checks stay. */
         void configure(const TrajectoryRefiner &waypoints, const JerkProfileRefiner &inputs, bool moveInputs);
 
         /** \brief One step of refinement of the incumbent \e best (arriving at \e bestTime; \e chainOf gives its
-            chain, called for a new incumbent only), within \e share (in [0, 1)) of \e checks, the checks so far, to
-            which those spent here are added. A chain that arrives earlier and passes the check, or nothing. */
+            chain, called when refinement starts from it), within about \e share (in [0, 1)) of \e checks, the checks
+            so far, to which those spent here are added. A chain that arrives earlier and passes the check, or
+            nothing. */
         std::optional<std::vector<Waypoint>> refine(Key best, double bestTime,
                                                     const std::function<std::vector<Waypoint>()> &chainOf, double share,
                                                     std::uint64_t &checks, ompl::RNG &rng);
@@ -59,10 +62,6 @@ namespace cirrt
         {
             done_ = best;
         }
-
-        /** \brief The incumbent \e from is now known as \e to (a new tree with the same trajectory): its refinement
-            goes on; a refusal is forgotten. */
-        void rekey(Key from, Key to);
 
         /** \brief Start again from the next incumbent (a new goal, a new tree). */
         void forget()

@@ -103,8 +103,8 @@ namespace cirrt
         /** \brief The cubic of constant \e jerk from \e from over \e T, as a primitive between its end states. */
         static MinimumJerkPrimitive cubic(const KinematicState &from, const Eigen::Vector3d &jerk, double T);
 
-        /** \brief \e chain (a profile flown to its end) joined to the goal by the earliest feasible connection, \e score
-            its arrival time; false if there is none. */
+        /** \brief \e chain (a profile flown to its end) joined to the goal by the earliest feasible connection,
+            \e score its arrival time; false if there is none. */
         bool connectToGoal(std::vector<Waypoint> &chain, double &score);
 
         /** \brief The earliest time in (0, T] at which \e p is in the goal region, or a negative number. */

@@ -83,8 +83,8 @@ namespace cirrt
         NodeSampler() = default;
 
         /** \brief Samples in \e space (not owned: it must outlive the sampler) for \e goal, with \e bounds (no
-            informed times unless \e boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples unless
-            it is finite); a propagated arc must last longer than \e minimumDuration (the planner's shortest
+            informed times unless \e boundsHold) and the jerk box [\e jerkLow, \e jerkHigh] (no propagated samples
+            unless it is finite); a propagated arc must last longer than \e minimumDuration (the planner's shortest
             primitive). */
         NodeSampler(const MulticopterStateSpace *space, const GoalSpecification &goal, const TimeBounds &bounds,
                     bool boundsHold, const Eigen::Vector3d &jerkLow, const Eigen::Vector3d &jerkHigh,

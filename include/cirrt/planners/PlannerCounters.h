@@ -10,7 +10,8 @@
 
 namespace cirrt
 {
-    /** \brief The counts of one CIRRTstar tree, reset, summed over the threads' trees and published as a whole. */
+    /** \brief The counts of one CIRRTstar tree: one value, reset, summed over the threads' trees and published
+        together (Published). */
     struct PlannerCounters
     {
         std::uint64_t iterations{0};      // iterations of Alg. 4
