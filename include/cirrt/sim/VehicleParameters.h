@@ -15,7 +15,7 @@ namespace cirrt
 
         The paper does not give the mass, inertia or arm length of its tensegrity vehicle, so the defaults are
         those of a typical small quadrotor, stated here as assumptions:
-        - mass 0.3 kg (the mass of the caged sphere the contact measurement of issue 13 was made with);
+        - mass 0.3 kg (the mass of the caged sphere the contact measurements were made with);
         - arm length 0.1 m (rotor centre to body centre);
         - inertia from a point-mass model: four rotor-and-motor masses of 0.04 kg at the arm length, plus a
           central 0.14 kg body taken as a solid sphere of radius 0.05 m: I_xx = I_yy = 2 (0.04) 0.1^2 +
