@@ -24,6 +24,7 @@ set(CIRRT_TEST_SOURCES
     test_jerk_profile_refiner.cpp
     test_incumbent_refiner.cpp
     test_cirrtstar_settings.cpp
+    test_planner_values.cpp
     main.cpp
 )
 add_executable(cirrt_tests ${CIRRT_TEST_SOURCES})
