@@ -22,6 +22,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -481,6 +482,44 @@ TEST(Parallel, EveryParameterOfTheTableReachesEveryThread)
             }
     }
     EXPECT_EQ(changed + 1, cirrt::CIRRTstarSettings::parameters().size());
+}
+
+TEST(PlannerTeam, CountsEveryTreeAndPublishesOneSolutionTheEarliest)
+{
+    // the team's counts against the trees themselves (PlannerData: a vertex per node and one more per collision node,
+    // a start vertex per tree), its best time against each tree's, and the one solution it publishes
+    const cirrt::PlannerSetup s = setupFor("tunnel", {});
+    Exposed p(s.si);
+    p.setProblemDefinition(s.pdef);
+    p.setThreads(3);
+    p.setSeed(6);
+    p.setMaxIterations(900);
+    p.solve(ompl::base::plannerNonTerminatingCondition());
+    const cirrt::PlannerTeam &team = p.team_;
+    ASSERT_EQ(team.size(), 3u);
+    const cirrt::PlannerCounters c = team.counters();
+    EXPECT_EQ(c.iterations, 900u);
+    ompl::base::PlannerData data(s.si);
+    p.getPlannerData(data);
+    EXPECT_EQ(data.numVertices(), c.nodes + c.collisionNodes);
+    EXPECT_EQ(data.numStartVertices(), 3u);
+    double earliest = std::numeric_limits<double>::infinity();
+    std::size_t nodes = 0;
+    for (const auto &w : team.others())
+    {
+        earliest = std::min(earliest, w->getBestTime());
+        nodes += w->getNodeCount();
+    }
+    // (the lead's tree holds the earliest trajectory at the end: copied into it if another tree found it)
+    ASSERT_TRUE(std::isfinite(team.bestTime()));
+    EXPECT_LE(team.bestTime(), earliest);
+    EXPECT_NEAR(team.bestTime(), p.getBestTrajectory()->getDuration(), 1e-9);
+    EXPECT_LT(nodes, c.nodes);  // (the lead's tree counts too)
+    ASSERT_EQ(s.pdef->getSolutionCount(), 1u);
+    EXPECT_NEAR(s.pdef->getSolutions().front().cost_.value(), team.bestTime(), 1e-12);
+    // withdrawn, the problem definition holds no solution of this planner
+    p.team_.withdraw();
+    EXPECT_EQ(s.pdef->getSolutionCount(), 0u);
 }
 
 TEST(Parallel, AnyThreadsTrajectoryReachesTheProblemDefinitionAndTheThreshold)
