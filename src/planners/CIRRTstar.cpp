@@ -776,16 +776,20 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
 
 std::vector<cirrt::Waypoint> cirrt::CIRRTstar::bestChain() const
 {
-    std::vector<Waypoint> chain;
-    for (const Node *n = best_; n != nullptr; n = n->parent)
-    {
-        chain.push_back(*n);
-        // the intermediate states are fixed whole (their free components were taken from their primitives)
-        if (n != best_)
-            chain.back().constraint = EndStateConstraint::PositionVelocityAcceleration;
-    }
-    std::reverse(chain.begin(), chain.end());
+    std::vector<Waypoint> chain = bestPath();
+    // the intermediate states are fixed whole (their free components were taken from their primitives)
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k)
+        chain[k].constraint = EndStateConstraint::PositionVelocityAcceleration;
     return chain;
+}
+
+std::vector<cirrt::Waypoint> cirrt::CIRRTstar::bestPath() const
+{
+    std::vector<Waypoint> path;
+    for (const Node *n = best_; n != nullptr; n = n->parent)
+        path.push_back(*n);
+    std::reverse(path.begin(), path.end());
+    return path;
 }
 
 std::vector<const ompl::base::State *> cirrt::CIRRTstar::bestStates() const
@@ -885,9 +889,5 @@ cirrt::MulticopterTrajectoryPtr cirrt::CIRRTstar::getBestTrajectory() const
 {
     if (best_ == nullptr)
         return nullptr;
-    std::vector<Waypoint> chain;
-    for (const Node *n = best_; n != nullptr; n = n->parent)
-        chain.push_back(*n);
-    std::reverse(chain.begin(), chain.end());
-    return MulticopterTrajectory::fromChain(si_, chain, *validator_->getDetector().getWorld());
+    return MulticopterTrajectory::fromChain(si_, bestPath(), *validator_->getDetector().getWorld());
 }

@@ -117,11 +117,6 @@ const std::vector<cirrt::CIRRTstarSettings::Parameter> &cirrt::CIRRTstarSettings
     return table;
 }
 
-const cirrt::CIRRTstarSettings::Parameter &cirrt::CIRRTstarSettings::missingParameter()
-{
-    throw std::logic_error("CIRRTstarSettings: a field without a parameter");
-}
-
 std::string cirrt::CIRRTstarSettings::Parameter::rangeSuggestion() const
 {
     if (std::holds_alternative<bool S::*>(field) || std::holds_alternative<std::optional<bool> S::*>(field))

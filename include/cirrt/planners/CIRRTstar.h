@@ -29,7 +29,6 @@
 #include <limits>
 #include <memory>
 #include <optional>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -515,9 +514,7 @@ namespace cirrt
         {
             Settings s = settings_;
             s.*field = value;
-            if constexpr (!std::is_same_v<V, bool>)
-                Settings::parameterOf(field).check(getName(), static_cast<double>(value));
-            applySettings(s);
+            setSettings(s);  // (the check of every field: only this one can be out of range)
         }
 
         /** \brief \e settings (valid) become this planner's, resolved for the problem, with what depends on them. */
@@ -650,7 +647,11 @@ namespace cirrt
         /** \brief best_ is a new best goal node: lower t*_end to its time and publish its trajectory. */
         void reportBest();
 
-        /** \brief The best trajectory's nodes as waypoints (intermediate ones with their full states fixed). */
+        /** \brief The best trajectory's nodes as waypoints, as they are in the tree. */
+        std::vector<Waypoint> bestPath() const;
+
+        /** \brief bestPath() with the intermediate waypoints' full states fixed (for the refiners and the other
+            threads). */
         std::vector<Waypoint> bestChain() const;
 
         /** \brief The OMPL states of the best trajectory's nodes (for the intermediate solution callback). */

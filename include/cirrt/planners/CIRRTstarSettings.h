@@ -108,19 +108,6 @@ namespace cirrt
 
         /** \brief Every declared parameter (maxIterations is not one: setMaxIterations()). */
         static const std::vector<Parameter> &parameters();
-
-        /** \brief The parameter of \e field. \throws std::logic_error for a field without one. */
-        template <typename T>
-        static const Parameter &parameterOf(T CIRRTstarSettings::*field)
-        {
-            for (const Parameter &p : parameters())
-                if (const auto *f = std::get_if<T CIRRTstarSettings::*>(&p.field); f != nullptr && *f == field)
-                    return p;
-            return missingParameter();
-        }
-
-    private:
-        [[noreturn]] static const Parameter &missingParameter();
     };
 }  // namespace cirrt
 
