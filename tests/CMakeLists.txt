@@ -12,6 +12,7 @@ set(CIRRT_TEST_SOURCES
     test_octomap.cpp
     test_rapid_collision_detector.cpp
     test_validators.cpp
+    test_contact_rules.cpp
     test_trajectory.cpp
     test_problem_file.cpp
     test_trajectory_io.cpp

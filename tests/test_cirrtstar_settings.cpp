@@ -49,7 +49,8 @@ namespace
             {"propagation_fraction", "0.6"}, {"propagation_path_bias", "0.3"}, {"informed_fraction", "0.7"},
             {"collision_node_fraction", "0.4"}, {"pruning", "0"},             {"arrival_search", "0"},
             {"refinement_share", "0.3"},   {"restart_after", "700"},        {"neighbour_index", "0"},
-            {"neighbour_index_min_nodes", "3000"}, {"threads", "3"},         {"exchange_iterations", "40"}};
+            {"neighbour_index_min_nodes", "3000"}, {"threads", "3"},         {"exchange_iterations", "40"},
+            {"min_normal_speed", "0.7"}};
         return v;
     }
 }  // namespace
@@ -85,6 +86,9 @@ TEST(CIRRTstarSettings, ThePresetsResolveToTheirDocumentedValues)
         EXPECT_EQ(*r.pruning, e.pruning) << what;
         EXPECT_EQ(*r.arrivalSearch, e.arrival) << what;
         EXPECT_EQ(*r.restartAfter, e.restartAfter) << what;
+        // the minimum normal speed of the problem's validator, the paper's 0
+        Settings::Problem problem{e.jerkBounded, e.jerkBox, 0.5};
+        EXPECT_EQ(*s.resolved(problem).minNormalSpeed, e.paper ? 0.0 : 0.5) << what;
         // what is set stays, whatever the preset
         Settings t = s;
         t.refinementShare = 0.3;
@@ -142,6 +146,7 @@ TEST(CIRRTstarSettings, EveryOrderOfTheParametersGivesOneResolvedSettings)
             EXPECT_EQ(r.neighbourIndexMinNodes, 3000u);
             EXPECT_EQ(r.threads, 3u);
             EXPECT_EQ(r.exchangeIterations, 40u);
+            EXPECT_EQ(r.minNormalSpeed.value(), 0.7);
         }
     // the table's parameters are exactly those of this test (a new one must be given a value above)
     EXPECT_EQ(Settings::parameters().size(), values().size() + 1);  // (and paper)

@@ -336,10 +336,10 @@ TEST(Convergence, ParametersAndThePaperSwitch)
 TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)
 {
     // the pillar hall (20 m x 20 m x 4 m, 98 pillars): every seed finds a checked trajectory within what one second
-    // allows on this machine kind (CIRRTstar: 1500 iterations of about 6000 in one second; CERRTstar, whose
-    // iterations are cheaper: 6000 of about 11000)
-    for (const auto &[name, iterations] : std::vector<std::pair<std::string, std::uint64_t>>{{"cirrtstar", 1500},
-                                                                                            {"cerrtstar", 6000}})
+    // allows on this machine kind (CIRRTstar: 2000 iterations of about 6000 in one second, since its contacts must
+    // be real impacts and its passes keep the clearance; CERRTstar, whose iterations are cheaper: 8000 of about 11000)
+    for (const auto &[name, iterations] : std::vector<std::pair<std::string, std::uint64_t>>{{"cirrtstar", 2000},
+                                                                                            {"cerrtstar", 8000}})
         for (std::uint_fast32_t seed = 1; seed <= 8; ++seed)
         {
             cirrt::PlannerSetup setup = planner("pillars.cfg", name, seed);

@@ -8,6 +8,9 @@
 // propagated within the jerk box; paper = 1 now means the paper's uniform full-state samples there too, and the
 // fingerprints of that tree are kept as "paper with the jerk-box samplers": paper = 1 with free_end_fraction = 0.5
 // and propagation_fraction = 0.8 set explicitly (which the preset never overrides).
+//
+// The contact rules of issue 33 are the problem's: the fingerprints are of the paper's problem, vehicle.clearance = 0
+// (paper = 1 itself sets the minimum normal speed to 0).
 #include "cirrt/io/ProblemFile.h"
 #include "cirrt/planners/CIRRTstar.h"
 #include "cirrt/setup/PlannerSetup.h"
@@ -66,7 +69,8 @@ namespace
                             std::uint64_t iterations, std::size_t &nodes, double &best,
                             const Parameters &extra = {})
     {
-        const cirrt::Problem problem = cirrt::loadProblem(config(cfg));
+        cirrt::Problem problem = cirrt::loadProblem(config(cfg));
+        problem.clearance = 0.0;  // the paper's problem: no clearance (paper = 1 sets no minimum normal speed)
         cirrt::PlannerSetup setup = cirrt::makePlannerSetup(problem, cirrt::findPlannerEntry(problem, planner));
         auto *p = dynamic_cast<cirrt::CIRRTstar *>(setup.planner.get());
         EXPECT_NE(p, nullptr);

@@ -395,7 +395,8 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
         {"neighbour_index", "0"},      {"neighbour_index_min_nodes", "3000"}, {"contact_time_tolerance", "0.002"},
         {"informed_fraction", "0.7"},  {"collision_node_fraction", "0.4"}, {"restart_after", "0"},
         {"pruning", "0"},              {"arrival_search", "0"},        {"refinement_share", "0"},
-        {"exchange_iterations", "40"}, {"collision_inclusive", "0"},   {"threads", "3"}};
+        {"exchange_iterations", "40"}, {"collision_inclusive", "0"},   {"threads", "3"},
+        {"min_normal_speed", "0.7"}};
     for (const auto &[name, value] : values)
         ASSERT_TRUE(p.params().setParam(name, value)) << name;
     p.setSeed(2);

@@ -139,6 +139,9 @@ if(CIRRT_BUILD_TESTS)
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
             "bad_planner_value|${data}/bad_planner.cfg|parameter 'goal_bias' = '7': CIRRTstar: goal_bias must be in \\[0, 1\\], got 7"
             "bad_refinement_share|${data}/bad_refinement_share.cfg|parameter 'refinement_share' = '0.95': CIRRTstar: refinement_share must be in \\[0, 0.9\\], got 0.95"
+            "bad_min_normal_speed|${data}/bad_min_normal_speed.cfg|key 'collision.min_normal_speed' in \\[problem\\]: must not be negative, got '-1'"
+            "bad_clearance|${data}/bad_clearance.cfg|key 'vehicle.clearance' in \\[problem\\]: expected a number, got 'abc'"
+            "bad_min_normal_speed_parameter|${data}/bad_min_normal_speed_parameter.cfg|parameter 'min_normal_speed' = '200': CIRRTstar: min_normal_speed must be in \\[0, 100\\] m/s, got 200"
             "unknown_planner_parameter|${data}/unknown_param.cfg|line 11.*range.*unknown parameter"
             "huge_horizon|${data}/huge_horizon.cfg|time_horizon.*out of range"
             "huge_time|${configs}/tunnel.cfg|--time|1e10|--time"
@@ -212,7 +215,7 @@ if(CIRRT_BUILD_TESTS)
             COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1
                     --output "gap: runs=3 " --output "replans=[1-9]"
                     --json ${out}/sim-replan.json --rows "${out}/sim-replan.json, *\"solved\": (true|false),,1"
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3 --seed 4
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-replan.json --quiet)
         set_tests_properties(CirrtSimulate.PlansFirstAndReplans PROPERTIES TIMEOUT 300)
         # with threads, planning and replanning on iteration budgets: the same flight twice
@@ -220,9 +223,9 @@ if(CIRRT_BUILD_TESTS)
             COMMAND ${run_and_check} --remove ${out}/sim-threads-a.json --remove ${out}/sim-threads-b.json --exit 0,1
                     --output "gap: runs=1 " --output "replans=[1-9]"
                     --json ${out}/sim-threads-a.json --same ${out}/sim-threads-a.json,${out}/sim-threads-b.json
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 4
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-a.json --quiet
-                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2
+                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 4
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-b.json --quiet)
         set_tests_properties(CirrtSimulate.ThreadsReplanReproducibly PROPERTIES TIMEOUT 300)
         cirrt_bad_input_tests(PREFIX CirrtSimulate FILES ${out}/sim_bad.json
@@ -254,9 +257,9 @@ if(CIRRT_BUILD_TESTS)
         # none blank, the contact flashed (tests/cli/check_video.py, against the simulation's JSON)
         add_test(NAME CirrtSimulate.VideoOfCorridor3d
             COMMAND ${run_and_check} --remove ${out}/corridor3d.mp4 --remove ${out}/corridor3d-video.json
-                    --exit 0,1 --output "video .*corridor3d.mp4: [0-9]+ frames of run seed=1"
+                    --exit 0,1 --output "video .*corridor3d.mp4: [0-9]+ frames of run seed=2"
                     --output "none blank, [1-9] contact\\(s\\) flashed" --json ${out}/corridor3d-video.json
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/corridor3d.cfg --time 60 --iterations 3000
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/corridor3d.cfg --time 60 --iterations 3000 --seed 2
                     --video ${out}/corridor3d.mp4 --json ${out}/corridor3d-video.json --quiet
                     --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_video.py ${out}/corridor3d.mp4
                     ${out}/corridor3d-video.json)

@@ -191,10 +191,11 @@ def _read_problem(doc):
     for end in ("start", "goal"):
         if problem.get(end) is not None:
             out[end] = _vector(problem[end], f"problem.{end}")
-    if problem.get("goal_tolerance") is not None:
-        out["goal_tolerance"] = _number(problem["goal_tolerance"], "problem.goal_tolerance")
-        if out["goal_tolerance"] < 0:
-            raise PlanError("problem.goal_tolerance: must not be negative")
+    for key in ("goal_tolerance", "clearance", "min_normal_speed"):
+        if problem.get(key) is not None:
+            out[key] = _number(problem[key], f"problem.{key}")
+            if out[key] < 0:
+                raise PlanError(f"problem.{key}: must not be negative")
     return out
 
 

@@ -550,6 +550,10 @@ namespace cirrt_python
             .def_ro("restitution", &cirrt::Problem::restitution, "Coefficient of restitution e.")
             .def_ro("kappa", &cirrt::Problem::kappa, "Tangential constant of the collision model.")
             .def_ro("max_normal_speed", &cirrt::Problem::maxNormalSpeed, "Largest survivable normal impact speed (m/s).")
+            .def_ro("min_normal_speed", &cirrt::Problem::minNormalSpeed,
+                    "Slowest normal speed of a planned contact (m/s): a slower touch is no impact.")
+            .def_ro("clearance", &cirrt::Problem::clearance,
+                    "Closest the vehicle passes an obstacle it does not strike (m).")
             .def_ro("time_horizon", &cirrt::Problem::timeHorizon, "s")
             .def_ro("gravity", &cirrt::Problem::gravity, "Magnitude of gravity along -z (m/s^2).")
             .def_ro("goal_tolerance", &cirrt::Problem::goalTolerance, "m")

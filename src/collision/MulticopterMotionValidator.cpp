@@ -14,17 +14,27 @@
 cirrt::MulticopterMotionValidator::MulticopterMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                                               std::shared_ptr<const RapidCollisionDetector> detector,
                                                               InputFeasibilityChecker inputs,
-                                                              CollisionModelPtr collisionModel)
+                                                              CollisionModelPtr collisionModel, ContactRules rules)
     : ompl::base::MotionValidator(si),
       space_(dynamic_cast<const MulticopterStateSpace *>(si->getStateSpace().get())),
       detector_(std::move(detector)),
       inputs_(std::move(inputs)),
-      model_(std::move(collisionModel))
+      model_(std::move(collisionModel)),
+      rules_(rules)
 {
     if (space_ == nullptr)
         throw ompl::Exception("MulticopterMotionValidator: the state space must be a MulticopterStateSpace");
     if (!detector_)
         throw ompl::Exception("MulticopterMotionValidator: a collision detector is required");
+    if (!(rules_.minNormalSpeed >= 0.0) || !std::isfinite(rules_.minNormalSpeed))
+        throw ompl::Exception("MulticopterMotionValidator: the minimum normal speed must be finite and >= 0, got " +
+                              std::to_string(rules_.minNormalSpeed));
+    if (!(rules_.clearance >= 0.0) || !std::isfinite(rules_.clearance))
+        throw ompl::Exception("MulticopterMotionValidator: the clearance must be finite and >= 0, got " +
+                              std::to_string(rules_.clearance));
+    if (rules_.clearance > 0.0)
+        clearanceDetector_ = std::make_shared<RapidCollisionDetector>(
+            detector_->getWorld(), detector_->getVehicleRadius() + rules_.clearance, detector_->getTimeTolerance());
 }
 
 namespace
@@ -115,6 +125,41 @@ namespace
         return exit;
     }
 
+    /** The distance d(t) = n . (p(t) - p(at)) - c from the plane through p(at) moved by c along \e n, as a quintic. */
+    void planeDistance(const cirrt::MinimumJerkPrimitive &primitive, const Eigen::Vector3d &normal, double at,
+                       double c, double *d)
+    {
+        const cirrt::MinimumJerkPrimitive::Coefficients k = primitive.getPositionCoefficients();
+        const Eigen::Vector3d n = normal.normalized();
+        for (int i = 0; i <= 5; ++i)
+            d[i] = n.dot(k.col(i));
+        d[0] -= n.dot(primitive.position(at)) + c;
+    }
+
+    /** The first time in [0, end] at which the vehicle is \e c away from the plane it departs from with outward
+        normal \e normal (\e end if never). */
+    double departureEnd(const cirrt::MinimumJerkPrimitive &primitive, const Eigen::Vector3d &normal, double c,
+                        double end)
+    {
+        double d[6], roots[5];
+        planeDistance(primitive, normal, 0.0, c, d);
+        if (d[0] >= 0.0)
+            return 0.0;
+        const int n = cirrt::realRootsInInterval(d, 5, 0.0, end, roots);
+        return n > 0 ? *std::min_element(roots, roots + n) : end;
+    }
+
+    /** The last time in [from, end] at which the vehicle is \e c away from the plane it strikes at \e end with
+        outward normal \e normal (\e from if never). */
+    double arrivalStart(const cirrt::MinimumJerkPrimitive &primitive, const Eigen::Vector3d &normal, double c,
+                        double from, double end)
+    {
+        double d[6], roots[5];
+        planeDistance(primitive, normal, end, c, d);
+        const int n = cirrt::realRootsInInterval(d, 5, from, end, roots);
+        return n > 0 ? *std::max_element(roots, roots + n) : from;
+    }
+
     /** Coefficients of the \e order-th derivative of the position polynomial of \e axis (degree 5 - order). */
     void derivative(const cirrt::MinimumJerkPrimitive::Coefficients &c, int axis, int order, double *out)
     {
@@ -192,14 +237,45 @@ bool cirrt::MulticopterMotionValidator::staysInBounds(const MinimumJerkPrimitive
     return true;
 }
 
-bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive) const
+std::optional<cirrt::KinematicState> cirrt::MulticopterMotionValidator::postCollisionState(
+    const KinematicState &pre, const Eigen::Vector3d &normal) const
+{
+    if (!model_)
+        return std::nullopt;
+    const double length = normal.norm();
+    if (length > 0.0 && std::isfinite(length) && !(-pre.velocity.dot(normal) / length >= rules_.minNormalSpeed))
+        return std::nullopt;  // a touch, not an impact (a zero or non-finite normal: the model's error)
+    return model_->postCollisionState(pre, normal);
+}
+
+bool cirrt::MulticopterMotionValidator::keepsClearance(const MinimumJerkPrimitive &primitive,
+                                                       const ContactEnds &ends) const
+{
+    return keepsClearanceUpTo(primitive, ends, primitive.getDuration());
+}
+
+bool cirrt::MulticopterMotionValidator::keepsClearanceUpTo(const MinimumJerkPrimitive &primitive,
+                                                           const ContactEnds &ends, double end) const
+{
+    if (!clearanceDetector_)
+        return true;
+    const double c = rules_.clearance;
+    const double from = ends.departure ? departureEnd(primitive, *ends.departure, c, end) : 0.0;
+    const double to = ends.arrival ? arrivalStart(primitive, *ends.arrival, c, from, end) : end;
+    if (!(to > from))
+        return true;  // within the clearance of its contacts' planes throughout
+    return clearanceDetector_->firstContact(primitive, from, to).status == CollisionStatus::Free;
+}
+
+bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive, const ContactEnds &ends) const
 {
     checks_.fetch_add(1, std::memory_order_relaxed);
     return inputs_.check(primitive) == InputFeasibility::Feasible && staysInBounds(primitive) &&
-           detector_->firstContact(primitive).status == CollisionStatus::Free;
+           detector_->firstContact(primitive).status == CollisionStatus::Free && keepsClearance(primitive, ends);
 }
 
-cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPrimitive &primitive) const
+cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPrimitive &primitive,
+                                                            const ContactEnds &ends) const
 {
     checks_.fetch_add(1, std::memory_order_relaxed);
     MotionCheck result;
@@ -214,12 +290,18 @@ cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPri
         if (result.collision.contact.time < std::min(result.workspaceExitTime, result.boundsExitTime))
         {
             result.postCollision =
-                model_->postCollisionState(result.collision.contact.preContact, result.collision.contact.normal);
+                postCollisionState(result.collision.contact.preContact, result.collision.contact.normal);
             result.survivable = result.postCollision.has_value();
         }
     }
+    if (result.collision.status == CollisionStatus::Contact)  // the clearance up to the contact it arrives at
+        result.clear = keepsClearanceUpTo(primitive, {ends.departure, result.collision.contact.normal},
+                                          result.collision.contact.time);
+    else
+        result.clear = keepsClearanceUpTo(primitive, ends, primitive.getDuration());
     result.valid = result.inputs == InputFeasibility::Feasible && std::isinf(result.workspaceExitTime) &&
-                   std::isinf(result.boundsExitTime) && result.collision.status == CollisionStatus::Free;
+                   std::isinf(result.boundsExitTime) && result.collision.status == CollisionStatus::Free &&
+                   result.clear;
     return result;
 }
 
@@ -266,6 +348,12 @@ bool cirrt::MulticopterMotionValidator::checkMotion(const ompl::base::State *s1,
             time = std::min(time, result.collision.contact.time);
         else if (result.collision.status == CollisionStatus::Indeterminate)
             time = 0.0;
+        if (!result.clear)
+        {
+            // where the vehicle first comes within the clearance of an obstacle
+            const CollisionResult near = clearanceDetector_->firstContact(space_->primitive(s1, s2));
+            time = std::min(time, near.status == CollisionStatus::Contact ? near.contact.time : 0.0);
+        }
     }
     lastValid.second = result.duration > 0.0 ? time / result.duration : 0.0;
     if (lastValid.first != nullptr)

@@ -267,12 +267,22 @@ struct cirrt::RapidCollisionDetector::Search
 
 cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const MinimumJerkPrimitive &primitive) const
 {
+    return firstContact(primitive, 0.0, primitive.getDuration());
+}
+
+cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const MinimumJerkPrimitive &primitive, double from,
+                                                                   double to) const
+{
+    if (!(from >= 0.0 && from <= to && to <= primitive.getDuration()))
+        throw ompl::Exception("RapidCollisionDetector::firstContact: the section [" + std::to_string(from) + ", " +
+                              std::to_string(to) + "] is not within [0, " + std::to_string(primitive.getDuration()) +
+                              "]");
     primitiveChecks_.fetch_add(1, std::memory_order_relaxed);
     CollisionResult result;
     Search search{primitive, *world_, radius_, tolerance_};
     double time = 0.0;
     std::size_t obstacle = 0;
-    result.status = search.run(0.0, primitive.getDuration(), nullptr, time, obstacle);
+    result.status = search.run(from, to, nullptr, time, obstacle);
     obstacleChecks_.fetch_add(search.tests, std::memory_order_relaxed);
     sections_.fetch_add(search.sections, std::memory_order_relaxed);
     if (result.status == CollisionStatus::Contact)

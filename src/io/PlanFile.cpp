@@ -127,6 +127,8 @@ nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::Space
                        {"start", vectorToJson(problem.start.position)},
                        {"goal", vectorToJson(problem.goal.position)},
                        {"goal_tolerance", problem.goalTolerance},
-                       {"vehicle_radius", problem.vehicleRadius}};
+                       {"vehicle_radius", problem.vehicleRadius},
+                       {"clearance", problem.clearance},
+                       {"min_normal_speed", problem.minNormalSpeed}};
     return plan;
 }

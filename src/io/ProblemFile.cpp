@@ -74,6 +74,7 @@ namespace
         p.velocityMax = r.real("problem.velocity.max", p.velocityMax, Range::Positive);
         p.accelerationMax = r.real("problem.acceleration.max", p.accelerationMax, Range::Positive);
         p.vehicleRadius = r.real("problem.vehicle.radius", p.vehicleRadius, Range::NonNegative);
+        p.clearance = r.real("problem.vehicle.clearance", p.clearance, Range::NonNegative);
         p.thrustMin = r.real("problem.vehicle.thrust.min", p.thrustMin, Range::NonNegative);
         p.thrustMax = r.real("problem.vehicle.thrust.max", p.thrustMax, Range::Positive, true);
         if (!(p.thrustMin <= p.thrustMax))
@@ -93,6 +94,15 @@ namespace
         p.restitution = r.real("problem.collision.restitution", p.restitution, Range::UnitInterval);
         p.kappa = r.real("problem.collision.kappa", p.kappa, Range::NonNegative);
         p.maxNormalSpeed = r.real("problem.collision.max_normal_speed", p.maxNormalSpeed, Range::Positive, true);
+        p.minNormalSpeed = r.real("problem.collision.min_normal_speed", p.minNormalSpeed, Range::NonNegative);
+        if (!(p.minNormalSpeed <= p.maxNormalSpeed))
+        {
+            const Entry *e = r.find("problem.collision.min_normal_speed");
+            if (e == nullptr)
+                e = r.find("problem.collision.max_normal_speed");
+            r.fail(*e, "collision.min_normal_speed (" + formatNumber(p.minNormalSpeed) +
+                           ") must not exceed collision.max_normal_speed (" + formatNumber(p.maxNormalSpeed) + ")");
+        }
         p.contactTimeTolerance = r.real("problem.collision.time_tolerance", p.contactTimeTolerance, Range::Positive);
     }
 

@@ -110,10 +110,11 @@ void cirrt::CIRRTstar::applySettings(const Settings &settings)
     const Settings before = settings_;
     settings_ = settings;
     resolved_ = settings.resolved(problem_);
-    // what setup() builds from them: the detector (its tolerance), whether the bounds on time hold, the refiners and
+    // what setup() builds from them: the validator (its detector's tolerance, its minimum normal speed), whether the bounds on time hold, the refiners and
     // searches (built anew after a setup(), as when the preset changes)
     if (validator_ && (settings.collisionInclusive != before.collisionInclusive ||
-                       settings.contactTimeTolerance != before.contactTimeTolerance || settings.paper != before.paper))
+                       settings.contactTimeTolerance != before.contactTimeTolerance || settings.paper != before.paper ||
+                       settings.minNormalSpeed != before.minNormalSpeed))
         setup_ = false;
     updatePruning();  // (the bound of the tree there is)
     if (indexed_ && (!resolved_.neighbourIndex || nodes_.size() < resolved_.neighbourIndexMinNodes))
@@ -141,22 +142,25 @@ void cirrt::CIRRTstar::setup()
     const auto validator = std::dynamic_pointer_cast<MulticopterMotionValidator>(si_->getMotionValidator());
     if (!validator)
         throw ompl::Exception(getName() + ": the motion validator must be a cirrt::MulticopterMotionValidator");
-    // The planner's own detector, with its contact time tolerance, on the same world, vehicle and model.
+    const InputFeasibilityChecker &inputs = validator->getInputFeasibilityChecker();
+    const unsigned int n = space_->getSpatialDimension();
+    jerkBox_ = inputs.getJerkBox(n);
+    // the defaults that follow the problem: under jerk bounds most samples are propagated ones, under a finite jerk
+    // box the refinement moves the input (the box that thrust and body rates imply is too loose for bang-bang
+    // profiles to be near the fastest), and contacts strike at least as fast as the motion validator's rules say
+    problem_.jerkBounded = inputs.hasJerkBounds();
+    problem_.jerkBox =
+        problem_.jerkBounded && jerkBox_.first.head(n).allFinite() && jerkBox_.second.head(n).allFinite();
+    problem_.minNormalSpeed = validator->getContactRules().minNormalSpeed;
+    resolved_ = settings_.resolved(problem_);
+    // The planner's own validator: its detector with its contact time tolerance, on the same world, vehicle and
+    // model, with its minimum normal speed and the validator's clearance (the problem's, in paper mode too).
     const RapidCollisionDetector &d = validator->getDetector();
     validator_ = std::make_shared<MulticopterMotionValidator>(
         si_,
         std::make_shared<RapidCollisionDetector>(d.getWorld(), d.getVehicleRadius(), resolved_.contactTimeTolerance),
-        validator->getInputFeasibilityChecker(), validator->getCollisionModel());
-    const InputFeasibilityChecker &inputs = validator_->getInputFeasibilityChecker();
-    const unsigned int n = space_->getSpatialDimension();
-    jerkBox_ = inputs.getJerkBox(n);
-    // the defaults that follow the problem: under jerk bounds most samples are propagated ones, and under a finite
-    // jerk box the refinement moves the input (the box that thrust and body rates imply is too loose for bang-bang
-    // profiles to be near the fastest)
-    problem_.jerkBounded = inputs.hasJerkBounds();
-    problem_.jerkBox =
-        problem_.jerkBounded && jerkBox_.first.head(n).allFinite() && jerkBox_.second.head(n).allFinite();
-    resolved_ = settings_.resolved(problem_);
+        inputs, validator->getCollisionModel(),
+        ContactRules{*resolved_.minNormalSpeed, validator->getContactRules().clearance});
     const auto bounds = [&](bool high) {
         const ompl::base::RealVectorBounds *b[3] = {&space_->getPositionBounds(), &space_->getVelocityBounds(),
                                                     &space_->getAccelerationBounds()};
@@ -295,10 +299,10 @@ std::size_t cirrt::CIRRTstar::prescreenCount() const
     return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(k)));
 }
 
-bool cirrt::CIRRTstar::feasible(const MinimumJerkPrimitive &primitive)
+bool cirrt::CIRRTstar::feasible(const MinimumJerkPrimitive &primitive, const ContactEnds &ends)
 {
     ++counters_.checks;
-    return validator_->isValid(primitive);
+    return validator_->isValid(primitive, ends);
 }
 
 cirrt::CIRRTstar::Node *cirrt::CIRRTstar::addNode(const Node &node)
@@ -387,10 +391,9 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     const Contact &contact = hit.contact;
     if (!(contact.time > minimumDuration))
         return false;  // in contact at once
-    const std::optional<KinematicState> post =
-        validator_->getCollisionModel()->postCollisionState(contact.preContact, contact.normal);
+    const std::optional<KinematicState> post = validator_->postCollisionState(contact.preContact, contact.normal);
     if (!post)
-        return false;  // not survivable: the sample is discarded
+        return false;  // not survivable, or not a real impact: the sample is discarded
     sampled.state = contact.preContact;
     sampled.time = closest->time + contact.time;
     sampled.constraint = EndStateConstraint::PositionVelocityAcceleration;  // the state is the contact's
@@ -431,7 +434,7 @@ bool cirrt::CIRRTstar::connectMinCostPath(Node &node, const ompl::base::PlannerT
         if (++checked % terminationStride == 0 && ptc())
             break;
         const MinimumJerkPrimitive p = cirrt::connect(parent, node);
-        if (!feasible(p))
+        if (!feasible(p, endsOf(parent, node)))
             continue;
         if (node.constraint != EndStateConstraint::PositionVelocityAcceleration)
             arrival = p.endState();
@@ -467,7 +470,7 @@ void cirrt::CIRRTstar::rewire(Node &node, const ompl::base::PlannerTerminationCo
         const EndStateConstraint constraint =
             n->leaf ? n->constraint : EndStateConstraint::PositionVelocityAcceleration;
         const MinimumJerkPrimitive p = connect(node.departure(), node.time, n->state, n->time, constraint);
-        if (!feasible(p))
+        if (!feasible(p, endsOf(node, *n)))
             continue;
         ++feasibleCount;
         n->constraint = constraint;
@@ -748,12 +751,13 @@ bool cirrt::CIRRTstar::searchArrival(Node &node, const ompl::base::PlannerTermin
     to.position = closestGoalPosition(goal_.state.position, goal_.tolerance, from.position);
     const double latest = (best_ != nullptr ? best_->time : nodes_.front().time + tEnd_) - node.time;
     const double earliest = std::max(minimumDuration, bounds_.between(from.position, to.position));
+    const ContactEnds ends{departureOf(node), std::nullopt};
     const std::optional<double> T =
         earliestFeasibleDuration(earliest, latest * (1 - 1e-9), arrivalScan, [&](double duration) {
             if (!reachability_.reachable(from, to, duration, goal_.constraint))
                 return false;
             ++counters_.primitives;
-            return feasible(connect(from, node.time, to, node.time + duration, goal_.constraint));
+            return feasible(connect(from, node.time, to, node.time + duration, goal_.constraint), ends);
         });
     if (!T)
         return false;

@@ -40,7 +40,7 @@ namespace
     {
         return std::tie(s.goalBias, s.collisionInclusive, s.timeHorizon, s.prescreen, s.contactTimeTolerance, s.paper,
                         s.freeEndFraction, s.propagationFraction, s.informedFraction, s.collisionNodeFraction,
-                        s.pruning, s.arrivalSearch, s.refinementShare, s.restartAfter, s.propagationPathBias,
+                        s.pruning, s.arrivalSearch, s.refinementShare, s.restartAfter, s.minNormalSpeed, s.propagationPathBias,
                         s.neighbourIndex, s.neighbourIndexMinNodes, s.threads, s.exchangeIterations, s.maxIterations);
     }
 }  // namespace
@@ -58,6 +58,7 @@ cirrt::CIRRTstarSettings cirrt::CIRRTstarSettings::resolved(const Problem &probl
     r.arrivalSearch = orPreset(arrivalSearch, !paper);
     r.refinementShare = orPreset(refinementShare, paper ? 0.0 : problem.jerkBox ? 0.8 : 0.5);
     r.restartAfter = orPreset(restartAfter, paper ? 0U : 300U);
+    r.minNormalSpeed = orPreset(minNormalSpeed, paper ? 0.0 : problem.minNormalSpeed);
     return r;
 }
 
@@ -109,6 +110,7 @@ const std::vector<cirrt::CIRRTstarSettings::Parameter> &cirrt::CIRRTstarSettings
         {"arrival_search", &S::arrivalSearch},
         {"refinement_share", &S::refinementShare, 0.0, 0.9, "0.05"},
         {"restart_after", &S::restartAfter, 0.0, 1e7, "100", " (0: never)"},
+        {"min_normal_speed", &S::minNormalSpeed, 0.0, 100.0, "0.1", " m/s"},
         {"neighbour_index", &S::neighbourIndex},
         {"neighbour_index_min_nodes", &S::neighbourIndexMinNodes, 0.0, 1e9, "1000"},
         {"threads", &S::threads, 0.0, 1024.0, "1", " (0: the hardware's cores)"},

@@ -140,7 +140,6 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
     double closest = (start.departure().position - goal_.state.position).norm();
     score = missed + closest;
     const RapidCollisionDetector &detector = validator_->getDetector();
-    const auto &model = validator_->getCollisionModel();
     int contacts = 0;
     auto push = [&](const MinimumJerkPrimitive &p, double time) {
         Waypoint w;
@@ -149,10 +148,11 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
         w.time = time;
         chain.push_back(w);
     };
-    // the rest of isValid() for a piece that the first-contact search has shown collision-free (up to its contact)
-    const auto keepsLimits = [this](const MinimumJerkPrimitive &q) {
+    // the rest of isValid() for a piece that the first-contact search has shown collision-free (up to its contact
+    // at its end, if any: the arrival of the clearance test)
+    const auto keepsLimits = [&](const MinimumJerkPrimitive &q, const std::optional<Eigen::Vector3d> &arrival) {
         return validator_->getInputFeasibilityChecker().check(q) == InputFeasibility::Feasible &&
-               validator_->staysInBounds(q);
+               validator_->staysInBounds(q) && validator_->keepsClearance(q, {departureOf(chain.back()), arrival});
     };
     flown_ = profile.jerk.size();
     for (std::size_t k = 0; k < profile.jerk.size(); ++k)
@@ -179,13 +179,15 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
             if (entry > 0.0)
             {
                 const MinimumJerkPrimitive last = cubic(from, profile.jerk[k], entry);
-                if (!keepsLimits(last))
+                if (!keepsLimits(last, std::nullopt))
                     return {};
                 push(last, t + entry);
                 score = chain.back().time;
                 return chain;
             }
-            if (!keepsLimits(piece))
+            if (!keepsLimits(piece, hit.status == CollisionStatus::Contact
+                                        ? std::optional<Eigen::Vector3d>(hit.contact.normal)
+                                        : std::nullopt))
                 return {};
             push(piece, t + reach);
             remaining -= reach;
@@ -195,8 +197,7 @@ std::vector<cirrt::Waypoint> cirrt::JerkProfileRefiner::simulate(const Waypoint 
             {
                 Waypoint &w = chain.back();
                 const Contact &c = hit.contact;
-                const std::optional<KinematicState> post =
-                    model ? model->postCollisionState(w.state, c.normal) : std::nullopt;
+                const std::optional<KinematicState> post = validator_->postCollisionState(w.state, c.normal);
                 if (!contacts_ || !post || ++contacts > mostContacts)
                     return {};
                 w.collision = true;
@@ -224,7 +225,8 @@ bool cirrt::JerkProfileRefiner::connectToGoal(std::vector<Waypoint> &chain, doub
             ++checks_;
             return validator_->isValid(MinimumJerkPrimitive(from.position, from.velocity, from.acceleration,
                                                             to.position, to.velocity, to.acceleration, duration,
-                                                            goal_.constraint));
+                                                            goal_.constraint),
+                                       {departureOf(chain.back()), std::nullopt});
         });
     if (!T)
         return false;

@@ -36,9 +36,10 @@ namespace
         const double reach = 2.0 * detector.getTimeTolerance() * c.before.velocity.norm() + 1e-6;
         if (!(gap >= -1e-6 && gap <= reach) || !(c.before.velocity.dot(c.normal) < 0.0))
             return false;
-        if (const auto &model = validator.getCollisionModel())
+        if (validator.getCollisionModel())
         {
-            const std::optional<cirrt::KinematicState> after = model->postCollisionState(c.before, c.normal);
+            // a real impact (the validator's minimum normal speed), with the model's post-collision state
+            const std::optional<cirrt::KinematicState> after = validator.postCollisionState(c.before, c.normal);
             if (!after || !near(*after, c.after, 1e-9))
                 return false;
         }
@@ -162,9 +163,16 @@ bool cirrt::MulticopterTrajectory::check() const
             continue;  // no multicopter validator: only continuity can be checked
         if (s.endsInCollision && !realContact(*validator, collisions_[s.collision]))
             return false;
-        const MotionCheck c = validator->check(s.primitive);
+        ContactEnds ends;
+        if (k > 0 && segments_[k - 1].endsInCollision)
+            ends.departure = collisions_[segments_[k - 1].collision].normal;
+        if (s.endsInCollision)
+            ends.arrival = collisions_[s.collision].normal;
+        const MotionCheck c = validator->check(s.primitive, ends);
         if (c.valid)
             continue;
+        if (!c.clear)
+            return false;
         // A segment that ends in collision may touch its obstacle only at its end, within the contact tolerance.
         if (!s.endsInCollision || c.inputs != InputFeasibility::Feasible || !std::isinf(c.workspaceExitTime) ||
             !std::isinf(c.boundsExitTime) || c.collision.status != CollisionStatus::Contact)

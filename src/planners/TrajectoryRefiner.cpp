@@ -29,22 +29,21 @@ cirrt::TrajectoryRefiner::TrajectoryRefiner(const MulticopterMotionValidator *va
 {
 }
 
-bool cirrt::TrajectoryRefiner::feasible(const KinematicState &from, const KinematicState &to, double T,
-                                        EndStateConstraint constraint)
+bool cirrt::TrajectoryRefiner::feasible(const Waypoint &from, const Waypoint &to, double T)
 {
-    if (!(T > minimumDuration_) || !reachability_.reachable(from, to, T, constraint))
+    const KinematicState &a = from.departure(), &b = to.state;
+    if (!(T > minimumDuration_) || !reachability_.reachable(a, b, T, to.constraint))
         return false;
     ++checks_;
-    return validator_->isValid(MinimumJerkPrimitive(from.position, from.velocity, from.acceleration, to.position,
-                                                    to.velocity, to.acceleration, T, constraint));
+    return validator_->isValid(MinimumJerkPrimitive(a.position, a.velocity, a.acceleration, b.position, b.velocity,
+                                                    b.acceleration, T, to.constraint),
+                               endsOf(from, to));
 }
 
-std::optional<double> cirrt::TrajectoryRefiner::earliest(const KinematicState &from, const KinematicState &to,
-                                                         EndStateConstraint constraint, double high)
+std::optional<double> cirrt::TrajectoryRefiner::earliest(const Waypoint &from, const Waypoint &to, double high)
 {
-    const double low = std::max(minimumDuration_, bounds_.between(from.position, to.position));
-    return earliestFeasibleDuration(low, high, settings_,
-                                    [&](double T) { return feasible(from, to, T, constraint); });
+    const double low = std::max(minimumDuration_, bounds_.between(from.departure().position, to.state.position));
+    return earliestFeasibleDuration(low, high, settings_, [&](double T) { return feasible(from, to, T); });
 }
 
 void cirrt::TrajectoryRefiner::followFreeEnd(std::vector<Waypoint> &chain)
@@ -63,8 +62,7 @@ bool cirrt::TrajectoryRefiner::retime(std::vector<Waypoint> &chain)
     for (std::size_t k = 1; k < chain.size(); ++k)
     {
         const double T = chain[k].time - chain[k - 1].time;
-        const std::optional<double> e =
-            earliest(chain[k - 1].departure(), chain[k].state, chain[k].constraint, T);
+        const std::optional<double> e = earliest(chain[k - 1], chain[k], T);
         if (!e || !(*e < T))
             continue;
         for (std::size_t j = k; j < chain.size(); ++j)
@@ -101,9 +99,8 @@ bool cirrt::TrajectoryRefiner::perturb(std::vector<Waypoint> &chain, ompl::RNG &
         const double total = after.time - before.time;
         const double lowAfter =
             std::max(minimumDuration_, bounds_.between(w.departure().position, after.state.position));
-        const std::optional<double> into = earliest(before.departure(), w.state, w.constraint, total - lowAfter);
-        const std::optional<double> out =
-            into ? earliest(w.departure(), after.state, after.constraint, total - *into) : std::nullopt;
+        const std::optional<double> into = earliest(before, w, total - lowAfter);
+        const std::optional<double> out = into ? earliest(w, after, total - *into) : std::nullopt;
         if (out && *into + *out < total)
         {
             w.time = before.time + *into;
@@ -133,9 +130,8 @@ bool cirrt::TrajectoryRefiner::slideContact(Waypoint &w, const Eigen::Vector3d &
         !((closest.normal - w.normal).norm() < 1e-9) || !(w.state.velocity.dot(w.normal) < 0.0))
         return false;
     w.point = closest.point;
-    // the collision model gives the state after it
-    const auto &model = validator_->getCollisionModel();
-    const std::optional<KinematicState> post = model ? model->postCollisionState(w.state, w.normal) : std::nullopt;
+    // the collision model gives the state after it (a real impact still)
+    const std::optional<KinematicState> post = validator_->postCollisionState(w.state, w.normal);
     if (!post)
         return false;
     w.post = *post;
@@ -149,7 +145,7 @@ bool cirrt::TrajectoryRefiner::shortcut(std::vector<Waypoint> &chain)
         for (std::size_t j = chain.size() - 1; j >= i + 2; --j)
         {
             const double T = chain[j].time - chain[i].time;
-            const std::optional<double> e = earliest(chain[i].departure(), chain[j].state, chain[j].constraint, T);
+            const std::optional<double> e = earliest(chain[i], chain[j], T);
             if (!e || !(*e < T))
                 continue;
             for (std::size_t k = j; k < chain.size(); ++k)

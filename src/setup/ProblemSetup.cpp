@@ -96,7 +96,8 @@ cirrt::ProblemSetup cirrt::makeProblemSetup(const Problem &problem)
         std::make_shared<const RestitutionCollisionModel>(problem.restitution, problem.kappa, problem.maxNormalSpeed);
     auto validityChecker =
         std::make_shared<MulticopterStateValidityChecker>(si, problem.world, problem.vehicleRadius, inputs);
-    auto motionValidator = std::make_shared<MulticopterMotionValidator>(si, detector, inputs, model);
+    auto motionValidator = std::make_shared<MulticopterMotionValidator>(
+        si, detector, inputs, model, ContactRules{problem.minNormalSpeed, problem.clearance});
     si->setStateValidityChecker(validityChecker);
     si->setMotionValidator(motionValidator);
     si->setup();

@@ -89,6 +89,10 @@ namespace cirrt
         /** \brief The first contact of the primitive over [0, T]. */
         CollisionResult firstContact(const MinimumJerkPrimitive &primitive) const;
 
+        /** \brief The first contact of the primitive over the section [\e from, \e to] of [0, T] (the contact time
+            is the primitive's). \throws ompl::Exception unless 0 <= from <= to <= T. */
+        CollisionResult firstContact(const MinimumJerkPrimitive &primitive, double from, double to) const;
+
         /** \brief The smallest axis-aligned box that contains the position over [0, T] (exact per-axis extrema,
             from the roots of the velocity). */
         static Eigen::AlignedBox3d boundingBox(const MinimumJerkPrimitive &primitive);

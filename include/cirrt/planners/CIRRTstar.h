@@ -282,6 +282,19 @@ namespace cirrt
             return *resolved_.restartAfter;
         }
 
+        /** \brief The slowest normal speed \f$-v \cdot n\f$ a collision node may strike its obstacle with (in
+            [0, 100] m/s; default the motion validator's ContactRules, which problem files set from
+            collision.min_normal_speed, default 0.5 m/s; the paper 0): a slower touch is no impact, and the model's
+            reset of the acceleration would be a free change of attitude (ContactRules). */
+        void setMinNormalSpeed(double speed)
+        {
+            set(&Settings::minNormalSpeed, speed);
+        }
+        double getMinNormalSpeed() const
+        {
+            return *resolved_.minNormalSpeed;
+        }
+
         /** \brief Prune (preset true, the paper false): once a trajectory of time T* exists, nodes with t + h(p) >=
             t0 + T*, which cannot lead to an earlier arrival (TimeBounds), leave every search (closest node, parents,
             rewiring), a sample that cannot improve is discarded before it is connected, and the pre-screen's k
@@ -555,8 +568,9 @@ namespace cirrt
         /** \brief Rewire of Alg. 3. */
         void rewire(Node &node, const ompl::base::PlannerTerminationCondition &ptc);
 
-        /** \brief The checked motion \e primitive (counted) is valid for the motion validator. */
-        bool feasible(const MinimumJerkPrimitive &primitive);
+        /** \brief The checked motion \e primitive (counted) is valid for the motion validator, with the contacts
+            \e ends at its ends. */
+        bool feasible(const MinimumJerkPrimitive &primitive, const ContactEnds &ends);
 
         /** \brief Whether the node's state is valid (si's state validity checker); connections to an invalid one
             would all fail. */

@@ -45,6 +45,7 @@ namespace cirrt
         std::optional<bool> arrivalSearch;            ///< the earliest feasible arrival from each new node
         std::optional<double> refinementShare;        ///< share of the checks spent refining the best trajectory
         std::optional<unsigned int> restartAfter;     ///< iterations without improvement before a new tree
+        std::optional<double> minNormalSpeed;         ///< slowest contact a collision node may be (m/s)
         double propagationPathBias{0.5};              ///< propagated samples from the best trajectory's nodes
 
         // The searches (the same tree either way)
@@ -64,13 +65,16 @@ namespace cirrt
             bool jerkBounded{false};
             /** And a finite jerk box: the refinement moves the input (JerkProfileRefiner). */
             bool jerkBox{false};
+            /** The motion validator's minimum normal speed of a contact (ContactRules, m/s). */
+            double minNormalSpeed{0.0};
         };
 
         /** \brief These settings with every optional field set: the value given, else the preset's for \e problem.
             The paper preset: every addition off, samples as the paper's (no free-end or propagated samples, every
             colliding sample a collision node). The default preset: informed fraction 0.8, pruning, the arrival
             search, refinement share 0.5 (0.8 under a jerk box), collision node fraction 0.5, restarts after 300
-            iterations, free-end fraction 0.5, propagation fraction 0.8 under jerk bounds (else 0). */
+            iterations, free-end fraction 0.5, propagation fraction 0.8 under jerk bounds (else 0), the minimum
+            normal speed of the problem's motion validator (the paper's: 0, any touch is a contact). */
         CIRRTstarSettings resolved(const Problem &problem) const;
 
         /** \brief Every value set within its parameter's range. \throws std::invalid_argument naming \e planner and the

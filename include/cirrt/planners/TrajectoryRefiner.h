@@ -110,12 +110,12 @@ namespace cirrt
         }
 
     private:
-        /** \brief Whether the primitive from \e from to \e to over \e T with \e constraint is a valid connection. */
-        bool feasible(const KinematicState &from, const KinematicState &to, double T, EndStateConstraint constraint);
+        /** \brief Whether the primitive from \e from's departure to \e to's state over \e T with \e to's constraint
+            is a valid connection (with the contacts of the two waypoints at its ends). */
+        bool feasible(const Waypoint &from, const Waypoint &to, double T);
 
         /** \brief The earliest feasible duration from \e from to \e to at most \e high (empty if none). */
-        std::optional<double> earliest(const KinematicState &from, const KinematicState &to,
-                                       EndStateConstraint constraint, double high);
+        std::optional<double> earliest(const Waypoint &from, const Waypoint &to, double high);
 
         /** \brief Move the collision waypoint \e w by \e move along its face (the normal component dropped), its
             point and post-collision state following; false if it is then no contact of the same face (off the face,

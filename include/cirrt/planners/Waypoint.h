@@ -4,10 +4,12 @@
 #ifndef CIRRT_PLANNERS_WAYPOINT_
 #define CIRRT_PLANNERS_WAYPOINT_
 
+#include "cirrt/collision/ContactRules.h"
 #include "cirrt/primitive/KinematicState.h"
 #include "cirrt/primitive/MinimumJerkPrimitive.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace cirrt
@@ -42,6 +44,19 @@ namespace cirrt
         const KinematicState &a = from.departure(), &b = to.state;
         return MinimumJerkPrimitive(a.position, a.velocity, a.acceleration, b.position, b.velocity, b.acceleration,
                                     to.time - from.time, to.constraint);
+    }
+
+    /** \brief The normal of \e w's contact if it is a collision node: the departure of the primitive out of it. */
+    inline std::optional<Eigen::Vector3d> departureOf(const Waypoint &w)
+    {
+        return w.collision ? std::optional<Eigen::Vector3d>(w.normal) : std::nullopt;
+    }
+
+    /** \brief The contacts at the ends of the primitive from \e from to \e to (MulticopterMotionValidator's
+        clearance test): the normal of \e from's contact if it is a collision node, and of \e to's. */
+    inline ContactEnds endsOf(const Waypoint &from, const Waypoint &to)
+    {
+        return {departureOf(from), to.collision ? std::optional<Eigen::Vector3d>(to.normal) : std::nullopt};
     }
 
     /** \brief The primitive into \e chain[k] from \e chain[k - 1]. */
