@@ -336,9 +336,9 @@ TEST(Convergence, ParametersAndThePaperSwitch)
 TEST(Convergence, SolvesTheLargeClutteredMapOnEverySeed)
 {
     // the pillar hall (20 m x 20 m x 4 m, 98 pillars): every seed finds a checked trajectory within what one second
-    // allows on this machine kind (CIRRTstar: 2000 iterations of about 6000 in one second, since its contacts must
-    // be real impacts and its passes keep the clearance; CERRTstar, whose iterations are cheaper: 8000 of about 11000)
-    for (const auto &[name, iterations] : std::vector<std::pair<std::string, std::uint64_t>>{{"cirrtstar", 2000},
+    // allows on this machine kind (CIRRTstar: 4000 iterations, about one second's since contacts must be real impacts
+    // and passes keep the clearance; CERRTstar, whose iterations are cheaper: 8000 of about 11000)
+    for (const auto &[name, iterations] : std::vector<std::pair<std::string, std::uint64_t>>{{"cirrtstar", 4000},
                                                                                             {"cerrtstar", 8000}})
         for (std::uint_fast32_t seed = 1; seed <= 8; ++seed)
         {

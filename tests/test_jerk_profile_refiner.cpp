@@ -29,8 +29,11 @@ namespace
 {
     cirrt::Problem hysst()
     {
-        return cirrt::loadProblem(
+        cirrt::Problem problem = cirrt::loadProblem(
             (std::filesystem::path(__FILE__).parent_path() / ".." / "benchmark_configs" / "hysst_tunnel.cfg").string());
+        problem.minNormalSpeed = 0.5;  // (the constructed contacts strike at 0.5-1 m/s; tests/test_contact_rules.cpp
+                                       // tests the rule itself)
+        return problem;
     }
 
     struct Fixture

@@ -19,7 +19,7 @@ namespace cirrt
         normal speed \f$-v \cdot n\f$ of at least minNormalSpeed, and a segment of a trajectory may not come closer
         than clearance to an obstacle except where it departs from or arrives at a contact (see
         MulticopterMotionValidator::keepsClearance()). Both 0 (the defaults here) give the paper's rules; the problem
-        files' defaults are 0.5 m/s and 0.05 m (`collision.min_normal_speed`, `vehicle.clearance`). */
+        files' defaults are 1 m/s and 0.05 m (`collision.min_normal_speed`, `vehicle.clearance`). */
     struct ContactRules
     {
         /** \brief Smallest normal speed of a planned contact (m/s); >= 0, finite. */

@@ -97,7 +97,7 @@ namespace cirrt
         /** \brief The contact rules (ContactRules): a planned contact strikes with at least this normal speed (m/s),
             key collision.min_normal_speed; and the vehicle passes obstacles it does not strike at least this far
             away (m), key vehicle.clearance. */
-        double minNormalSpeed{0.5}, clearance{0.05};
+        double minNormalSpeed{1.0}, clearance{0.05};
         /** \brief Time bound of the state space (s). */
         double timeHorizon{10.0};
         /** \brief Magnitude of gravity (m/s^2), along -z. */
