@@ -40,6 +40,9 @@ packages=(
     # the viewer's three.js, downloaded from registry.npmjs.org at configure, and pip's packages from PyPI come
     # over HTTPS: the certificate authorities (only python3-venv's pip wheel pulls them in)
     ca-certificates
+    # the reference optimiser (scripts/reference_optimizer.py, truth for tests and studies, never linked): its
+    # world files; CasADi with IPOPT and pytest come from PyPI into build/refopt (scripts/refopt-venv.sh)
+    python3-yaml
 )
 
 missing=()
