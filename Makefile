@@ -6,7 +6,7 @@ BUILD_DIR := build/$(PRESET)
 PYTHON := /usr/bin/python3
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build python python-test bench-python test demo primitive-demo monte-carlo sim-demo room-map asan tsan bench bench-scaling bench-convergence bench-sim clean
+.PHONY: all deps build python python-test reference-test bench-python test demo primitive-demo monte-carlo sim-demo room-map asan tsan bench bench-scaling bench-convergence bench-sim bench-flights clean
 
 all: build
 
@@ -62,11 +62,26 @@ $(PLANNERARENA):
 test: build $(PLANNERARENA)
 	ctest --preset $(PRESET) -j $(JOBS)
 	@$(MAKE) --no-print-directory python-test PRESET=$(PRESET)
+	@$(MAKE) --no-print-directory reference-test PRESET=$(PRESET)
+
+# The reference optimiser (scripts/reference_optimizer.py: direct collocation with CasADi and IPOPT from PyPI, in
+# build/refopt; independent truth, never linked into the library) against closed forms, the planner's contacts and
+# the best known times.
+REFOPT := build/refopt/bin/python
+
+$(REFOPT):
+	./scripts/refopt-venv.sh > /dev/null
+
+reference-test: build $(REFOPT)
+	cd build && CIRRT_TOOLS=$(abspath $(BUILD_DIR))/tools $(abspath $(REFOPT)) -m pytest -q -p no:cacheprovider \
+		$(abspath tests/reference)
 
 # The paper's two scenes, collision-inclusive (CIRRTstar) against collision-exclusive (CERRTstar): the tunnel after
 # 0.1 s of planning side by side (Fig. 5: regular nodes green, collision nodes red, trajectory blue, contacts
 # marked), and the gap's two trajectories on one plot (Fig. 7). Then a 3D problem, corridor3d: its top and side
 # views, and the interactive viewer (one HTML file: open it in a browser, turn the scene, move the time slider).
+# Last, where contacts pay: the hairpin's CI and CE trajectories on one plot (CI bounces off the end wall at speed).
+HAIRPIN_SEED ?= 1
 demo: build
 	$(BUILD_DIR)/demos/ci_vs_ce benchmark_configs/tunnel.cfg build/tunnel --time 0.1
 	$(PYTHON) demos/plot_plan.py build/tunnel.png build/tunnel-ci.json build/tunnel-ce.json
@@ -74,7 +89,12 @@ demo: build
 	$(PYTHON) demos/plot_plan.py build/gap.png build/gap-ci.json build/gap-ce.json --overlay
 	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/corridor3d.cfg --seed 1 --iterations 3000 --time 10 \
 		--plot build/corridor3d.png --html build/corridor3d.html --quiet
-	@echo "wrote build/tunnel.png, build/gap.png, build/corridor3d.png and build/corridor3d.html (the 3D viewer)"
+	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/hairpin.cfg --seed $(HAIRPIN_SEED) --iterations 8000 --time 10 \
+		--json build/hairpin-ci.json --quiet
+	$(BUILD_DIR)/tools/cirrt_plan benchmark_configs/hairpin.cfg --planner cerrtstar --seed $(HAIRPIN_SEED) \
+		--iterations 8000 --time 10 --json build/hairpin-ce.json --quiet
+	$(PYTHON) demos/plot_plan.py build/hairpin.png build/hairpin-ci.json build/hairpin-ce.json --overlay
+	@echo "wrote build/tunnel.png, build/gap.png, build/corridor3d.png, build/corridor3d.html (the 3D viewer) and build/hairpin.png"
 
 # One primitive, its cost and feasibility verdict, and a plot of its inputs.
 primitive-demo: build
@@ -119,6 +139,17 @@ SIM_PERTURBED_SEEDS ?= 1
 bench-sim: build
 	$(PYTHON) scripts/bench_sim.py $(BUILD_DIR) build/bench_sim --seeds $(SIM_SEEDS) --runs $(SIM_RUNS) \
 		--perturbed-seeds $(SIM_PERTURBED_SEEDS)
+
+# Every problem's 1 s plans (CIRRTstar, seeds 1..FLIGHT_SEEDS) flown in MuJoCo, nominally and FLIGHT_RUNS times
+# perturbed: planned contacts executed within 30 ms and 5 cm, unplanned contacts, rms tracking error, success rate
+# (scripts/bench_flights.py; build/bench_flights/bench_flights.json). FLIGHT_PROBLEMS=a,b picks problems: all but
+# hall by default, whose every flight takes over 10 minutes to simulate (FLIGHT_PROBLEMS=hall runs it).
+FLIGHT_SEEDS ?= 10
+FLIGHT_RUNS ?= 10
+FLIGHT_PROBLEMS ?= tunnel,gap,corridor3d,forest,hysst_tunnel,room,pillars,hairpin,hairpin3d
+bench-flights: build
+	$(PYTHON) scripts/bench_flights.py $(BUILD_DIR)/tools build/bench_flights --seeds $(FLIGHT_SEEDS) \
+		--runs $(FLIGHT_RUNS) --problems $(FLIGHT_PROBLEMS)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer build of every test.
 asan:
