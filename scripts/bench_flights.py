@@ -214,14 +214,22 @@ def one_seed(tools, problem, cfg, seed, args, by_name):
     del plan
 
     simulate = [os.path.join(tools, "cirrt_simulate"), cfg, stem + ".plan.json", "--quiet"]
-    rc, out, err, seconds = run(simulate + ["--seed", str(seed), "--json", stem + ".nominal.json",
-                                            "--csv", stem + ".nominal.csv"], args.timeout)
-    row["nominal_seconds"] = seconds
-    if rc not in (0, 1) or not os.path.exists(stem + ".nominal.json"):
-        row["error"] = failed("cirrt_simulate", rc, err)
+
+    def flights(kind, options):
+        """The runs of cirrt_simulate with \e options (its JSON: STEM.KIND.json), or None with row["error"] set."""
+        path = f"{stem}.{kind}.json"
+        rc, out, err, seconds = run(simulate + options + ["--json", path], args.timeout)
+        row[kind + "_seconds"] = seconds
+        if rc not in (0, 1) or not os.path.exists(path):
+            row["error"] = failed("cirrt_simulate" + (" --perturb" if "--perturb" in options else ""), rc, err)
+            return None
+        with open(path) as f:
+            return json.load(f)["runs"]
+
+    nominal = flights("nominal", ["--seed", str(seed), "--csv", stem + ".nominal.csv"])
+    if nominal is None:
         return row
-    with open(stem + ".nominal.json") as f:
-        r0 = json.load(f)["runs"][0]
+    r0 = nominal[0]
     executed = []
     for c in r0["contacts"]:
         e = {"time": c["time"], "point": c["point"], "normal_speed": c["normal_speed"],
@@ -241,14 +249,9 @@ def one_seed(tools, problem, cfg, seed, args, by_name):
         except OSError:
             pass
 
-    rc, out, err, seconds = run(simulate + ["--perturb", "--runs", str(args.runs), "--seed", str(1000 * seed),
-                                            "--json", stem + ".perturbed.json"], args.timeout)
-    row["perturbed_seconds"] = seconds
-    if rc not in (0, 1) or not os.path.exists(stem + ".perturbed.json"):
-        row["error"] = failed("cirrt_simulate --perturb", rc, err)
+    runs = flights("perturbed", ["--perturb", "--runs", str(args.runs), "--seed", str(1000 * seed)])
+    if runs is None:
         return row
-    with open(stem + ".perturbed.json") as f:
-        runs = json.load(f)["runs"]
     failures = {}
     for r in runs:
         if not r["success"]:
