@@ -15,6 +15,7 @@
 
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 using cirrt::ContactRules;
@@ -30,18 +31,20 @@ namespace
         x = 0.6, the bottom wall's at y = 1.6 and the top wall's at y = 2.4), with a validator of \e rules. */
     struct Tunnel
     {
-        std::shared_ptr<cirrt::World> world = cirrt::World::parse(cirrt_test::tunnelWorld, "tunnel");
+        std::shared_ptr<cirrt::World> world;
         std::shared_ptr<cirrt::MulticopterStateSpace> space = std::make_shared<cirrt::MulticopterStateSpace>(2, 20.0);
         ompl::base::SpaceInformationPtr si;
         std::shared_ptr<const cirrt::RestitutionCollisionModel> model =
             std::make_shared<cirrt::RestitutionCollisionModel>();
         std::shared_ptr<cirrt::MulticopterMotionValidator> validator;
 
-        explicit Tunnel(ContactRules rules)
+        explicit Tunnel(ContactRules rules, const char *yaml = cirrt_test::tunnelWorld, double low = 0.0,
+                        double high = 6.0)
+          : world(cirrt::World::parse(yaml, "world"))
         {
             ompl::base::RealVectorBounds b(2);
-            b.setLow(0.0);
-            b.setHigh(6.0);
+            b.setLow(low);
+            b.setHigh(high);
             space->setPositionBounds(b);
             si = std::make_shared<ompl::base::SpaceInformation>(space);
             validator = std::make_shared<cirrt::MulticopterMotionValidator>(
@@ -132,6 +135,24 @@ TEST(ContactRules, OnlyTheEndsAtContactsMayComeCloser)
     {
         const MinimumJerkPrimitive along = straight(Vector3(2.6, 2.1 - offset, 0), Vector3(-1, 0, 0), 2.0);
         EXPECT_EQ(t.validator->keepsClearance(along, {std::nullopt, n}), offset > 0.0) << offset;
+    }
+}
+
+TEST(ContactRules, NearAContactOnlyItsWallMayComeCloser)
+{
+    // leaving a wall (x <= 0, its inflated face x = 0.1) at 0.02 m/s and skimming along it at 1 m/s, within the
+    // clearance of its plane for the whole segment (0.06 m of 0.1 in 3 s), past a second wall whose face x = xp lies
+    // in front of the first, from y = 2 on: the closest pass is at t = 3, 0.1 m -+ 1e-6 from it
+    for (const double offset : {-1e-6, 1e-6})
+    {
+        const double xp = 0.36 + offset;
+        const std::string yaml = "bounds: {min: [-2, -6, -1], max: [22, 22, 1]}\nobstacles:\n"
+                                 "  - {name: wall, box: {center: [-0.5, 5, 0], size: [1, 20, 2]}}\n"
+                                 "  - {name: pillar, box: {center: [" + std::to_string(xp + 0.25) +
+                                 ", 11, 0], size: [0.5, 18, 2]}}\n";
+        const Tunnel t(ContactRules{0.5, 0.1}, yaml.c_str(), -2.0, 22.0);
+        const MinimumJerkPrimitive skim = straight(Vector3(0.1, 0, 0), Vector3(0.02, 1, 0), 3.0);
+        EXPECT_EQ(t.validator->keepsClearance(skim, {Vector3(1, 0, 0), std::nullopt}), offset > 0.0) << offset;
     }
 }
 

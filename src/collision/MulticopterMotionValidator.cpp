@@ -262,9 +262,28 @@ bool cirrt::MulticopterMotionValidator::keepsClearanceUpTo(const MinimumJerkPrim
     const double c = rules_.clearance;
     const double from = ends.departure ? departureEnd(primitive, *ends.departure, c, end) : 0.0;
     const double to = ends.arrival ? arrivalStart(primitive, *ends.arrival, c, from, end) : end;
-    if (!(to > from))
-        return true;  // within the clearance of its contacts' planes throughout
-    return clearanceDetector_->firstContact(primitive, from, to).status == CollisionStatus::Free;
+    const auto free = [&](double a, double b, const PlaneFilter *behind) {
+        return !(b > a) || clearanceDetector_->firstContact(primitive, a, b, behind).status == CollisionStatus::Free;
+    };
+    // near a contact (within the clearance of its wall's plane) every obstacle but that wall's, those behind the
+    // plane of its surface, n . x <= n . p - r (the vehicle's centre p at the contact, r its radius)
+    const auto wall = [&](const Eigen::Vector3d &normal, double at) {
+        const Eigen::Vector3d n = normal.normalized();
+        return PlaneFilter{n, n.dot(primitive.position(at)) - detector_->getVehicleRadius() + 1e-6};
+    };
+    if (ends.departure)
+    {
+        const PlaneFilter left = wall(*ends.departure, 0.0);
+        if (!free(0.0, std::min(from, to), &left))
+            return false;
+    }
+    if (ends.arrival)
+    {
+        const PlaneFilter struck = wall(*ends.arrival, end);
+        if (!free(std::max(to, from), end, &struck))
+            return false;
+    }
+    return free(from, to, nullptr);
 }
 
 bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive, const ContactEnds &ends) const

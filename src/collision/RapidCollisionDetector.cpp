@@ -9,6 +9,7 @@
 
 #include <boost/container/small_vector.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -93,6 +94,7 @@ struct cirrt::RapidCollisionDetector::Search
     const World &world;
     double radius;
     double tolerance;
+    const PlaneFilter *behind{nullptr};  // obstacles behind this plane are not searched
     std::uint64_t sections{0};
     std::uint64_t tests{0};
 
@@ -104,11 +106,18 @@ struct cirrt::RapidCollisionDetector::Search
     {
         out.clear();
         return world.visitBoxUpTo(box, maxCandidates,
-                                  [&out](std::size_t i)
+                                  [&](std::size_t i)
                                   {
-                                      out.push_back(i);
+                                      if (!hidden(i))
+                                          out.push_back(i);
                                       return true;
                                   });
+    }
+
+    /** Whether obstacle \e i lies behind the filter's plane (not searched). */
+    bool hidden(std::size_t i) const
+    {
+        return behind != nullptr && world.support(i, behind->normal) <= behind->offset;
     }
 
     /** Free, or Contact (time and obstacle set), or Indeterminate, over [ts, tf] against \e candidates (null:
@@ -164,6 +173,7 @@ struct cirrt::RapidCollisionDetector::Search
         {
             open.clear();
             world.queryBox(box, open);
+            open.erase(std::remove_if(open.begin(), open.end(), [&](std::size_t i) { return hidden(i); }), open.end());
         }
         const Candidates inBox = open;
         open.clear();
@@ -273,13 +283,19 @@ cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const Minimum
 cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const MinimumJerkPrimitive &primitive, double from,
                                                                    double to) const
 {
+    return firstContact(primitive, from, to, nullptr);
+}
+
+cirrt::CollisionResult cirrt::RapidCollisionDetector::firstContact(const MinimumJerkPrimitive &primitive, double from,
+                                                                   double to, const PlaneFilter *behind) const
+{
     if (!(from >= 0.0 && from <= to && to <= primitive.getDuration()))
         throw ompl::Exception("RapidCollisionDetector::firstContact: the section [" + std::to_string(from) + ", " +
                               std::to_string(to) + "] is not within [0, " + std::to_string(primitive.getDuration()) +
                               "]");
     primitiveChecks_.fetch_add(1, std::memory_order_relaxed);
     CollisionResult result;
-    Search search{primitive, *world_, radius_, tolerance_};
+    Search search{primitive, *world_, radius_, tolerance_, behind};
     double time = 0.0;
     std::size_t obstacle = 0;
     result.status = search.run(from, to, nullptr, time, obstacle);

@@ -188,31 +188,43 @@ def best_known():
 
 
 # The reference at 20 knots a phase lies above the optimum of its route by at most about 1.5 % (20 against 40 and 80
-# knots on these problems): a best known time more than 2 % below it would be a trajectory faster than physics
-# allows, i.e. one the planner's checks should have refused. Each route starts from the planner's own trajectory
-# (collision-exclusive for no contact, CIRRTstar's for a contact sequence), so that the reference finds the local
-# optimum of the route the planner flies, not of another.
+# knots on these problems): a trajectory more than 2 % faster than the reference of its own route would be faster
+# than physics allows, i.e. one the planner's checks should have refused. The reference finds the local optimum
+# of the route its guess takes, so each comparison starts it from the route of the trajectory it is compared with.
 REFERENCE_TOLERANCE = 0.02
 
 
-def planner_guess(tmp_path, name, planner, seed):
+def planner_plan(tmp_path, name, planner, seed):
+    """A plan of benchmark_configs/NAME.cfg (seeded, on an iteration budget): its CSV path and its duration."""
     tools = os.environ.get('CIRRT_TOOLS', os.path.join(ROOT, 'build', 'release', 'tools'))
     plan = os.path.join(tools, 'cirrt_plan')
     if not os.access(plan, os.X_OK):
         pytest.skip(f'no planner build ({plan})')
-    out = tmp_path / f'{name}-{planner}.csv'
+    out, doc = tmp_path / f'{name}-{planner}.csv', tmp_path / f'{name}-{planner}.json'
     subprocess.run([plan, os.path.join(ROOT, 'benchmark_configs', name + '.cfg'), '--planner', planner, '--seed',
-                    str(seed), '--iterations', '3000', '--time', '60', '--csv', str(out), '--quiet'],
-                   check=False, capture_output=True, timeout=120)
-    assert out.exists(), f'cirrt_plan wrote no trajectory of {name}'
-    return str(out)
+                    str(seed), '--iterations', '3000', '--time', '60', '--csv', str(out), '--json', str(doc),
+                    '--quiet'], check=False, capture_output=True, timeout=120)
+    assert out.exists() and doc.exists(), f'cirrt_plan wrote no trajectory of {name}'
+    return str(out), json.loads(doc.read_text())['duration']
 
 
-@pytest.mark.parametrize('name, contacts', [('tunnel', None), ('gap', None), ('gap', 'back_wall:-x')])
+@pytest.mark.parametrize('name', ['tunnel', 'gap'])
+def test_the_planner_is_never_faster_than_the_reference_of_its_route(tmp_path, name):
+    guess, duration = planner_plan(tmp_path, name, 'cerrtstar', 1)
+    P = ro.load_problem(os.path.join(ROOT, 'benchmark_configs', name + '.cfg'))
+    out, _ = ro.optimise(P, [], N=20, order=3, refine=False, guess_file=guess)
+    assert out['success'], out['status']
+    assert duration >= out['best_time'] * (1 - REFERENCE_TOLERANCE), (name, duration, out['best_time'])
+    # (and the reference improves on the planner's trajectory, or nearly: it optimises the same route)
+    assert out['best_time'] <= duration * (1 + REFERENCE_TOLERANCE), (name, duration, out['best_time'])
+
+
+# the best known times and the routes they take: a collision-exclusive planner's (its plan the guess) or a bounce
+@pytest.mark.parametrize('name, contacts', [('tunnel', None), ('gap', 'back_wall:-x'), ('hairpin', 'end_wall:-x')])
 def test_best_known_is_not_below_the_reference(tmp_path, name, contacts):
     P = ro.load_problem(os.path.join(ROOT, 'benchmark_configs', name + '.cfg'))
     sequence = ro.parse_contacts(contacts, P) if contacts else []
-    guess = planner_guess(tmp_path, name, 'cerrtstar', 1) if not contacts else None
+    guess = planner_plan(tmp_path, name, 'cerrtstar', 2)[0] if not contacts else None
     out, _ = ro.optimise(P, sequence, N=20, order=3, refine=False, guess_file=guess)
     assert out['success'], out['status']
     assert best_known()[name] >= out['best_time'] * (1 - REFERENCE_TOLERANCE), (name, contacts, out['best_time'])

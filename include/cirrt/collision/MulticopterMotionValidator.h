@@ -99,13 +99,14 @@ namespace cirrt
         std::optional<KinematicState> postCollisionState(const KinematicState &pre, const Eigen::Vector3d &normal) const;
 
         /** \brief Whether the primitive, one segment of a trajectory, stays at least the rules' clearance away from
-            every obstacle (the detector's test with the vehicle radius grown by the clearance), except near the
-            contacts at its ends: after a departure with outward normal \f$n_0\f$ until the vehicle is first the
-            clearance away from the plane it left, \f$n_0 \cdot (p(t) - p(0)) \ge c\f$, and before an arrival
-            with normal \f$n_1\f$ after it is last that far from the plane it strikes,
-            \f$n_1 \cdot (p(t) - p(T)) \ge c\f$ (roots of quintics: exact). So a pass within the clearance of
-            an obstacle it does not strike in that segment is refused, and so is a graze. True when the clearance
-            is 0. */
+            every obstacle (the detector's test with the vehicle radius grown by the clearance), except from the wall
+            of a contact at its ends while it is near it: after a departure with outward normal \f$n_0\f$ until
+            the vehicle is first the clearance away from the plane it left, \f$n_0 \cdot (p(t) - p(0)) \ge c\f$,
+            and before an arrival with normal \f$n_1\f$ after it is last that far from the plane it strikes,
+            \f$n_1 \cdot (p(t) - p(T)) \ge c\f$ (roots of quintics: exact), the obstacles behind that wall's
+            surface plane (the wall, and the voxels beside it) may come closer; every other obstacle may not. So a
+            pass within the clearance of an obstacle it does not strike in that segment is refused, and so is a
+            graze. True when the clearance is 0. */
         bool keepsClearance(const MinimumJerkPrimitive &primitive, const ContactEnds &ends = {}) const;
 
         /** \brief The contact rules (minimum normal speed and clearance). */

@@ -44,6 +44,14 @@ namespace cirrt
         KinematicState preContact;
     };
 
+    /** \brief The obstacles that lie behind a plane, \f$h(n) \le d\f$ (h the support function): those of a wall the
+        vehicle strikes or leaves, whose surface is that plane (RapidCollisionDetector::firstContact()). */
+    struct PlaneFilter
+    {
+        Eigen::Vector3d normal{Eigen::Vector3d::UnitZ()};
+        double offset{0.0};
+    };
+
     /** \brief Result of RapidCollisionDetector::firstContact(). */
     struct CollisionResult
     {
@@ -92,6 +100,11 @@ namespace cirrt
         /** \brief The first contact of the primitive over the section [\e from, \e to] of [0, T] (the contact time
             is the primitive's). \throws ompl::Exception unless 0 <= from <= to <= T. */
         CollisionResult firstContact(const MinimumJerkPrimitive &primitive, double from, double to) const;
+
+        /** \brief As firstContact(primitive, from, to), among the obstacles that do not lie behind the plane of
+            \e behind (all of them when it is null). */
+        CollisionResult firstContact(const MinimumJerkPrimitive &primitive, double from, double to,
+                                     const PlaneFilter *behind) const;
 
         /** \brief The smallest axis-aligned box that contains the position over [0, T] (exact per-axis extrema,
             from the roots of the velocity). */

@@ -284,8 +284,10 @@ namespace cirrt
 
         /** \brief The slowest normal speed \f$-v \cdot n\f$ a collision node may strike its obstacle with (in
             [0, 100] m/s; default the motion validator's ContactRules, which problem files set from
-            collision.min_normal_speed, default 0.5 m/s; the paper 0): a slower touch is no impact, and the model's
-            reset of the acceleration would be a free change of attitude (ContactRules). */
+            collision.min_normal_speed, default 1 m/s; the paper 0): a slower touch is no impact, and the model's
+            reset of the acceleration would be a free change of attitude (ContactRules). Below the problem's minimum, the
+            trajectory check (MulticopterTrajectory::check(), with the problem's rules), and so the refinement that
+            keeps only checked trajectories, refuses the slower contacts. */
         void setMinNormalSpeed(double speed)
         {
             set(&Settings::minNormalSpeed, speed);
