@@ -289,8 +289,12 @@ bool cirrt::MulticopterMotionValidator::keepsClearanceUpTo(const MinimumJerkPrim
 bool cirrt::MulticopterMotionValidator::isValid(const MinimumJerkPrimitive &primitive, const ContactEnds &ends) const
 {
     checks_.fetch_add(1, std::memory_order_relaxed);
-    return inputs_.check(primitive) == InputFeasibility::Feasible && staysInBounds(primitive) &&
-           detector_->firstContact(primitive).status == CollisionStatus::Free && keepsClearance(primitive, ends);
+    if (!(inputs_.check(primitive) == InputFeasibility::Feasible && staysInBounds(primitive)))
+        return false;
+    // without contacts at its ends, a primitive that keeps the clearance is collision-free: one search does
+    if (clearanceDetector_ && !ends.departure && !ends.arrival)
+        return clearanceDetector_->firstContact(primitive).status == CollisionStatus::Free;
+    return detector_->firstContact(primitive).status == CollisionStatus::Free && keepsClearance(primitive, ends);
 }
 
 cirrt::MotionCheck cirrt::MulticopterMotionValidator::check(const MinimumJerkPrimitive &primitive,
