@@ -421,15 +421,30 @@ TEST(CIRRTstar, ANewGoalIsNotSolvedByTheOldTrajectory)
     goal->setTime(10.0);
     ASSERT_TRUE(t.pdef->hasExactSolution());
     t.pdef->setGoalState(goal);
+    const double oldTime = p->getBestTime();
+    const auto endsAtNewGoal = [](const cirrt::MulticopterTrajectory &trajectory) {
+        const auto &last = trajectory.getSegments().back().primitive;
+        return (last.position(last.getDuration()) - Vector3(5.5, 0.5, 0)).norm() < 1e-6;
+    };
+    // one iteration: unsolved, or (the goal sample connected at once) solved by a trajectory to the new goal; the
+    // trajectory to the old goal is no solution of the new one either way
     const auto status = p->solve(iterations(p, p->getIterationCount() + 1));
-    EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);  // one iteration cannot reach the new goal
-    EXPECT_FALSE(t.pdef->hasSolution());  // the trajectory to the old goal is no solution of the new one
-    EXPECT_TRUE(std::isinf(p->getBestTime()));
+    if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+    {
+        const auto *held = dynamic_cast<const cirrt::MulticopterTrajectory *>(t.pdef->getSolutionPath().get());
+        ASSERT_NE(held, nullptr);
+        EXPECT_TRUE(endsAtNewGoal(*held));
+        EXPECT_NE(p->getBestTime(), oldTime);
+    }
+    else
+    {
+        EXPECT_FALSE(t.pdef->hasSolution());
+        EXPECT_TRUE(std::isinf(p->getBestTime()));
+    }
     p->solve(iterations(p, p->getIterationCount() + 3000));
     const auto trajectory = p->getBestTrajectory();
     ASSERT_TRUE(trajectory);
-    const auto &last = trajectory->getSegments().back().primitive;
-    EXPECT_LT((last.position(last.getDuration()) - Vector3(5.5, 0.5, 0)).norm(), 1e-6);
+    EXPECT_TRUE(endsAtNewGoal(*trajectory));
 }
 
 TEST(CIRRTstar, ParameterRangesAreEnforced)

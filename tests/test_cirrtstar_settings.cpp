@@ -65,9 +65,9 @@ TEST(CIRRTstarSettings, ThePresetsResolveToTheirDocumentedValues)
         unsigned int restartAfter;
     };
     const std::vector<Expected> table = {
-        {false, false, false, 0.5, 0.0, 0.8, 0.5, 0.5, true, true, 300},
-        {false, true, false, 0.5, 0.8, 0.8, 0.5, 0.5, true, true, 300},
-        {false, true, true, 0.5, 0.8, 0.8, 0.5, 0.8, true, true, 300},
+        {false, false, false, 0.5, 0.0, 0.8, 0.25, 0.5, true, true, 300},
+        {false, true, false, 0.5, 0.8, 0.8, 0.25, 0.5, true, true, 300},
+        {false, true, true, 0.5, 0.8, 0.8, 0.25, 0.8, true, true, 300},
         {true, false, false, 0.0, 0.0, 0.0, 1.0, 0.0, false, false, 0},
         {true, true, true, 0.0, 0.0, 0.0, 1.0, 0.0, false, false, 0},
     };

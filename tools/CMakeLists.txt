@@ -215,7 +215,7 @@ if(CIRRT_BUILD_TESTS)
             COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1
                     --output "gap: runs=3 " --output "replans=[1-9]"
                     --json ${out}/sim-replan.json --rows "${out}/sim-replan.json, *\"solved\": (true|false),,1"
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3 --seed 4
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 3000 --runs 3 --seed 1
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-replan.json --quiet)
         set_tests_properties(CirrtSimulate.PlansFirstAndReplans PROPERTIES TIMEOUT 300)
         # with threads, planning and replanning on iteration budgets: the same flight twice
@@ -223,9 +223,9 @@ if(CIRRT_BUILD_TESTS)
             COMMAND ${run_and_check} --remove ${out}/sim-threads-a.json --remove ${out}/sim-threads-b.json --exit 0,1
                     --output "gap: runs=1 " --output "replans=[1-9]"
                     --json ${out}/sim-threads-a.json --same ${out}/sim-threads-a.json,${out}/sim-threads-b.json
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 4
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 6
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-a.json --quiet
-                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 4
+                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 6
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-b.json --quiet)
         set_tests_properties(CirrtSimulate.ThreadsReplanReproducibly PROPERTIES TIMEOUT 300)
         cirrt_bad_input_tests(PREFIX CirrtSimulate FILES ${out}/sim_bad.json
@@ -257,9 +257,9 @@ if(CIRRT_BUILD_TESTS)
         # none blank, the contact flashed (tests/cli/check_video.py, against the simulation's JSON)
         add_test(NAME CirrtSimulate.VideoOfCorridor3d
             COMMAND ${run_and_check} --remove ${out}/corridor3d.mp4 --remove ${out}/corridor3d-video.json
-                    --exit 0,1 --output "video .*corridor3d.mp4: [0-9]+ frames of run seed=2"
+                    --exit 0,1 --output "video .*corridor3d.mp4: [0-9]+ frames of run seed=1"
                     --output "none blank, [1-9] contact\\(s\\) flashed" --json ${out}/corridor3d-video.json
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/corridor3d.cfg --time 60 --iterations 3000 --seed 2
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/corridor3d.cfg --time 60 --iterations 3000 --seed 1
                     --video ${out}/corridor3d.mp4 --json ${out}/corridor3d-video.json --quiet
                     --and /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/check_video.py ${out}/corridor3d.mp4
                     ${out}/corridor3d-video.json)

@@ -367,8 +367,10 @@ double cirrt::CIRRTstar::reachOf(const Eigen::Vector3d &position, double time) c
 
 const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled)
 {
+    // least primitive cost: of every node (Alg. 2), else of those the reachability test allows (from the others
+    // the primitive breaks the limits: no flight makes its contact; and the test is far cheaper than a cost)
     Candidate c;
-    searches_->beginParents(sampled.state, sampled.time, sampled.constraint, false, false);
+    searches_->beginParents(sampled.state, sampled.time, sampled.constraint, false, !resolved_.paper);
     const bool found = searches_->next(c);
     counters_.primitives += searches_->getCostCount();
     return found ? &nodes_[c.id] : nullptr;
@@ -376,6 +378,10 @@ const cirrt::CIRRTstar::Node *cirrt::CIRRTstar::closestNode(const Node &sampled)
 
 bool cirrt::CIRRTstar::collisionNode(Node &sampled)
 {
+    // drawn first: the other samples are connected as the collision-exclusive planner would, with no closest node
+    const double fraction = *resolved_.collisionNodeFraction;
+    if (fraction < 1.0 && !(rng_.uniform01() < fraction))
+        return true;
     const Node *closest = closestNode(sampled);
     if (closest == nullptr)
         return false;
@@ -385,9 +391,6 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
         return true;  // the sample itself
     // Alg. 2: a collision node at the first contact (whatever else the primitive does: connections to the node
     // are checked in full), with the post-collision node of the collision model
-    const double fraction = *resolved_.collisionNodeFraction;
-    if (fraction < 1.0 && !(rng_.uniform01() < fraction))
-        return true;  // the sample itself, connected as the collision-exclusive planner would
     const Contact &contact = hit.contact;
     if (!(contact.time > minimumDuration))
         return false;  // in contact at once

@@ -53,7 +53,7 @@ cirrt::CIRRTstarSettings cirrt::CIRRTstarSettings::resolved(const Problem &probl
     r.freeEndFraction = orPreset(freeEndFraction, paper ? 0.0 : 0.5);
     r.propagationFraction = orPreset(propagationFraction, !paper && problem.jerkBounded ? 0.8 : 0.0);
     r.informedFraction = orPreset(informedFraction, paper ? 0.0 : 0.8);
-    r.collisionNodeFraction = orPreset(collisionNodeFraction, paper ? 1.0 : 0.5);
+    r.collisionNodeFraction = orPreset(collisionNodeFraction, paper ? 1.0 : 0.25);
     r.pruning = orPreset(pruning, !paper);
     r.arrivalSearch = orPreset(arrivalSearch, !paper);
     r.refinementShare = orPreset(refinementShare, paper ? 0.0 : problem.jerkBox ? 0.8 : 0.5);

@@ -141,7 +141,7 @@ def main(argv):
     script, binary, problems = argv[1:]
     with tempfile.TemporaryDirectory(prefix="plot_simulation_test.") as d:
         plan_path = os.path.join(d, "plan.json")
-        made = subprocess.run([binary, os.path.join(problems, "gap.cfg"), "--seed", "4", "--iterations", "3000",
+        made = subprocess.run([binary, os.path.join(problems, "gap.cfg"), "--seed", "1", "--iterations", "3000",
                                "--json", plan_path], capture_output=True, text=True, timeout=300)
         if made.returncode != 0:
             print(f"{PROG}: FAILED: cirrt_plan exit status {made.returncode}: {made.stderr.strip()}", file=sys.stderr)

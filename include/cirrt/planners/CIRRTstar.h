@@ -257,9 +257,9 @@ namespace cirrt
         }
 
         /** \brief The probability that a sample whose closest primitive hits an obstacle becomes a collision node
-            (Alg. 2; in [0, 1]; preset 0.5, the paper 1); otherwise the sample is kept as it is and connected to its
-            cheapest feasible parent, as the collision-exclusive planner does. No effect with collision_inclusive
-            false. */
+            (Alg. 2; in [0, 1]; preset 0.25, the paper 1); otherwise the sample is kept as it is and connected to its
+            cheapest feasible parent, as the collision-exclusive planner does, without the search for its closest
+            node. No effect with collision_inclusive false. */
         void setCollisionNodeFraction(double fraction)
         {
             set(&Settings::collisionNodeFraction, fraction);
