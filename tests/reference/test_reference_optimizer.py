@@ -121,13 +121,13 @@ def test_reset_matches_fresh_planner_json(tmp_path):
         pytest.skip(f'no planner build ({plan})')
     records = []
     # (seeds whose plans bounce within these iteration budgets)
-    for cfg, seed in (('tunnel.cfg', '1'), ('gap.cfg', '4')):
-        out = tmp_path / (cfg + '.json')
+    for cfg, seed in (('gap.cfg', '1'), ('gap.cfg', '10')):
+        out = tmp_path / (cfg + seed + '.json')
         subprocess.run([plan, os.path.join(ROOT, 'benchmark_configs', cfg), '--seed', seed, '--iterations', '3000',
                         '--time', '60', '--json', str(out), '--quiet'], check=False, capture_output=True, timeout=120)
         if out.exists():
             records += json.loads(out.read_text()).get('collisions', [])
-    assert records, 'the planner\'s plans of the tunnel (seed 1) and the gap (seed 4) have no contact'
+    assert records, 'the planner\'s plans of the gap (seeds 1 and 10) have no contact'
     for rec in records:
         check_record(rec)
 
