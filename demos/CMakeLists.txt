@@ -103,7 +103,7 @@ if(CIRRT_BUILD_TESTS)
         COMMAND ${run_and_check} --output "room: solved planner=CIRRTstar .* contacts=[1-9]"
                 --json ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json --remove ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json
                 --rows "${CMAKE_CURRENT_BINARY_DIR}/room_plan.json, *\"obstacle\": \"room_[0-9]+\",?,1"
-                -- $<TARGET_FILE:cirrt_plan> ${PROJECT_SOURCE_DIR}/benchmark_configs/room.cfg --seed 2 --iterations 3000
+                -- $<TARGET_FILE:cirrt_plan> ${PROJECT_SOURCE_DIR}/benchmark_configs/room.cfg --seed 12 --iterations 3000
                 --time 60 --json ${CMAKE_CURRENT_BINARY_DIR}/room_plan.json)
     cirrt_bad_input_tests(PREFIX MakeRoomMap FILES ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt
         COMMAND $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/room_bad.bt

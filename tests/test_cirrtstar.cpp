@@ -355,6 +355,39 @@ TEST(CIRRTstar, PlannerDataTagsMatchTheCollisionNodes)
     EXPECT_EQ(data.properties["nodes INTEGER"], std::to_string(p->getNodeCount()));
 }
 
+TEST(CIRRTstar, GoalwardCollisionNodesHeadForTheGoal)
+{
+    // every collision node's post-collision velocity has a positive component toward the goal position (4, 5), and
+    // without the setting some do not (so the filter is what makes them all head for the goal)
+    const Tunnel t;
+    const auto awayCount = [&t](bool goalward, std::size_t &collisionNodes) {
+        const auto p = planner(t, true, 5);
+        p->setGoalwardCollisionNodes(goalward);
+        EXPECT_EQ(p->getGoalwardCollisionNodes(), goalward);
+        p->solve(iterations(p, 1000));
+        ompl::base::PlannerData data(t.si);
+        p->getPlannerData(data);
+        std::size_t away = 0;
+        collisionNodes = 0;
+        for (unsigned int i = 0; i < data.numVertices(); ++i)
+        {
+            if (data.getVertex(i).getTag() != CIRRTstar::POST_COLLISION)
+                continue;
+            ++collisionNodes;
+            const auto *post = data.getVertex(i).getState()->as<MulticopterStateSpace::StateType>();
+            const Vector3 toGoal = Vector3(4, 5, 0) - post->position3();
+            away += !(post->velocity3().dot(toGoal) > 0.0);
+        }
+        EXPECT_EQ(collisionNodes, p->getCollisionNodeCount());
+        return away;
+    };
+    std::size_t with = 0, without = 0;
+    EXPECT_EQ(awayCount(true, with), 0u);
+    EXPECT_GT(with, 0u);
+    EXPECT_GT(awayCount(false, without), 0u);
+    EXPECT_GT(without, 0u);
+}
+
 TEST(CIRRTstar, ParametersAndProgressProperties)
 {
     const Tunnel t;

@@ -50,7 +50,7 @@ namespace
             {"collision_node_fraction", "0.4"}, {"pruning", "0"},             {"arrival_search", "0"},
             {"refinement_share", "0.3"},   {"restart_after", "700"},        {"neighbour_index", "0"},
             {"neighbour_index_min_nodes", "3000"}, {"threads", "3"},         {"exchange_iterations", "40"},
-            {"min_normal_speed", "0.7"}};
+            {"min_normal_speed", "0.7"},   {"goalward_collision_nodes", "0"}};
         return v;
     }
 }  // namespace
@@ -82,6 +82,7 @@ TEST(CIRRTstarSettings, ThePresetsResolveToTheirDocumentedValues)
         EXPECT_EQ(*r.propagationFraction, e.propagation) << what;
         EXPECT_EQ(*r.informedFraction, e.informed) << what;
         EXPECT_EQ(*r.collisionNodeFraction, e.collisionNodes) << what;
+        EXPECT_EQ(*r.goalwardCollisionNodes, !e.paper) << what;
         EXPECT_EQ(*r.refinementShare, e.share) << what;
         EXPECT_EQ(*r.pruning, e.pruning) << what;
         EXPECT_EQ(*r.arrivalSearch, e.arrival) << what;

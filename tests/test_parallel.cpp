@@ -396,7 +396,7 @@ TEST(Parallel, EveryThreadPlansWithThisPlannersParameters)
         {"informed_fraction", "0.7"},  {"collision_node_fraction", "0.4"}, {"restart_after", "0"},
         {"pruning", "0"},              {"arrival_search", "0"},        {"refinement_share", "0"},
         {"exchange_iterations", "40"}, {"collision_inclusive", "0"},   {"threads", "3"},
-        {"min_normal_speed", "0.7"}};
+        {"min_normal_speed", "0.7"},   {"goalward_collision_nodes", "0"}};
     for (const auto &[name, value] : values)
         ASSERT_TRUE(p.params().setParam(name, value)) << name;
     p.setSeed(2);

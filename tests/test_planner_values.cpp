@@ -99,6 +99,23 @@ TEST(GoalSpecification, FromTheProblemDefinitionsGoalAndItsRegion)
     EXPECT_FALSE(cirrt::GoalSpecification::of(several));
 }
 
+TEST(GoalSpecification, IsApproachedByAStateMovingTowardItsPosition)
+{
+    cirrt::GoalSpecification g;
+    g.state.position = Eigen::Vector3d(4, 5, 0);
+    cirrt::KinematicState s;
+    s.position = Eigen::Vector3d(1, 2, 0);  // the goal 3 m along x and y away
+    const auto moving = [&](double vx, double vy, double vz) {
+        s.velocity = Eigen::Vector3d(vx, vy, vz);
+        return g.isApproachedBy(s);
+    };
+    EXPECT_TRUE(moving(1, 1, 0));
+    EXPECT_TRUE(moving(-0.9, 1, 0));    // 3 (-0.9 + 1) = 0.3 > 0
+    EXPECT_FALSE(moving(1, -1, 5));    // perpendicular: no component toward it
+    EXPECT_FALSE(moving(-1, -1e-6, 0));
+    EXPECT_FALSE(moving(0, 0, 0));     // at rest
+}
+
 TEST(PlannerCounters, SumAndPublishedCopyHoldEveryCount)
 {
     cirrt::PlannerCounters a, b;

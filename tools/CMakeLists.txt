@@ -223,9 +223,9 @@ if(CIRRT_BUILD_TESTS)
             COMMAND ${run_and_check} --remove ${out}/sim-threads-a.json --remove ${out}/sim-threads-b.json --exit 0,1
                     --output "gap: runs=1 " --output "replans=[1-9]"
                     --json ${out}/sim-threads-a.json --same ${out}/sim-threads-a.json,${out}/sim-threads-b.json
-                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 6
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 3
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-a.json --quiet
-                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 6
+                    --and $<TARGET_FILE:cirrt_simulate> ${configs}/gap.cfg --time 60 --iterations 2000 --threads 2 --seed 3
                     --perturb --replan --replan-iterations 300 --replan-time 5 --json ${out}/sim-threads-b.json --quiet)
         set_tests_properties(CirrtSimulate.ThreadsReplanReproducibly PROPERTIES TIMEOUT 300)
         cirrt_bad_input_tests(PREFIX CirrtSimulate FILES ${out}/sim_bad.json

@@ -395,8 +395,8 @@ bool cirrt::CIRRTstar::collisionNode(Node &sampled)
     if (!(contact.time > minimumDuration))
         return false;  // in contact at once
     const std::optional<KinematicState> post = validator_->postCollisionState(contact.preContact, contact.normal);
-    if (!post)
-        return false;  // not survivable, or not a real impact: the sample is discarded
+    if (!post || (*resolved_.goalwardCollisionNodes && !goal_.isApproachedBy(*post)))
+        return false;  // not survivable, not a real impact, or a bounce away from the goal: the sample is discarded
     sampled.state = contact.preContact;
     sampled.time = closest->time + contact.time;
     sampled.constraint = EndStateConstraint::PositionVelocityAcceleration;  // the state is the contact's

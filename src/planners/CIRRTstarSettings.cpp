@@ -40,6 +40,7 @@ namespace
     {
         return std::tie(s.goalBias, s.collisionInclusive, s.timeHorizon, s.prescreen, s.contactTimeTolerance, s.paper,
                         s.freeEndFraction, s.propagationFraction, s.informedFraction, s.collisionNodeFraction,
+                        s.goalwardCollisionNodes,
                         s.pruning, s.arrivalSearch, s.refinementShare, s.restartAfter, s.minNormalSpeed, s.propagationPathBias,
                         s.neighbourIndex, s.neighbourIndexMinNodes, s.threads, s.exchangeIterations, s.maxIterations);
     }
@@ -54,6 +55,7 @@ cirrt::CIRRTstarSettings cirrt::CIRRTstarSettings::resolved(const Problem &probl
     r.propagationFraction = orPreset(propagationFraction, !paper && problem.jerkBounded ? 0.8 : 0.0);
     r.informedFraction = orPreset(informedFraction, paper ? 0.0 : 0.8);
     r.collisionNodeFraction = orPreset(collisionNodeFraction, paper ? 1.0 : 0.25);
+    r.goalwardCollisionNodes = orPreset(goalwardCollisionNodes, !paper);
     r.pruning = orPreset(pruning, !paper);
     r.arrivalSearch = orPreset(arrivalSearch, !paper);
     r.refinementShare = orPreset(refinementShare, paper ? 0.0 : problem.jerkBox ? 0.8 : 0.5);
@@ -106,6 +108,7 @@ const std::vector<cirrt::CIRRTstarSettings::Parameter> &cirrt::CIRRTstarSettings
         {"propagation_path_bias", &S::propagationPathBias, 0.0, 1.0, "0.05"},
         {"informed_fraction", &S::informedFraction, 0.0, 1.0, "0.05"},
         {"collision_node_fraction", &S::collisionNodeFraction, 0.0, 1.0, "0.05"},
+        {"goalward_collision_nodes", &S::goalwardCollisionNodes},
         {"pruning", &S::pruning},
         {"arrival_search", &S::arrivalSearch},
         {"refinement_share", &S::refinementShare, 0.0, 0.9, "0.05"},

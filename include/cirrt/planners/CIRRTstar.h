@@ -269,6 +269,24 @@ namespace cirrt
             return *resolved_.collisionNodeFraction;
         }
 
+        /** \brief Keep only the collision nodes whose post-collision velocity points toward the goal: its component
+            along the direction from the contact to the goal position must be positive (preset true, the paper
+            false: every survivable contact is a node). A heuristic of where bounces pay: an impact is worth its
+            reset where it turns the vehicle round toward the goal faster than braking would (docs/contact_value.png);
+            the bounces that send it away fill the tree with parents that cost a check in most later searches and
+            rarely lead anywhere (issue 33: on the pillars 40-65 % of the connection checks were from collision
+            nodes, and CIRRTstar ran 2.4 times fewer iterations a second than CERRTstar). A sample whose contact is
+            refused is discarded, as the paper discards an unsurvivable one. No effect with collision_inclusive
+            false. */
+        void setGoalwardCollisionNodes(bool goalward)
+        {
+            set(&Settings::goalwardCollisionNodes, goalward);
+        }
+        bool getGoalwardCollisionNodes() const
+        {
+            return *resolved_.goalwardCollisionNodes;
+        }
+
         /** \brief Restart after this many iterations without a better trajectory, twice as many after each restart
             (in [0, 10^7]; preset 300, the paper 0: never): a new tree with the root and the best trajectory only, so
             that the samples explore other sequences of contacts where an earlier arrival may be (the pruning bound

@@ -41,6 +41,7 @@ namespace cirrt
         std::optional<double> propagationFraction;    ///< samples propagated from the tree within the jerk box
         std::optional<double> informedFraction;       ///< sample times from the informed set (TimeBounds)
         std::optional<double> collisionNodeFraction;  ///< colliding samples that become collision nodes
+        std::optional<bool> goalwardCollisionNodes;   ///< only bounces that head for the goal
         std::optional<bool> pruning;                  ///< nodes that cannot lead to an earlier arrival are cut
         std::optional<bool> arrivalSearch;            ///< the earliest feasible arrival from each new node
         std::optional<double> refinementShare;        ///< share of the checks spent refining the best trajectory
@@ -72,7 +73,7 @@ namespace cirrt
         /** \brief These settings with every optional field set: the value given, else the preset's for \e problem.
             The paper preset: every addition off, samples as the paper's (no free-end or propagated samples, every
             colliding sample a collision node). The default preset: informed fraction 0.8, pruning, the arrival
-            search, refinement share 0.5 (0.8 under a jerk box), collision node fraction 0.5, restarts after 300
+            search, refinement share 0.5 (0.8 under a jerk box), collision node fraction 0.25, goalward collision nodes, restarts after 300
             iterations, free-end fraction 0.5, propagation fraction 0.8 under jerk bounds (else 0), the minimum
             normal speed of the problem's motion validator (the paper's: 0, any touch is a contact). */
         CIRRTstarSettings resolved(const Problem &problem) const;

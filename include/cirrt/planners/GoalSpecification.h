@@ -35,6 +35,13 @@ namespace cirrt
             tolerance and with every end component fixed). */
         bool contains(const KinematicState &s, unsigned int dimension) const;
 
+        /** \brief Whether \e s moves toward the goal's position: its velocity has a positive component along the
+            direction from its position to the goal's (CIRRTstar's goalward collision nodes). */
+        bool isApproachedBy(const KinematicState &s) const
+        {
+            return s.velocity.dot(state.position - s.position) > 0.0;
+        }
+
         /** \brief The goal of \e goal: an ompl::base::GoalState (its state; no tolerance, the whole end state fixed) or
             a MulticopterGoalRegion (the region itself, reached exactly: its threshold is for planners that cannot);
             nothing for another type. */
