@@ -8,7 +8,7 @@ EXAMPLE = pathlib.Path(__file__).resolve().parents[2] / "examples" / "python" / 
 
 def test_the_example_plans_and_draws_the_tunnel(tmp_path):
     png = tmp_path / "tunnel.png"
-    run = subprocess.run([sys.executable, str(EXAMPLE), "--time", "600", "--iterations", "2000", "--seed", "14",
+    run = subprocess.run([sys.executable, str(EXAMPLE), "--time", "600", "--iterations", "2000", "--seed", "7",
                           "--output", str(png)],
                          capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr

@@ -22,7 +22,7 @@ def tunnel(configs):
 
 @pytest.fixture(scope="module")
 def tunnel_plan(tunnel):
-    return tunnel.plan(seed=14, time=600, iterations=2500)  # (a plan with a contact: the tests below read it)
+    return tunnel.plan(seed=7, time=600, iterations=2500)  # (a plan with a contact: the tests below read it)
 
 
 def test_problem_fields_are_the_files(tunnel, configs):
