@@ -73,9 +73,10 @@ namespace cirrt
         /** \brief These settings with every optional field set: the value given, else the preset's for \e problem.
             The paper preset: every addition off, samples as the paper's (no free-end or propagated samples, every
             colliding sample a collision node). The default preset: informed fraction 0.8, pruning, the arrival
-            search, refinement share 0.5 (0.8 under a jerk box), collision node fraction 0.25, goalward collision nodes, restarts after 300
-            iterations, free-end fraction 0.5, propagation fraction 0.8 under jerk bounds (else 0), the minimum
-            normal speed of the problem's motion validator (the paper's: 0, any touch is a contact). */
+            search, refinement share 0.5 (0.8 under a jerk box), collision node fraction 0.25, goalward collision
+            nodes, restarts after 300 iterations, free-end fraction 0.5, propagation fraction 0.8 under jerk bounds
+            (else 0), the minimum normal speed of the problem's motion validator (the paper's: 0, any touch is a
+            contact). */
         CIRRTstarSettings resolved(const Problem &problem) const;
 
         /** \brief Every value set within its parameter's range. \throws std::invalid_argument naming \e planner and the
