@@ -21,7 +21,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <random>
+#include <tuple>
 #include <thread>
 
 namespace
@@ -226,6 +228,66 @@ TEST(SimTracking, SpinningHoverKeepsItsTilt)
     }
 }
 
+TEST(SimTracking, BoostedCollectiveKeepsTheMomentToStopAnImpactsSpin)
+{
+    const cirrt::VehicleParameters v;
+    const cirrt::TrackingGains defaults;
+    cirrt::TrackingGains none;
+    none.boostThrustFraction = 0.0;
+    // the body pitched 80 degrees, the reference a hover: the projected collective |g| cos 80 deg is below
+    // thrustMin; boosted it is raised to boostThrustFraction * thrustMax, and so is the pitch moment the rotors can
+    // give: 4 (a / sqrt 2) min(f, f_max - f) per rotor thrust f = m c / 4 (the lever arms of the X)
+    cirrt::VehicleEstimate tilted;
+    tilted.attitude = Eigen::AngleAxisd(80.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    tilted.bodyRates = {0.0, 17.0, 0.0};
+    const cirrt::TrackingReference hover;
+    const double a = v.armLength / std::sqrt(2.0);
+    const auto pitchMoment = [&](const std::array<double, 4> &f) { return a * (-f[0] + f[1] + f[2] - f[3]); };
+    for (const auto &[gains, boosted, collective] :
+         {std::tuple{defaults, false, v.thrustMin}, std::tuple{defaults, true, 0.35 * v.thrustMax},
+          std::tuple{none, true, v.thrustMin}})
+    {
+        const cirrt::ControlOutput out = cirrt::TrackingController(v, gains, kG).compute(hover, tilted, boosted);
+        EXPECT_NEAR(out.thrust, collective, 1e-12) << boosted;
+        const double each = v.mass * collective / 4.0;
+        EXPECT_NEAR(std::abs(pitchMoment(out.rotorThrusts)), 4.0 * a * std::min(each, v.rotorThrustMax() - each),
+                    1e-12);
+    }
+    // flown: a level hover spun at 17 rad/s about y (an impact's friction, make bench-flights' 3D hairpin), boosted
+    // for 0.3 s as after a sensed impact: with the floor the tilt peaks lower and the hover is back
+    const auto peakTilt = [&](const cirrt::TrackingGains &gains, double &finalTilt)
+    {
+        cirrt::SimulationModel sim(cirrt::World(), v, cirrt::ContactParameters{}, kG, 1e-3);
+        const cirrt::TrackingController controller(v, gains, kG);
+        sim.setVehicleState(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(),
+                            {0.0, 17.0, 0.0});
+        const double h = v.mass * kG / 4;
+        sim.setRotorThrusts({h, h, h, h});
+        double peak = 0.0;
+        for (int k = 0; k < 750; ++k)
+        {
+            cirrt::VehicleEstimate e;
+            e.position = sim.getPosition();
+            e.velocity = sim.getVelocity();
+            e.attitude = sim.getAttitude().normalized().toRotationMatrix();
+            e.bodyRates = sim.getBodyRates();
+            sim.setRotorCommands(controller.compute(hover, e, k < 150).rotorThrusts);
+            sim.step();
+            sim.step();
+            finalTilt = std::acos(std::clamp(e.attitude(2, 2), -1.0, 1.0));
+            peak = std::max(peak, finalTilt);
+        }
+        return peak;
+    };
+    double withFloor = 0.0, withoutFloor = 0.0;
+    const double peakWith = peakTilt(defaults, withFloor), peakWithout = peakTilt(none, withoutFloor);
+    std::cout << "peak tilt " << peakWith << " (final " << withFloor << "), without the floor " << peakWithout
+              << " (final " << withoutFloor << ")\n";
+    EXPECT_LT(peakWith, peakWithout - 0.1);
+    EXPECT_LT(withFloor, 0.05);
+    EXPECT_GT(withoutFloor, 0.5);  // still tilted over after 1.5 s
+}
+
 TEST(SimTracking, ImpactSensorSeesTheSpikeOfAWallContactAndNothingInFreeFlight)
 {
     cirrt::ImpactSensor sensor(20.0, 0.05);
@@ -328,6 +390,9 @@ TEST(SimTracking, BadSettingsThrow)
     EXPECT_THROW(cirrt::TrajectorySimulator(problem, plan, s), ompl::Exception);
     s = cirrt::SimulationSettings{};
     s.gains.boostFactor = 0.5;
+    EXPECT_THROW(cirrt::TrajectorySimulator(problem, plan, s), ompl::Exception);
+    s = cirrt::SimulationSettings{};
+    s.gains.boostThrustFraction = 1.5;
     EXPECT_THROW(cirrt::TrajectorySimulator(problem, plan, s), ompl::Exception);
     s = cirrt::SimulationSettings{};
     s.perturbation.restitutionSpread = 1.5;

@@ -210,6 +210,23 @@ if(CIRRT_BUILD_TESTS)
                     --json ${out}/sim-plan.json --quiet
                     --and $<TARGET_FILE:cirrt_simulate> ${configs}/tunnel.cfg ${out}/sim-plan.json --runs 2
                     --json ${out}/sim.json --csv ${out}/sim.csv --plot ${out}/sim.png --quiet)
+        # a flight of make bench-flights that flipped over (issue 33): the 3D hairpin's plan of seed 5 (1 s, its tree
+        # left out) strikes the end wall at 6 m/s with 2.8 m/s along it, and the contact's friction pitches the cage
+        # at about 17 rad/s; with the collective floor while boosted (--boost-thrust, default 0.35) the rotors stop
+        # the spin and the flight reaches the goal, without it (0) the vehicle flips over
+        add_test(NAME CirrtSimulate.ImpactSpinIsStoppedByTheBoostedCollective
+            COMMAND ${run_and_check} --remove ${out}/sim-spin.json
+                    --output "run seed=5 success reached_goal=1 .*contacts=1 matched=1"
+                    --json ${out}/sim-spin.json --rows "${out}/sim-spin.json, *\"reached_goal\": true,,=1"
+                    --rows "${out}/sim-spin.json, *\"boost_thrust_fraction\": 0.35,,=1"
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/hairpin3d.cfg ${data}/hairpin3d_spin_plan.json --seed 5
+                    --json ${out}/sim-spin.json)
+        add_test(NAME CirrtSimulate.ImpactSpinFlipsTheVehicleWithoutTheBoostedCollective
+            COMMAND ${run_and_check} --remove ${out}/sim-spin0.json --exit 1
+                    --output "run seed=5 failure reached_goal=0 .*flipped over at t = 2\\.[0-9]+"
+                    --json ${out}/sim-spin0.json --rows "${out}/sim-spin0.json, *\"reached_goal\": false,,=1"
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/hairpin3d.cfg ${data}/hairpin3d_spin_plan.json --seed 5
+                    --boost-thrust 0 --json ${out}/sim-spin0.json)
         # no plan file: plan the gap first, then fly it perturbed with replanning on an iteration budget
         add_test(NAME CirrtSimulate.PlansFirstAndReplans
             COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1
@@ -241,6 +258,7 @@ if(CIRRT_BUILD_TESTS)
                 "stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrtstar|plans with cirrtstar or cerrtstar"
                 "option|${configs}/tunnel.cfg|--bogus|--bogus: unknown option"
                 "video_speed|${configs}/tunnel.cfg|--video-speed|0|--video-speed"
+                "boost_thrust|${configs}/tunnel.cfg|--boost-thrust|1.5|--boost-thrust"
                 "missing_problem|/nonexistent.cfg|nonexistent.cfg")
         if(CIRRT_VIEWER)
             # a simulation's viewer: the plan and three perturbed runs' executed paths; the tunnel's walls drawn as

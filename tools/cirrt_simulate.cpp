@@ -54,8 +54,9 @@ namespace
     const char *usage =
         "usage: cirrt_simulate PROBLEM.cfg [PLAN.json] [--runs N] [--seed S] [--perturb] [--replan]\n"
         "                      [--replan-time SEC] [--replan-iterations N] [--planner NAME] [--time SEC]\n"
-        "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--json OUT]\n"
-        "                      [--csv OUT] [--plot OUT] [--html OUT] [--video OUT.mp4] [--video-speed F] [--quiet]\n"
+        "                      [--iterations N] [--threads N] [--boost F] [--boost-time SEC] [--boost-thrust F]\n"
+        "                      [--json OUT] [--csv OUT] [--plot OUT] [--html OUT] [--video OUT.mp4]\n"
+        "                      [--video-speed F] [--quiet]\n"
         "  PLAN.json            a plan written by cirrt_plan --json (cirrt.trajectory.v1) for this problem;\n"
         "                       without it the tool plans first (--planner, --time, --iterations, --seed)\n"
         "  --runs N             flights (default 1); run i draws its perturbation and noise from seed S + i\n"
@@ -69,6 +70,8 @@ namespace
         "                       machine; the simulated time still advances by --replan-time)\n"
         "  --boost F            attitude and rate gains times F after a sensed impact (default 2; 1: no boost)\n"
         "  --boost-time SEC     for SEC seconds (default 0.3, the seed paper's)\n"
+        "  --boost-thrust F     meanwhile the collective at least F times vehicle.thrust.max (default 0.35, in\n"
+        "                       [0, 1]; 0: none): rotors away from idle keep moment to stop the impact's spin\n"
         "  --planner NAME       cirrtstar (default) or cerrtstar, to plan (without PLAN.json) and to replan\n"
         "  --threads N          the planner's threads, to plan and to replan (CIRRTstar's parameter threads;\n"
         "                       0: every core); N > 0 with --iterations / --replan-iterations: still reproducible\n"
@@ -121,6 +124,8 @@ namespace
                 o.settings.gains.boostFactor = args.number(1.0, 10.0, "factor");
             else if (arg == "--boost-time")
                 o.settings.gains.boostDuration = args.number(0.0, 10.0, "number of seconds");
+            else if (arg == "--boost-thrust")
+                o.settings.gains.boostThrustFraction = args.number(0.0, 1.0, "fraction");
             else if (arg == "--planner")
                 o.planner = cirrt_tools::lower(args.value());
             else if (arg == "--threads")

@@ -42,6 +42,9 @@ void cirrt::TrackingGains::validate() const
     if (!std::isfinite(boostDuration) || boostDuration < 0.0)
         throw ompl::Exception("TrackingGains: boostDuration must be non-negative, got " +
                               formatNumber(boostDuration));
+    if (!std::isfinite(boostThrustFraction) || boostThrustFraction < 0.0 || boostThrustFraction > 1.0)
+        throw ompl::Exception("TrackingGains: boostThrustFraction must be in [0, 1], got " +
+                              formatNumber(boostThrustFraction));
     if (!std::isfinite(maxTilt) || maxTilt <= 0.0 || maxTilt >= M_PI / 2)
         throw ompl::Exception("TrackingGains: maxTilt must be in (0, pi/2), got " + formatNumber(maxTilt));
 }
@@ -106,7 +109,10 @@ cirrt::ControlOutput cirrt::TrackingController::compute(const TrackingReference 
         f.head<2>() *= largest / horizontal;
     out.thrustVector = f;
     const Eigen::Matrix3d &r = estimate.attitude;
-    out.thrust = std::clamp(f.dot(r.col(2)), vehicle_.thrustMin, vehicle_.thrustMax);
+    double collective = f.dot(r.col(2));
+    if (boosted)
+        collective = std::max(collective, gains_.boostThrustFraction * vehicle_.thrustMax);
+    out.thrust = std::clamp(collective, vehicle_.thrustMin, vehicle_.thrustMax);
 
     // attitude: body z along f, the present heading; the reference's body rates from its jerk at that heading
     const Eigen::Vector3d heading = r.col(0);

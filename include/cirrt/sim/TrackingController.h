@@ -41,11 +41,20 @@ namespace cirrt
         double attitude{324.0}, rate{28.8};
         /** \brief Factor on the attitude and rate gains while boosted, and how long a boost lasts (s). */
         double boostFactor{2.0}, boostDuration{0.3};
+        /** \brief While boosted, the collective is at least this fraction of the vehicle's thrustMax (0: no floor).
+            An impact spins the cage (friction at the contact point: 10-25 rad/s about a horizontal axis when the
+            tangential velocity has a vertical part), and the projected collective f . R e_3 of the tilted body
+            falls to thrustMin, where the rotors near idle have little differential thrust to stop the spin. The
+            roll and pitch authority of an X quadrotor grows with the collective up to half of thrustMax (each
+            rotor mid-range). Default 0.35: on the flights of make bench-flights (issue 33) perturbed success
+            rose 690 -> 722 of 800 (corridor3d 85 -> 94 %, hairpin3d 44 -> 69 %) with no problem worse by more
+            than one run; 0.5 lost hairpin flights (out of the plane), 0.25 helped less. */
+        double boostThrustFraction{0.35};
         /** \brief Largest tilt of the commanded thrust axis from vertical (rad). */
         double maxTilt{1.2};
 
         /** \brief \throws ompl::Exception naming the first non-positive or non-finite gain (boostFactor >= 1,
-            boostDuration >= 0, maxTilt in (0, pi/2)). */
+            boostDuration >= 0, boostThrustFraction in [0, 1], maxTilt in (0, pi/2)). */
         void validate() const;
     };
 
@@ -69,7 +78,9 @@ namespace cirrt
         gains for 0.3 s after a collision; compute()'s \e boosted does that.
 
         Per control step, with e_p = p - p_r, e_v = v - v_r:
-        - thrust vector f = a_r - g - k_p e_p - k_v e_v (tilt limited to maxTilt), collective c = f . R e_3;
+        - thrust vector f = a_r - g - k_p e_p - k_v e_v (tilt limited to maxTilt), collective c = f . R e_3, when
+          boosted at least boostThrustFraction of thrustMax (the rotors' roll and pitch authority to stop an
+          impact's spin);
         - desired attitude R_d: body z along f, body x toward the present body x (attitudeFromThrustAxis()): the
           plans have no yaw and the caged vehicle no heading to keep, so the yaw angle is left free and only
           the yaw rate is damped (a contact's friction spins the vehicle about z, seed paper Sec. V-B, and the
