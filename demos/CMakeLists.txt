@@ -93,6 +93,9 @@ add_custom_command(OUTPUT ${hall_map}
 add_custom_target(hall_map ALL DEPENDS ${hall_map})
 
 if(CIRRT_BUILD_TESTS)
+    # tests/test_octomap.cpp runs the generator: the room in every tree type and file it writes reads the same
+    target_compile_definitions(cirrt_tests PRIVATE CIRRT_MAKE_ROOM_MAP="$<TARGET_FILE:make_room_map>")
+    add_dependencies(cirrt_tests make_room_map)
     # the committed map is the one the program makes (byte for byte), and the room's CI plan bounces off its voxels
     add_test(NAME MakeRoomMap.RebuildsTheCommittedMap
         COMMAND ${run_and_check} --remove ${CMAKE_CURRENT_BINARY_DIR}/room_test.bt
@@ -112,7 +115,12 @@ if(CIRRT_BUILD_TESTS)
             "scene|--scene|cave|--scene: expected room or hall, got 'cave'"
             "noise|--noise|-1|--noise: expected a number in \\[0, 1\\], got '-1'"
             "option|--bogus|1|--bogus: unknown option"
-            "missing_value|--scene|--scene: missing value")
+            "missing_value|--scene|--scene: missing value"
+            "tree|--tree|QuadTree|--tree: expected OcTree or ColorOcTree, got 'QuadTree'")
+    add_test(NAME MakeRoomMap.RefusesAnOutputThatIsNoOctomapFile
+        COMMAND ${run_and_check} --exit 2 --output "room.txt: expected a file name ending in .bt or .ot"
+                --remove ${CMAKE_CURRENT_BINARY_DIR}/room.txt --absent ${CMAKE_CURRENT_BINARY_DIR}/room.txt
+                -- $<TARGET_FILE:make_room_map> ${CMAKE_CURRENT_BINARY_DIR}/room.txt)
     # the build's hall map is the one the program makes (byte for byte), of about 10^6 occupied leaves; both
     # planners solve hall.cfg on it (3D, through the pillars; cirrt_plan checks the plan valid against the map).
     # No --json: its world of 3.7 x 10^5 boxes would make a plan file of 200 MB

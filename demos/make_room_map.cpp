@@ -1,9 +1,12 @@
 // make_room_map: the room and hall OctoMaps, built from simulated depth-sensor scans of each scene.
 // Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
-// make_room_map OUT.bt [--scene room|hall] [--resolution M] [--noise M]
+// make_room_map OUT.bt|OUT.ot [--scene room|hall] [--resolution M] [--noise M] [--tree OcTree|ColorOcTree]
 //
 // Builds an OctoMap the way a robot would: a simulated depth sensor scans a scene from several places.
+// OUT.bt: the binary file (occupancy only, the tree made maximum-likelihood and pruned first, as writeBinary()
+// does); OUT.ot: the full file (every node's log-odds and, of a ColorOcTree, colour). --tree ColorOcTree scans into
+// a ColorOcTree (as RGB-D mapping does: each occupied voxel coloured by its height), whose occupancy is the same.
 //
 // --scene room (default): the map of benchmark_configs/room.bt. Rays every 0.5 deg in azimuth, 1 deg in elevation
 // from -45 to 45 deg, range 10 m, from six places; each scan goes into an octomap::OcTree with insertPointCloud()
@@ -25,11 +28,14 @@
 // Deterministic: the same file every time (written to OUT.tmp, then renamed). Exit status 0, 1 when the file
 // cannot be written, 2 on bad usage.
 
+#include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -148,7 +154,8 @@ namespace
     }
 
     /** The room's map: six clean scans with insertPointCloud(). */
-    void scanRoom(octomap::OcTree &tree, std::size_t &rays, std::size_t &places)
+    template <class Tree>
+    void scanRoom(Tree &tree, std::size_t &rays, std::size_t &places)
     {
         const std::vector<Box> boxes = scene();
         const Eigen::Vector3d origins[] = {{1.0, 1.0, 0.0}, {3.5, 1.0, 0.0}, {5.0, 1.0, 0.0},
@@ -175,7 +182,8 @@ namespace
     }
 
     /** The hall's map: nine noisy scans with dropouts, each return put in with a short insertRay(). */
-    void scanHall(octomap::OcTree &tree, double sigma, std::size_t &rays, std::size_t &places)
+    template <class Tree>
+    void scanHall(Tree &tree, double sigma, std::size_t &rays, std::size_t &places)
     {
         const Hall h = hall();
         std::mt19937_64 rng(2023);
@@ -213,22 +221,74 @@ namespace
         value = std::strtod(text, &end);
         return end != text && *end == '\0';
     }
+
+    /** Each occupied leaf of a ColorOcTree coloured by its height (blue low, red high); other trees have none. */
+    void colour(octomap::OcTree &, double, double)
+    {
+    }
+
+    void colour(octomap::ColorOcTree &tree, double low, double high)
+    {
+        for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+            if (tree.isNodeOccupied(*it))
+            {
+                const double f = std::clamp((it.getZ() - low) / (high - low), 0.0, 1.0);
+                it->setColor(static_cast<std::uint8_t>(255 * f), 64, static_cast<std::uint8_t>(255 * (1 - f)));
+            }
+        tree.updateInnerOccupancy();
+    }
+
+    /** Scan \e scene into a \e Tree, write it to \e out (.bt or .ot, through a temporary file) and say what it
+        holds; exit status 0, or 1 when the file cannot be written. */
+    template <class Tree>
+    int makeMap(const std::string &out, const std::string &scene, double resolution, double sigma)
+    {
+        Tree tree(resolution);
+        std::size_t rays = 0, places = 0;
+        if (scene == "room")
+            scanRoom(tree, rays, places);
+        else
+            scanHall(tree, sigma, rays, places);
+        tree.updateInnerOccupancy();
+        colour(tree, scene == "room" ? -1.0 : 0.0, scene == "room" ? 1.0 : 4.0);
+        const std::string temporary = out + ".tmp";
+        const bool full = out.size() > 3 && out.compare(out.size() - 3, 3, ".ot") == 0;
+        std::error_code error;
+        if (!(full ? tree.write(temporary) : tree.writeBinary(temporary)) ||
+            (std::filesystem::rename(temporary, out, error), error))
+        {
+            std::filesystem::remove(temporary, error);
+            std::fprintf(stderr, "make_room_map: %s: cannot write the map\n", out.c_str());
+            return 1;
+        }
+        std::size_t occupied = 0, leaves = 0;
+        for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+        {
+            ++leaves;
+            occupied += tree.isNodeOccupied(*it) ? 1 : 0;
+        }
+        std::printf("%s: %s, %zu rays from %zu places, resolution %g m, %zu nodes, %zu leaves, %zu occupied\n",
+                    out.c_str(), tree.getTreeType().c_str(), rays, places, resolution, tree.size(), leaves,
+                    occupied);
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    const char *usage = "usage: make_room_map OUT.bt [--scene room|hall] [--resolution M] [--noise M]\n";
+    const char *usage = "usage: make_room_map OUT.bt|OUT.ot [--scene room|hall] [--resolution M] [--noise M]\n"
+                        "                     [--tree OcTree|ColorOcTree]\n";
     if (argc < 2 || argv[1][0] == '-')
     {
         std::fprintf(stderr, "%s", usage);
         return 2;
     }
     double resolution = 0.05, sigma = 0.05;
-    std::string scene = "room";
+    std::string scene = "room", type = "OcTree";
     for (int i = 2; i < argc; i += 2)
     {
         const std::string option = argv[i];
-        if (option != "--resolution" && option != "--scene" && option != "--noise")
+        if (option != "--resolution" && option != "--scene" && option != "--noise" && option != "--tree")
         {
             std::fprintf(stderr, "make_room_map: %s: unknown option\n%s", argv[i], usage);
             return 2;
@@ -247,6 +307,15 @@ int main(int argc, char **argv)
                 return 2;
             }
         }
+        else if (option == "--tree")
+        {
+            type = argv[i + 1];
+            if (type != "OcTree" && type != "ColorOcTree")
+            {
+                std::fprintf(stderr, "make_room_map: --tree: expected OcTree or ColorOcTree, got '%s'\n", argv[i + 1]);
+                return 2;
+            }
+        }
         else if (option == "--noise")
         {
             if (!number(argv[i + 1], sigma) || !(sigma >= 0.0 && sigma <= 1.0))
@@ -262,28 +331,12 @@ int main(int argc, char **argv)
             return 2;
         }
     }
-    octomap::OcTree tree(resolution);
-    std::size_t rays = 0, places = 0;
-    if (scene == "room")
-        scanRoom(tree, rays, places);
-    else
-        scanHall(tree, sigma, rays, places);
-    tree.updateInnerOccupancy();
-    const std::string out = argv[1], temporary = out + ".tmp";
-    std::error_code error;
-    if (!tree.writeBinary(temporary) || (std::filesystem::rename(temporary, out, error), error))
+    const std::string out = argv[1];
+    if (!(out.size() > 3 && (out.compare(out.size() - 3, 3, ".bt") == 0 || out.compare(out.size() - 3, 3, ".ot") == 0)))
     {
-        std::filesystem::remove(temporary, error);
-        std::fprintf(stderr, "make_room_map: %s: cannot write the map\n", argv[1]);
-        return 1;
+        std::fprintf(stderr, "make_room_map: %s: expected a file name ending in .bt or .ot\n", argv[1]);
+        return 2;
     }
-    std::size_t occupied = 0, leaves = 0;
-    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
-    {
-        ++leaves;
-        occupied += tree.isNodeOccupied(*it) ? 1 : 0;
-    }
-    std::printf("%s: %zu rays from %zu places, resolution %g m, %zu nodes, %zu leaves, %zu occupied\n", argv[1],
-                rays, places, resolution, tree.size(), leaves, occupied);
-    return 0;
+    return type == "OcTree" ? makeMap<octomap::OcTree>(out, scene, resolution, sigma)
+                            : makeMap<octomap::ColorOcTree>(out, scene, resolution, sigma);
 }

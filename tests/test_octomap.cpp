@@ -9,11 +9,14 @@
 #include "cirrt/io/ProblemFile.h"
 
 #include <gtest/gtest.h>
+#include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
+#include <octomap/OcTreeStamped.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -57,10 +60,12 @@ namespace
         return false;
     }
 
-    /** An OcTree with every cell of the truth occupied and the cells around them observed free. */
-    std::unique_ptr<octomap::OcTree> truthTree()
+    /** An occupancy tree (OcTree, or another of octomap's) with every cell of the truth occupied and the cells around
+        them observed free. */
+    template <class Tree = octomap::OcTree>
+    std::unique_ptr<Tree> truthTree()
     {
-        auto tree = std::make_unique<octomap::OcTree>(kRes);
+        auto tree = std::make_unique<Tree>(kRes);
         for (double x = -0.6 + kRes / 2; x < 2.2; x += kRes)
             for (double y = -0.2 + kRes / 2; y < 1.4; y += kRes)
                 for (double z = 0.0 + kRes / 2; z < 1.2; z += kRes)
@@ -141,14 +146,36 @@ TEST(Octomap, BinaryAndFullFilesReadBackAsTheOccupiedSpace)
     const std::string bt = (scratch() / "truth.bt").string(), ot = (scratch() / "truth.ot").string();
     ASSERT_TRUE(tree->writeBinary(bt));
     ASSERT_TRUE(tree->write(ot));
-    for (const std::string &path : {bt, ot})
+    // the same cells in the other occupancy trees octomap has: a coloured one (RGB-D mapping) and a time-stamped
+    // one, each written as .bt (occupancy only, header "id ColorOcTree") and as .ot (their own node payload)
+    const auto color = truthTree<octomap::ColorOcTree>();
+    const auto stamped = truthTree<octomap::OcTreeStamped>();
+    for (auto it = color->begin_leafs(), end = color->end_leafs(); it != end; ++it)
+        it->setColor(color->isNodeOccupied(*it) ? 200 : 0, 100, 50);
+    std::vector<std::string> paths = {bt, ot};
+    for (const auto &[name, written] :
+         {std::pair{"color.ot", color->write((scratch() / "color.ot").string())},
+          std::pair{"color.bt", color->writeBinary((scratch() / "color.bt").string())},
+          std::pair{"stamped.ot", stamped->write((scratch() / "stamped.ot").string())},
+          std::pair{"stamped.bt", stamped->writeBinary((scratch() / "stamped.bt").string())}})
+    {
+        ASSERT_TRUE(written) << name;
+        paths.push_back((scratch() / name).string());
+    }
+    std::ifstream colorBt(paths[3]);
+    std::string line;
+    bool typed = false;
+    while (std::getline(colorBt, line) && line != "data")
+        typed = typed || line == "id ColorOcTree";
+    EXPECT_TRUE(typed) << "a ColorOcTree's .bt says its type";
+    for (const std::string &path : paths)
     {
         const cirrt::OctomapObstacles map = cirrt::readOctomap(path);
         EXPECT_DOUBLE_EQ(map.resolution, kRes);
         const std::shared_ptr<cirrt::World> world = cirrt::World::load(path);
-        ASSERT_EQ(world->getObstacleCount(), map.boxes.size());
+        ASSERT_EQ(world->getObstacleCount(), map.boxes.size()) << path;
         // the cells of the truth: wall 40 x 2 x 20, pillar 4 x 4 x 20, shelf 6 x 12 x 3, the L's arm 2 x 22 x 10
-        EXPECT_EQ(map.cells, 1600u + 320u + 216u + 440u);
+        EXPECT_EQ(map.cells, 1600u + 320u + 216u + 440u) << path;
         EXPECT_LT(map.boxes.size(), 12u) << "greedy merging of " << map.cells << " cells";
         std::mt19937_64 rng(9);
         std::uniform_real_distribution<double> x(-0.6, 2.2), y(-0.2, 1.4), z(0.0, 1.2);
@@ -241,9 +268,33 @@ TEST(Octomap, BadFilesAreRefusedWithTheReason)
                   std::string::npos)
             << errorOf([&] { cirrt::readOctomap(exact, limit); });
     }
-    const std::string color = writeText("color.bt", "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 0.1\ndata\n");
-    EXPECT_NE(errorOf([&] { cirrt::readOctomap(color); }).find("only occupancy maps of type OcTree"),
+    // a .ot of a tree that is not an occupancy map (or not one octomap's full reader knows) names its type
+    const std::string counting = writeText("counting.ot", "# Octomap OcTree file\nid CountingOcTree\nsize 1\nres 0.1\ndata\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(counting); })
+                  .find("header key 'id': .ot files of type 'CountingOcTree' are not read (OcTree, ColorOcTree"),
               std::string::npos);
+    const std::string noType = writeText("untyped.bt", "# Octomap OcTree binary file\nsize 1\nres 0.1\ndata\n");
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(noType); }).find("no 'id' line"), std::string::npos);
+    // corrupt data: octomap's readers would follow its child bits for ever (until memory is exhausted); the node
+    // stream is walked first. Bytes 0xff: every child an inner node, deeper than octomap's 16 levels; a file cut
+    // off: it ends before the header's node count.
+    const std::string garbage(4000, '\xff');
+    const std::string deepBt = writeText("deep.bt", header + "size 100000\nres 0.05\ndata\n" + garbage);
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(deepBt); }).find("deeper than octomap's 16 levels"), std::string::npos)
+        << errorOf([&] { cirrt::readOctomap(deepBt); });
+    const std::string deepOt =
+        writeText("deep.ot", "# Octomap OcTree file\nid ColorOcTree\nsize 100000\nres 0.05\ndata\n" + garbage);
+    EXPECT_NE(errorOf([&] { cirrt::readOctomap(deepOt); }).find("deeper than octomap's 16 levels"), std::string::npos);
+    {
+        const std::string whole = (scratch() / "whole.ot").string();
+        ASSERT_TRUE(tree->write(whole));
+        std::ifstream in(whole, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string cutOt = writeText("cut.ot", bytes.substr(0, bytes.size() * 2 / 3));
+        EXPECT_NE(errorOf([&] { cirrt::readOctomap(cutOt); }).find("truncated or corrupt data: the file ends after"),
+                  std::string::npos)
+            << errorOf([&] { cirrt::readOctomap(cutOt); });
+    }
     cirrt::OctomapSettings unknown;
     unknown.unknownOccupied = true;
     EXPECT_NE(errorOf([&] { cirrt::readOctomap(cut, unknown); }).find("give the bounds"), std::string::npos);
@@ -252,6 +303,35 @@ TEST(Octomap, BadFilesAreRefusedWithTheReason)
     EXPECT_NE(errorOf([&] { cirrt::World::load(yaml); }).find("obstacle 0 (octomap_0): key 'octomap.file'"),
               std::string::npos);
 }
+
+#ifdef CIRRT_MAKE_ROOM_MAP
+TEST(Octomap, TheGeneratorsRoomIsTheSameOccupiedSpaceInEveryTreeTypeAndFile)
+{
+    // demos/make_room_map scans the room into an OcTree or a ColorOcTree and writes .bt (maximum likelihood,
+    // pruned) or .ot (every node's log-odds, and colour): the same occupied cells and merged boxes from each
+    const auto make = [](const std::string &name, const std::string &type)
+    {
+        const std::string path = (scratch() / name).string();
+        const std::string command =
+            std::string(CIRRT_MAKE_ROOM_MAP) + " '" + path + "' --tree " + type + " > '" + path + ".log'";
+        EXPECT_EQ(std::system(command.c_str()), 0) << command;
+        return path;
+    };
+    const cirrt::OctomapObstacles reference = cirrt::readOctomap(make("room.bt", "OcTree"));
+    EXPECT_EQ(reference.occupiedLeaves, 36308u);  // the committed room.bt's (MakeRoomMap.RebuildsTheCommittedMap)
+    for (const auto &[name, type] : {std::pair{"room.ot", "OcTree"}, std::pair{"room_color.bt", "ColorOcTree"},
+                                     std::pair{"room_color.ot", "ColorOcTree"}})
+    {
+        const cirrt::OctomapObstacles map = cirrt::readOctomap(make(name, type));
+        EXPECT_EQ(map.cells, reference.cells) << name;
+        ASSERT_EQ(map.boxes.size(), reference.boxes.size()) << name;
+        for (std::size_t i = 0; i < map.boxes.size(); ++i)
+            ASSERT_TRUE(map.boxes[i].min() == reference.boxes[i].min() && map.boxes[i].max() == reference.boxes[i].max())
+                << name << ": box " << i;
+    }
+    EXPECT_GT(cirrt::readOctomap((scratch() / "room.ot").string()).nodes, reference.nodes);  // unpruned
+}
+#endif
 
 namespace
 {

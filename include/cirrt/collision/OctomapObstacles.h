@@ -53,11 +53,16 @@ namespace cirrt
         per flat surface instead of one per voxel. */
     std::vector<CellBox> mergeCells(std::vector<Eigen::Vector3i> cells);
 
-    /** \brief Read an OctoMap file (.bt, binary, or .ot, full) of an occupancy OcTree, and turn its occupied
-        leaves (by the map's own occupancy threshold) into merged boxes.
+    /** \brief Read an OctoMap file and turn its occupied leaves (by the map's own occupancy threshold) into merged
+        boxes. Read are what octomap itself reads: a .bt (binary) file of any occupancy tree (OcTree, ColorOcTree,
+        OcTreeStamped, ...: the binary format holds occupancy only, whatever its header's "id" says), and a .ot
+        (full) file of an OcTree, ColorOcTree or OcTreeStamped (the colours and time stamps are not used).
+        Before octomap reads a byte of the data, the header is checked and the node stream walked (octomap's readers
+        trust it: corrupt child bits make them read for ever, until memory is exhausted).
         \throws ompl::Exception naming the file and what is wrong: it cannot be opened, it is not an OctoMap file
-        (its first line), its tree is not an OcTree, its header has no or a bad "res" (not positive) or "size",
-        more nodes than settings.maxNodes, the data is truncated (fewer nodes read than the header says), the
+        (its first line), a .ot of another tree type (the type named), its header has no "id", no or a bad "res"
+        (not positive) or "size", more nodes than settings.maxNodes, the data is truncated or corrupt (the file
+        ends before the header's node count, more nodes than it, a tree deeper than octomap's 16 levels), the
         occupied space exceeds settings.maxCells, or unknownOccupied without bounds. */
     OctomapObstacles readOctomap(const std::string &path, const OctomapSettings &settings = OctomapSettings{});
 }  // namespace cirrt
