@@ -45,6 +45,7 @@ find_package(Qhull REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)  # crc32() of the world files plan files name (io/PlanFile)
 
 set(CIRRT_WARNINGS -Wall -Wextra -Wpedantic)
 if(CIRRT_SANITIZE)
@@ -121,7 +122,7 @@ target_include_directories(cirrt
 # OMPL's headers are included as system headers so that their own warnings stay out of our -Wall build.
 target_include_directories(cirrt SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_include_directories(cirrt SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS} ${LIBYAML_INCLUDE_DIR})
-target_link_libraries(cirrt PRIVATE ${OCTOMAP_LIBRARIES})
+target_link_libraries(cirrt PRIVATE ${OCTOMAP_LIBRARIES} ZLIB::ZLIB)
 target_link_libraries(cirrt PUBLIC ${OMPL_LIBRARIES} Eigen3::Eigen fcl nlohmann_json::nlohmann_json
                             PRIVATE ${LIBYAML_LIBRARY} Qhull::qhull_r Boost::program_options Threads::Threads)
 # errno is never read; without this every sqrt is followed by a branch to the libm call that sets it.
@@ -189,7 +190,7 @@ if(CIRRT_BUILD_TOOLS)
     add_subdirectory(tools)
     # cirrt_plan --plot runs demos/plot_plan.py: installed beside the tools' data, found relative to the executable.
     install(FILES demos/plot_plan.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
-    install(FILES python/cirrt/plotting.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
+    install(FILES python/cirrt/plotting.py python/cirrt/worldfile.py DESTINATION ${CMAKE_INSTALL_DATADIR}/cirrt)
     file(RELATIVE_PATH CIRRT_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
     target_compile_definitions(cirrt_plan PRIVATE CIRRT_INSTALLED_PLOT_SCRIPT="${CIRRT_BIN_TO_DATA}/cirrt/plot_plan.py")
     # --html: the viewer's files, installed beside the tools' data, else the build tree's (cmake/Viewer.cmake)

@@ -211,6 +211,8 @@ def one_seed(tools, problem, cfg, seed, args, by_name):
                for c in plan.get("collisions", [])]
     row.update(solved=True, plan_duration=plan["duration"], jerk_cost=plan.get("jerk_cost"), planned=planned)
     world = plan.get("world") if by_name else None
+    if world is not None and world.get("obstacles") is None:
+        world = None  # a world of more than 10^4 obstacles is named, not held (its contacts are not matched by name)
     del plan
 
     simulate = [os.path.join(tools, "cirrt_simulate"), cfg, stem + ".plan.json", "--quiet"]

@@ -13,8 +13,8 @@ packages=(
     libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
     # worlds: geometry back end, world files, convex hulls
     libfcl-dev liboctomap-dev libyaml-dev libqhull-dev
-    # trajectory files (JSON) and problem files (INI)
-    nlohmann-json3-dev libboost-program-options-dev
+    # trajectory files (JSON) and problem files (INI); zlib: the CRC-32 of the world files plan files name
+    nlohmann-json3-dev libboost-program-options-dev zlib1g-dev
     # executing plans in a physics engine (the cirrt::sim library, MuJoCo 2.2.2)
     libmujoco-dev
     # tests and micro benchmarks

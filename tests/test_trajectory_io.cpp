@@ -17,6 +17,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -913,4 +915,50 @@ TEST_F(TrajectoryIO, PlanFileHoldsTrajectoryWorldTreeAndProblem)
     EXPECT_EQ(plan.at("problem").at("start"), nlohmann::json::array({1.0, 2.0, 0.0}));
     EXPECT_EQ(plan.at("problem").at("goal"), nlohmann::json::array({4.0, 5.0, 0.0}));
     EXPECT_EQ(plan.at("problem").at("vehicle_radius"), 0.1);
+}
+
+TEST_F(TrajectoryIO, PlanOfALargeWorldNamesItsFileBySizeAndCrc32)
+{
+    // CRC-32's check value (the IEEE polynomial, as zlib and Python's zlib.crc32): "123456789" -> 0xCBF43926
+    const std::string digits = (std::filesystem::temp_directory_path() /
+                                ("cirrt_world_crc_" + std::to_string(::getpid()) + ".txt")).string();
+    std::ofstream(digits, std::ios::binary) << "123456789";
+    const nlohmann::json named = cirrt::worldFileToJson(digits);
+    EXPECT_EQ(named.at("bytes"), 9u);
+    EXPECT_EQ(named.at("crc32"), 0xCBF43926u);
+    EXPECT_EQ(named.at("name"), std::filesystem::path(digits).filename().string());
+    EXPECT_THROW(cirrt::worldFileToJson(digits + ".missing"), ompl::Exception);
+
+    // the tunnel's 4 obstacles: written at a limit of 4, named above it (the threshold's boundary)
+    const std::string cfg = std::string(__FILE__).substr(0, std::string(__FILE__).rfind('/')) +
+                            "/../benchmark_configs/tunnel.cfg";
+    const cirrt::Problem problem = cirrt::loadProblem(cfg);
+    const cirrt::ProblemSetup setup = cirrt::makeProblemSetup(problem);
+    const ompl::base::PlannerData tree(setup.si);
+    const std::size_t n = problem.world->getObstacleCount();
+    const nlohmann::json inline_ = cirrt::planToJson(problem, setup.si, nullptr, "CIRRTstar", false, tree, n);
+    EXPECT_EQ(inline_.at("world").at("obstacles").size(), n);
+    EXPECT_FALSE(inline_.at("world").contains("file"));
+    const nlohmann::json plan = cirrt::planToJson(problem, setup.si, nullptr, "CIRRTstar", false, tree, n - 1);
+    EXPECT_TRUE(plan.at("world").at("obstacles").is_null());
+    EXPECT_EQ(plan.at("world").at("obstacle_count"), n);
+    EXPECT_EQ(plan.at("world").at("file"), cirrt::worldFileToJson(problem.worldPath));
+    EXPECT_EQ(plan.at("world").at("file").at("name"), "tunnel.yaml");
+    // read back against the world file: the same passes, another size or CRC-32 is refused naming the key
+    EXPECT_NO_THROW(cirrt::checkPlanWorldFile(plan, problem.worldPath, "plan.json"));
+    EXPECT_NO_THROW(cirrt::checkPlanWorldFile(inline_, digits, "plan.json"));  // holds its obstacles
+    const auto refusal = [&](const nlohmann::json &p) { return cirrt_test::errorOf([&] { cirrt::checkPlanWorldFile(p, problem.worldPath, "plan.json"); }); };
+    nlohmann::json other = plan;
+    other["world"]["file"]["crc32"] = plan["world"]["file"]["crc32"].get<std::uint64_t>() ^ 1u;
+    EXPECT_NE(refusal(other).find("plan.json: key 'world.file.crc32': the plan was made in a world file of"),
+              std::string::npos)
+        << refusal(other);
+    other = plan;
+    other["world"]["file"]["bytes"] = 1;
+    EXPECT_NE(refusal(other).find("key 'world.file.bytes'"), std::string::npos);
+    other["world"]["file"]["bytes"] = "many";
+    EXPECT_NE(refusal(other).find("key 'world.file.bytes': expected a non-negative integer, got \"many\""),
+              std::string::npos);
+    EXPECT_THROW(cirrt::checkPlanWorldFile(plan, digits, "plan.json"), ompl::Exception);
+    std::filesystem::remove(digits);
 }

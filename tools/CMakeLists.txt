@@ -195,6 +195,18 @@ if(CIRRT_BUILD_TESTS)
                     -- $<TARGET_FILE:cirrt_plan> ${configs}/tunnel.cfg --time 60 --iterations 600 --seed 1
                     --html /nonexistent/dir/plan.html --quiet)
     endif()
+    # a plan of a map names the map: the room's 976 boxes are above --inline-obstacles 100, so the JSON holds the
+    # map's file, size and CRC-32 and no box; --plot draws it from that file (plot_plan.py's own OctoMap reader)
+    add_test(NAME CirrtPlan.MapPlanNamesItsMapAndIsPlottedFromIt
+        COMMAND ${run_and_check} --remove ${out}/map-plan.json --remove ${out}/map-plan.png
+                --output "room: solved planner=CIRRTstar" --json ${out}/map-plan.json --png ${out}/map-plan.png
+                --rows "${out}/map-plan.json, *\"obstacles\": null,?,=1"
+                --rows "${out}/map-plan.json, *\"obstacle_count\": 976,?,=1"
+                --rows "${out}/map-plan.json, *\"crc32\": [0-9]+,?,=1"
+                --rows "${out}/map-plan.json, *\"name\": \"room.bt\",?,=1"
+                -- $<TARGET_FILE:cirrt_plan> ${configs}/room.cfg --seed 12 --iterations 300 --time 60
+                --inline-obstacles 100 --json ${out}/map-plan.json --plot ${out}/map-plan.png --quiet)
+    set_tests_properties(CirrtPlan.MapPlanNamesItsMapAndIsPlottedFromIt PROPERTIES FIXTURES_SETUP map_plan)
     if(TARGET cirrt_simulate)
         set(sim_header "run,t,x,y,z,vx,vy,vz,ref_x,ref_y,ref_z,plan_x,plan_y,plan_z,tracking_error,roll,pitch,yaw,wx,wy,wz,thrust,contact,boost")
         # the tunnel's collision-inclusive plan (fixed seed and iterations) flown twice: both reach the goal, the
@@ -228,6 +240,24 @@ if(CIRRT_BUILD_TESTS)
                     --json ${out}/sim-spin0.json --rows "${out}/sim-spin0.json, *\"reached_goal\": false,,=1"
                     -- $<TARGET_FILE:cirrt_simulate> ${configs}/hairpin3d.cfg ${data}/hairpin3d_spin_plan.json --seed 5
                     --boost-thrust 0 --json ${out}/sim-spin0.json)
+        # the plan of a map (CirrtPlan.MapPlanNamesItsMapAndIsPlottedFromIt) is flown in the problem's map, checked to
+        # be the one planned in, and plotted (plot_simulation.py reads the map); the same plan with another CRC-32 is
+        # refused, naming the key
+        add_test(NAME CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap
+            COMMAND ${run_and_check} --exit 0,1 --remove ${out}/sim-map.json --remove ${out}/map-plan-other.json
+                    --remove ${out}/sim-map.png --output "room: runs=1 " --json ${out}/sim-map.json --png ${out}/sim-map.png
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/room.cfg ${out}/map-plan.json --json ${out}/sim-map.json
+                    --plot ${out}/sim-map.png --quiet
+                    --and /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['world']['file']['crc32'] ^= 1; json.dump(d, open(sys.argv[2], 'w'))"
+                    ${out}/map-plan.json ${out}/map-plan-other.json)
+        set_tests_properties(CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap PROPERTIES FIXTURES_REQUIRED map_plan)
+        add_test(NAME CirrtSimulate.RefusesAMapPlanOfAnotherMap
+            COMMAND ${run_and_check} --exit 2 --remove ${out}/sim-map-other.json --absent ${out}/sim-map-other.json
+                    --output "map-plan-other.json: key 'world.file.crc32': the plan was made in a world file of [0-9]+, the problem's .*room.bt' has [0-9]+ \\(another or a changed map\\)"
+                    -- $<TARGET_FILE:cirrt_simulate> ${configs}/room.cfg ${out}/map-plan-other.json
+                    --json ${out}/sim-map-other.json --quiet)
+        set_tests_properties(CirrtSimulate.RefusesAMapPlanOfAnotherMap PROPERTIES
+            DEPENDS CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap FIXTURES_REQUIRED map_plan)
         # no plan file: plan the gap first, then fly it perturbed with replanning on an iteration budget
         add_test(NAME CirrtSimulate.PlansFirstAndReplans
             COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1

@@ -48,7 +48,8 @@ namespace
 
     const char *usage =
         "usage: cirrt_plan PROBLEM.cfg [--planner NAME] [--time SEC] [--iterations N] [--seed N] [--threads N]\n"
-        "                  [--json FILE] [--csv FILE] [--csv-step SEC] [--plot FILE] [--html FILE] [--quiet]\n"
+        "                  [--json FILE] [--inline-obstacles N] [--csv FILE] [--csv-step SEC] [--plot FILE]\n"
+        "                  [--html FILE] [--quiet]\n"
         "  --planner NAME  cirrtstar (collision-inclusive, default), cerrtstar (collision-exclusive), or an OMPL\n"
         "                  planner by its benchmark name (geometric_rrtstar, control_sst; a unique short name works)\n"
         "  --time SEC      planning time (default 1)\n"
@@ -60,6 +61,8 @@ namespace
         "                  core); with --seed, --iterations (counted over all threads) and N > 0 the plan is the\n"
         "                  same on every run\n"
         "  --json FILE     the trajectory (cirrt.trajectory.v1) with the world and the tree\n"
+        "  --inline-obstacles N  a world of more obstacles (default 10000: a sensor map) is named in the JSON by\n"
+        "                  its file, size and CRC-32, not written; the plots and cirrt_simulate read that file\n"
         "  --csv FILE      trajectory samples for a tracking controller, every --csv-step s (default 0.01)\n"
         "  --plot FILE     a PNG of the world, the tree and the trajectory (needs python3-matplotlib); 3D problems:\n"
         "                  a top and a side view\n"
@@ -80,7 +83,7 @@ int main(int argc, char **argv)
     std::string problemPath, plannerName = "cirrtstar", jsonPath, csvPath, plotPath, htmlPath;
     double time = 1.0, csvStep = 0.01;
     bool haveSeed = false, quiet = false;
-    unsigned long seed = 0;
+    unsigned long seed = 0, inlineObstacles = cirrt::kPlanInlineObstacles;
     std::optional<unsigned long> iterations, threads;
     cirrt::Problem problem;
     std::optional<cirrt::PlannerSetup> setup;
@@ -110,6 +113,8 @@ int main(int argc, char **argv)
                 threads = args.integer(4);
             else if (arg == "--json")
                 jsonPath = args.value();
+            else if (arg == "--inline-obstacles")
+                inlineObstacles = args.integer(9);
             else if (arg == "--csv")
                 csvPath = args.value();
             else if (arg == "--csv-step")
@@ -187,7 +192,8 @@ int main(int argc, char **argv)
         if (!planPath.empty())
         {
             const nlohmann::json plan =
-                cirrt::planToJson(problem, run->setup.si, trajectory.get(), planner->getName(), run->solved, *run->tree);
+                cirrt::planToJson(problem, run->setup.si, trajectory.get(), planner->getName(), run->solved, *run->tree,
+                                  inlineObstacles);
             cirrt::writeJsonFile(plan, planPath);
         }
         if (!csvPath.empty() && trajectory)

@@ -218,6 +218,15 @@ namespace
             throw BadInput(path + ": key 'format': expected \"" + std::string(cirrt::TRAJECTORY_JSON_FORMAT) +
                            "\", got " + (plan.is_object() && plan.contains("format") ? plan["format"].dump() : "none"));
         checkPlanIsFor(plan, problem, path);
+        try
+        {
+            // a plan of a sensor map names the map's file: it must be the problem's
+            cirrt::checkPlanWorldFile(plan, problem.worldPath, path);
+        }
+        catch (const ompl::Exception &e)
+        {
+            throw BadInput(e.what());
+        }
         cirrt::MulticopterTrajectoryPtr trajectory;
         try
         {

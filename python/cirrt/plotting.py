@@ -13,10 +13,14 @@ PlanError naming the key); `plot_panels` (a panel per plan, the seed paper's Fig
 trajectories on one axes, Fig. 7) draw checked plans into a new figure, `save_figure` writes it, and
 `draw_plan(doc, ax)` draws one parsed plan as a panel onto an axes of your own (a notebook's, say).
 
-This module imports only the standard library, numpy and matplotlib, so that demos/plot_plan.py can load it by
-its file path without the compiled package; it picks no matplotlib backend (plot_plan.py selects Agg before
+A plan of a sensor map names its world file instead of holding its boxes ("world.file", worldfile.py): it is
+found, checked and read (the compiled package's World when it imports, else OctoMap's files by worldfile.py's own
+reader). This module imports only the standard library, numpy, matplotlib and worldfile.py beside it, so that
+demos/plot_plan.py can load it by its file path without the compiled package; it picks no matplotlib backend (plot_plan.py selects Agg before
 loading it)."""
+import importlib.util
 import json
+import os
 import sys
 
 import matplotlib.pyplot as plt
@@ -26,6 +30,15 @@ from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon, Rectangle
 from matplotlib.transforms import offset_copy
+
+try:
+    from . import worldfile
+except ImportError:  # loaded by its file path (demos/plot_plan.py): worldfile.py beside this file
+    _spec = importlib.util.spec_from_file_location("cirrt_worldfile",
+                                                   os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                                "worldfile.py"))
+    worldfile = importlib.util.module_from_spec(_spec)
+    _spec.loader.exec_module(worldfile)
 
 FORMAT = "cirrt.trajectory.v1"
 OBSTACLE_STYLE = dict(facecolor="0.55", edgecolor="0.25", linewidth=0.8, alpha=0.85, zorder=1)
@@ -112,7 +125,16 @@ def _read_contact_details(doc):
     return details
 
 
-def _read_world(doc):
+def _named_obstacles(world, source):
+    """The obstacles of a plan whose world names its file (a sensor map: "world.file"), read from that file."""
+    try:
+        path = worldfile.locate(world["file"], source if source != "<plan>" else None)
+        return worldfile.obstacles(path)
+    except worldfile.WorldFileError as e:
+        raise PlanError(str(e)) from None
+
+
+def _read_world(doc, source="<plan>"):
     if doc.get("world") is None:
         return None
     world = doc["world"]
@@ -120,8 +142,10 @@ def _read_world(doc):
     if bounds is not None:
         bounds = (_vector(_member(bounds, "min", "world.bounds"), "world.bounds.min"),
                   _vector(_member(bounds, "max", "world.bounds.max"), "world.bounds.max"))
+    named = isinstance(world, dict) and world.get("obstacles") is None and "file" in world
+    listed = _named_obstacles(world, source) if named else _member(world, "obstacles", "world")
     obstacles = []
-    for k, o in enumerate(_array(_member(world, "obstacles", "world"), "world.obstacles")):
+    for k, o in enumerate(_array(listed, "world.obstacles")):
         key = f"world.obstacles[{k}]"
         kind = _member(o, "type", key)
         name = o.get("name", f"obstacle_{k}")
@@ -243,7 +267,7 @@ def check_plan(doc, source="<plan>"):
             "contacts": _read_collisions(doc),
             "contact_times": _read_contact_times(doc),
             "contact_details": _read_contact_details(doc),
-            "world": _slice(_read_world(doc), _read_problem(doc)),
+            "world": _slice(_read_world(doc, source), _read_problem(doc)),
             "tree": _read_tree(doc),
             "problem": _read_problem(doc),
         }

@@ -120,12 +120,13 @@ namespace cirrt_python
         }
 
         /** The plan file cirrt_plan --json writes, as text (the same bytes: 2-space indent, final newline). */
-        std::string planText(const Plan &plan)
+        std::string planText(const Plan &plan, std::size_t inlineObstacles)
         {
             requireMinimumJerk(plan, "Plan.to_json");
             const cirrt::PlanningRun &run = *plan.run;
             const nlohmann::json json = cirrt::planToJson(plan.problem, run.setup.si, run.trajectory.get(),
-                                                          run.setup.planner->getName(), run.solved, *run.tree);
+                                                          run.setup.planner->getName(), run.solved, *run.tree,
+                                                          inlineObstacles);
             return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
         }
 
@@ -477,13 +478,16 @@ namespace cirrt_python
             .def_prop_ro(
                 "summary", [](const Plan &p) { return p.run->summary(p.problem.name); },
                 "cirrt_plan's summary line.")
-            .def("to_json", &planText,
+            .def("to_json", &planText, "inline_obstacles"_a = cirrt::kPlanInlineObstacles,
                  "The plan file cirrt_plan --json writes (the trajectory in cirrt.trajectory.v1 with the world, the "
-                 "tree and the problem), as the same text.")
+                 "tree and the problem), as the same text. A world of more than inline_obstacles obstacles (a "
+                 "sensor map) is named by its file, size and CRC-32 instead of written (cirrt_plan "
+                 "--inline-obstacles); cirrt.plotting.load_plan() reads that file.")
             .def(
-                "save", [](const Plan &p, const std::string &path)
-                { cirrt::writeJsonFile(nlohmann::json::parse(planText(p)), path); },
-                "path"_a, "Write the plan file (what cirrt_plan --json writes).")
+                "save", [](const Plan &p, const std::string &path, std::size_t inlineObstacles)
+                { cirrt::writeJsonFile(nlohmann::json::parse(planText(p, inlineObstacles)), path); },
+                "path"_a, "inline_obstacles"_a = cirrt::kPlanInlineObstacles,
+                "Write the plan file (what cirrt_plan --json writes; inline_obstacles as in to_json()).")
             .def_prop_ro(
                 "problem", [](const Plan &p) { return p.problem; }, "The problem planned.")
             .def_ro("planning_time", &Plan::planningTime,

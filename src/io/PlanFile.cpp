@@ -1,4 +1,5 @@
-// worldToJson(), plannerDataToJson(), planToJson() and writeJsonFile(): the plan file's parts as JSON.
+// worldToJson(), plannerDataToJson(), planToJson(), writeJsonFile() and the world files plans name: the plan file's
+// parts as JSON.
 // Part of cirrt (collision-inclusive RRT* for multicopters, an OMPL plugin); BSD 3-Clause License.
 
 #include "cirrt/io/PlanFile.h"
@@ -8,9 +9,13 @@
 
 #include <ompl/util/Exception.h>
 
+#include <zlib.h>
+
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -24,13 +29,19 @@ namespace
         if (!si || dynamic_cast<const cirrt::MulticopterStateSpace *>(si->getStateSpace().get()) == nullptr)
             throw ompl::Exception("plannerDataToJson: the state space must be a MulticopterStateSpace");
     }
+
+    /** The world's workspace box as worldToJson() writes it, or null. */
+    Json boundsToJson(const cirrt::World &world)
+    {
+        if (!world.getBounds())
+            return nullptr;
+        return {{"min", cirrt::vectorToJson(world.getBounds()->min())},
+                {"max", cirrt::vectorToJson(world.getBounds()->max())}};
+    }
 }  // namespace
 
 nlohmann::json cirrt::worldToJson(const World &world)
 {
-    Json bounds = nullptr;
-    if (world.getBounds())
-        bounds = {{"min", cirrt::vectorToJson(world.getBounds()->min())}, {"max", cirrt::vectorToJson(world.getBounds()->max())}};
     Json obstacles = Json::array();
     for (std::size_t k = 0; k < world.getObstacleCount(); ++k)
     {
@@ -70,7 +81,7 @@ nlohmann::json cirrt::worldToJson(const World &world)
             }
         }
     }
-    return {{"bounds", bounds}, {"obstacles", obstacles}};
+    return {{"bounds", boundsToJson(world)}, {"obstacles", obstacles}};
 }
 
 nlohmann::json cirrt::plannerDataToJson(const ompl::base::PlannerData &data)
@@ -113,14 +124,65 @@ void cirrt::writeJsonFile(const nlohmann::json &json, const std::string &path)
         throw ompl::Exception("writeJsonFile: cannot write '" + path + "'");
 }
 
+nlohmann::json cirrt::worldFileToJson(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw ompl::Exception("worldFileToJson: cannot read the world file '" + path + "'");
+    uLong crc = crc32(0L, Z_NULL, 0);
+    std::uint64_t bytes = 0;
+    std::vector<char> buffer(1 << 16);
+    while (in)
+    {
+        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        const auto n = static_cast<std::size_t>(in.gcount());
+        crc = crc32(crc, reinterpret_cast<const Bytef *>(buffer.data()), static_cast<uInt>(n));
+        bytes += n;
+    }
+    if (in.bad())
+        throw ompl::Exception("worldFileToJson: cannot read the world file '" + path + "'");
+    const std::filesystem::path p(path);
+    return {{"name", p.filename().string()},
+            {"path", std::filesystem::absolute(p).lexically_normal().string()},
+            {"bytes", bytes},
+            {"crc32", static_cast<std::uint64_t>(crc)}};
+}
+
+void cirrt::checkPlanWorldFile(const nlohmann::json &plan, const std::string &worldPath, const std::string &planPath)
+{
+    if (!plan.is_object() || !plan.contains("world") || !plan["world"].is_object() || !plan["world"].contains("file"))
+        return;
+    const Json &named = plan["world"]["file"];
+    const Json actual = worldFileToJson(worldPath);
+    for (const char *key : {"bytes", "crc32"})
+    {
+        if (!named.is_object() || !named.contains(key) || !named[key].is_number_unsigned())
+            throw ompl::Exception(planPath + ": key 'world.file." + key + "': expected a non-negative integer, got " +
+                                  (named.is_object() && named.contains(key) ? named[key].dump() : "none"));
+        if (named[key] != actual[key])
+            throw ompl::Exception(planPath + ": key 'world.file." + key + "': the plan was made in a world file of " +
+                                  named[key].dump() + ", the problem's '" + worldPath + "' has " + actual[key].dump() +
+                                  " (another or a changed map)");
+    }
+}
+
 nlohmann::json cirrt::planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
                                  const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
-                                 const ompl::base::PlannerData &tree)
+                                 const ompl::base::PlannerData &tree, std::size_t inlineObstacles)
 {
     const MulticopterTrajectory empty(si);
     nlohmann::json plan = trajectoryToJson(trajectory != nullptr ? *trajectory : empty, planner, solved,
                                            Eigen::Vector3d(0, 0, -problem.gravity));
-    plan["world"] = worldToJson(*problem.world);
+    const World &world = *problem.world;
+    if (world.getObstacleCount() > inlineObstacles && !problem.worldPath.empty())
+    {
+        plan["world"] = {{"bounds", boundsToJson(world)},
+                         {"obstacles", nullptr},
+                         {"obstacle_count", world.getObstacleCount()},
+                         {"file", worldFileToJson(problem.worldPath)}};
+    }
+    else
+        plan["world"] = worldToJson(world);
     plan["tree"] = plannerDataToJson(tree);
     plan["problem"] = {{"name", problem.name},
                        {"dimension", problem.dimension},

@@ -60,12 +60,12 @@ def plan_hash(tools, config_dir, case, scratch):
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode != 0 or not os.path.exists(plan):
         raise RuntimeError("%s exited %d without a plan:\n%s" % (" ".join(command), result.returncode, result.stdout))
-    digest = hashlib.sha256()
+    # a plan of a map names the map's file by its absolute path ("world.file.path"): the checkout's folder is
+    # hashed as <configs>, so that the record holds on any machine
     with open(plan, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            digest.update(block)
+        data = f.read().replace(os.path.abspath(config_dir).encode() + b"/", b"<configs>/")
     os.remove(plan)
-    return digest.hexdigest()
+    return hashlib.sha256(data).hexdigest()
 
 
 def main(argv):
@@ -116,12 +116,20 @@ def main(argv):
                 failed += 1
             else:
                 print("same   %s" % key(case))
+    ran = len(rows)
+    if record and only is not None and os.path.exists(oracle):
+        # --only with --record: the other problems' rows are kept as recorded
+        with open(oracle, newline="") as f:
+            kept = [[r["problem"], r["planner"], r["threads"], r["exchange"], r["seed"], r["iterations"], r["sha256"]]
+                    for r in csv.DictReader(f) if r["problem"] not in only]
+        order = {key(case): k for k, case in enumerate(CASES)}
+        rows = sorted(kept + rows, key=lambda r: order.get("%s,%s,%s,%s" % tuple(r[:4]), len(order)))
     if record:
         with open(oracle, "w", newline="") as f:
             w = csv.writer(f, lineterminator="\n")
             w.writerow(["problem", "planner", "threads", "exchange", "seed", "iterations", "sha256"])
             w.writerows(rows)
-    print("%d passed, %d failed" % (len(rows) - (0 if record else failed), failed))
+    print("%d passed, %d failed" % (ran - (0 if record else failed), failed))
     return 1 if failed else 0
 
 

@@ -111,3 +111,59 @@ def test_planar_plots_stay_one_top_view(gap_plan):
     ax = cirrt.plot(gap_plan)
     assert len(ax.figure.axes) == 1 and (ax.get_xlabel(), ax.get_ylabel()) == ("x (m)", "y (m)")
     plt.close(ax.figure)
+
+
+def test_a_map_plan_names_its_map_and_is_drawn_from_it(configs, tmp_path):
+    """A plan of a world above inline_obstacles names the map (file, size, CRC-32); plotting reads the map back:
+    with the package, the planner's own merged boxes; with worldfile.py's standalone reader (what plot_plan.py
+    uses without the package), the map's occupied leaves, the same space. Another map is refused."""
+    import zlib
+
+    from cirrt import plotting, worldfile
+    problem = cirrt.Problem.load(str(configs / "room.cfg"))
+    plan = problem.plan(seed=12, time=600, iterations=300)
+    full, light = tmp_path / "full.json", tmp_path / "light.json"
+    plan.save(str(full))
+    plan.save(str(light), inline_obstacles=100)
+    doc = json.loads(light.read_text())
+    assert doc["world"]["obstacles"] is None
+    assert doc["world"]["obstacle_count"] == len(problem.world) == 976
+    room = (configs / "room.bt").read_bytes()
+    assert doc["world"]["file"]["bytes"] == len(room)
+    assert doc["world"]["file"]["crc32"] == zlib.crc32(room)
+    assert json.loads(plan.to_json(inline_obstacles=100)) == doc
+    assert light.stat().st_size < full.stat().st_size
+    merged = plotting.load_plan(str(full))["world"]["obstacles"]
+    assert len(plotting.load_plan(str(light))["world"]["obstacles"]) == len(merged)
+    # the standalone reader: 36 308 occupied leaves (make_room_map's count), the merged boxes' volume, each leaf's
+    # centre inside a merged box
+    lows, edges, res = worldfile.occupied_leaves(str(configs / "room.bt"))
+    assert len(lows) == 36308 and res == 0.05
+    boxes = [o for o in problem.world.obstacles]
+    low = np.array([b["center"] - b["size"] / 2 for b in boxes])
+    high = np.array([b["center"] + b["size"] / 2 for b in boxes])
+    assert np.isclose(np.prod(high - low, axis=1).sum(), (edges.astype(float) ** 3).sum() * res ** 3)
+    centres = (lows + edges[:, None] / 2.0) * res
+    for first in range(0, len(centres), 4000):
+        c = centres[first:first + 4000, None, :]
+        assert ((c > low[None]) & (c < high[None])).all(axis=2).any(axis=1).all()
+    # another map (its CRC-32 changed in the plan): refused, naming the key and the file
+    doc["world"]["file"]["crc32"] ^= 1
+    (tmp_path / "other.json").write_text(json.dumps(doc))
+    with pytest.raises(plotting.PlanError, match=r"world.file: the plan was made in room.bt of [0-9]+ bytes"):
+        plotting.load_plan(str(tmp_path / "other.json"))
+    doc["world"]["file"]["path"] = str(tmp_path / "nowhere.bt")
+    (tmp_path / "gone.json").write_text(json.dumps(doc))
+    with pytest.raises(plotting.PlanError, match=r"world file room.bt is neither at"):
+        plotting.load_plan(str(tmp_path / "gone.json"))
+
+
+def test_the_standalone_map_reader_refuses_a_corrupt_map(tmp_path):
+    from cirrt import worldfile
+    header = b"# Octomap OcTree binary file\nid OcTree\nsize 100000\nres 0.05\ndata\n"
+    (tmp_path / "deep.bt").write_bytes(header + b"\xff" * 4000)
+    with pytest.raises(worldfile.WorldFileError, match="deeper than octomap's 16 levels"):
+        worldfile.occupied_leaves(str(tmp_path / "deep.bt"))
+    (tmp_path / "cut.bt").write_bytes(header + b"\xff\x00")
+    with pytest.raises(worldfile.WorldFileError, match="truncated or corrupt data"):
+        worldfile.occupied_leaves(str(tmp_path / "cut.bt"))

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstddef>
 #include <string>
 
 /** \file
@@ -48,12 +49,36 @@ namespace cirrt
         \throws ompl::Exception naming the path if it cannot be written. */
     void writeJsonFile(const nlohmann::json &json, const std::string &path);
 
+    /** \brief Worlds of more obstacles than this are named in a plan file, not written (planToJson()): a sensor
+        map's 10^5-10^6 merged boxes would make it 40-200 MB. */
+    constexpr std::size_t kPlanInlineObstacles = 10000;
+
+    /** \brief The world file a plan names, what planToJson() writes as "world.file":
+        \code{.json}
+        {"name": "hall.bt", "path": "/abs/path/benchmark_configs/hall.bt", "bytes": 1048576, "crc32": 3735928559}
+        \endcode
+        "crc32" is the CRC-32 of the file's bytes (zlib's crc32(), as Python's zlib.crc32): it tells a changed or
+        another map from the one planned in (not a security check).
+        \throws ompl::Exception naming \e path if it cannot be read. */
+    nlohmann::json worldFileToJson(const std::string &path);
+
+    /** \brief A plan file that names its world (planToJson() of a world of more than \e inlineObstacles
+        obstacles) is for the world file \e worldPath: \throws ompl::Exception naming \e planPath and the key
+        ("world.file.bytes", "world.file.crc32") when the file's size or CRC-32 differs, or the key is malformed.
+        Plans that hold their obstacles pass. */
+    void checkPlanWorldFile(const nlohmann::json &plan, const std::string &worldPath, const std::string &planPath);
+
     /** \brief A plan file, what demos/plot_plan.py draws: the trajectory JSON of \e trajectory (an empty one when
-        null) with "world" (worldToJson), "tree" (plannerDataToJson of \e tree) and "problem" (name, dimension, start
-        and goal positions, goal tolerance, vehicle radius) of \e problem. */
+        null) with "world", "tree" (plannerDataToJson of \e tree) and "problem" (name, dimension, start and goal
+        positions, goal tolerance, vehicle radius, clearance, minimum normal speed) of \e problem. "world" is
+        worldToJson() of the problem's world, or, when it has more than \e inlineObstacles obstacles and was read
+        from a file (Problem::worldPath), the file named instead: {"bounds": .., "obstacles": null,
+        "obstacle_count": N, "file": worldFileToJson()} (readers load that file: the plot scripts, Python, and
+        cirrt_simulate, which checks it against the problem's world with checkPlanWorldFile()). */
     nlohmann::json planToJson(const Problem &problem, const ompl::base::SpaceInformationPtr &si,
                               const MulticopterTrajectory *trajectory, const std::string &planner, bool solved,
-                              const ompl::base::PlannerData &tree);
+                              const ompl::base::PlannerData &tree,
+                              std::size_t inlineObstacles = kPlanInlineObstacles);
 }  // namespace cirrt
 
 #endif
