@@ -136,6 +136,7 @@ if(CIRRT_BUILD_TESTS)
             "control_planner_json|${configs}/tunnel.cfg|--planner|control_sst|--json|${out}/bad_input.json|piecewise-constant jerk"
             "bad_time|${configs}/tunnel.cfg|--time|-1|--time"
             "bad_seed|${configs}/tunnel.cfg|--seed|x|--seed"
+            "bad_inline_obstacles|${configs}/tunnel.cfg|--inline-obstacles|-5|--inline-obstacles"
             "unknown_option|${configs}/tunnel.cfg|--bogus|--bogus"
             "bad_planner_value|${data}/bad_planner.cfg|parameter 'goal_bias' = '7': CIRRTstar: goal_bias must be in \\[0, 1\\], got 7"
             "bad_refinement_share|${data}/bad_refinement_share.cfg|parameter 'refinement_share' = '0.95': CIRRTstar: refinement_share must be in \\[0, 0.9\\], got 0.95"
