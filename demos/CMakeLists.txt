@@ -91,6 +91,17 @@ add_custom_command(OUTPUT ${hall_map}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_room_map.cpp
     COMMENT "Scanning the hall of benchmark_configs/hall.cfg (demos/make_room_map --scene hall)")
 add_custom_target(hall_map ALL DEPENDS ${hall_map})
+# the same hall scanned without noise or dropouts, in the build tree: the noise-free twin of cirrt_perf's
+# BM_NoisyHallFirstContact (BM_CleanHallFirstContact)
+set(clean_hall_map ${PROJECT_BINARY_DIR}/hall_clean.bt)
+add_custom_command(OUTPUT ${clean_hall_map}
+    COMMAND make_room_map ${clean_hall_map} --scene hall --noise 0
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_room_map.cpp
+    COMMENT "Scanning the hall without noise (demos/make_room_map --scene hall --noise 0)")
+add_custom_target(clean_hall_map ALL DEPENDS ${clean_hall_map})
+if(TARGET cirrt_perf)
+    target_compile_definitions(cirrt_perf PRIVATE CIRRT_CLEAN_HALL_MAP="${clean_hall_map}")
+endif()
 
 if(CIRRT_BUILD_TESTS)
     # tests/test_octomap.cpp runs the generator: the room in every tree type and file it writes reads the same

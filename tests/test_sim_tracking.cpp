@@ -58,6 +58,17 @@ namespace
         return t;
     }
 
+    /** The vehicle's true state, as the controller's estimate (no noise). */
+    cirrt::VehicleEstimate trueEstimate(const cirrt::SimulationModel &sim)
+    {
+        cirrt::VehicleEstimate e;
+        e.position = sim.getPosition();
+        e.velocity = sim.getVelocity();
+        e.attitude = sim.getAttitude().normalized().toRotationMatrix();
+        e.bodyRates = sim.getBodyRates();
+        return e;
+    }
+
     cirrt::SimulationSettings nominal()
     {
         cirrt::SimulationSettings s;
@@ -212,11 +223,7 @@ TEST(SimTracking, SpinningHoverKeepsItsTilt)
         double worstTilt = 0.0;
         for (int k = 0; k < 1500; ++k)
         {
-            cirrt::VehicleEstimate e;
-            e.position = sim.getPosition();
-            e.velocity = sim.getVelocity();
-            e.attitude = sim.getAttitude().normalized().toRotationMatrix();
-            e.bodyRates = sim.getBodyRates();
+            const cirrt::VehicleEstimate e = trueEstimate(sim);
             sim.setRotorCommands(controller.compute(cirrt::TrackingReference{}, e, false).rotorThrusts);
             sim.step();
             sim.step();
@@ -266,11 +273,7 @@ TEST(SimTracking, BoostedCollectiveKeepsTheMomentToStopAnImpactsSpin)
         double peak = 0.0;
         for (int k = 0; k < 750; ++k)
         {
-            cirrt::VehicleEstimate e;
-            e.position = sim.getPosition();
-            e.velocity = sim.getVelocity();
-            e.attitude = sim.getAttitude().normalized().toRotationMatrix();
-            e.bodyRates = sim.getBodyRates();
+            const cirrt::VehicleEstimate e = trueEstimate(sim);
             sim.setRotorCommands(controller.compute(hover, e, k < 150).rotorThrusts);
             sim.step();
             sim.step();

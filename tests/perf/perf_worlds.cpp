@@ -95,15 +95,13 @@ namespace
     }
     BENCHMARK(BM_OctomapForestFirstContact);
 
-    /** First contacts of random primitives in the noisy sensor map of hall.cfg (benchmark_configs/hall.bt, made by
-        the build: about 10^6 occupied leaves merged into 3.7 x 10^5 boxes): 1 s rest-to-rest primitives from
-        random places in the hall to up to 1.5 m away on each axis. Issue 23's target: <= 3 us per primitive. */
-    void BM_NoisyHallFirstContact(benchmark::State &state)
+    /** First contacts of random primitives in a map of the hall of hall.cfg: 1 s rest-to-rest primitives from
+        random places in the hall to up to 1.5 m away on each axis. */
+    void hallFirstContact(benchmark::State &state, const std::string &map)
     {
-        const std::string map = std::string(CIRRT_BENCHMARK_CONFIGS) + "/hall.bt";
         if (!std::filesystem::exists(map))
         {
-            state.SkipWithError("benchmark_configs/hall.bt is missing: the build makes it");
+            state.SkipWithError((map + " is missing: the build makes it").c_str());
             return;
         }
         const cirrt::RapidCollisionDetector detector(cirrt::World::load(map), 0.1, 1e-3);
@@ -130,7 +128,27 @@ namespace
         state.counters["obstacles searched"] = static_cast<double>(detector.getObstacleCheckCount()) / n;
         state.counters["sections"] = static_cast<double>(detector.getSectionCount()) / n;
     }
+
+    /** The noisy sensor map of hall.cfg (benchmark_configs/hall.bt, made by the build: about 10^6 occupied leaves
+        merged into 3.7 x 10^5 boxes). Issue 23's target: <= 3 us per primitive; issue 34's: at most 1.2x
+        BM_CleanHallFirstContact in the same run. */
+    void BM_NoisyHallFirstContact(benchmark::State &state)
+    {
+        hallFirstContact(state, std::string(CIRRT_BENCHMARK_CONFIGS) + "/hall.bt");
+    }
     BENCHMARK(BM_NoisyHallFirstContact);
+
+    /** The same hall scanned without noise or dropouts (make_room_map --scene hall --noise 0, made by the build
+        into its own tree): its noise-free twin. */
+    void BM_CleanHallFirstContact(benchmark::State &state)
+    {
+#ifdef CIRRT_CLEAN_HALL_MAP
+        hallFirstContact(state, CIRRT_CLEAN_HALL_MAP);
+#else
+        state.SkipWithError("built without the demos: no noise-free hall map (demos/make_room_map)");
+#endif
+    }
+    BENCHMARK(BM_CleanHallFirstContact);
 
     /** A YAML world of 2 x 10^5 small boxes in a 100 m x 100 m x 10 m box, written on first use; the first box
         is centred at (50, 50, 5). */
