@@ -291,7 +291,7 @@ TEST(Octomap, BadFilesAreRefusedWithTheReason)
         std::ifstream in(whole, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         const std::string cutOt = writeText("cut.ot", bytes.substr(0, bytes.size() * 2 / 3));
-        EXPECT_NE(errorOf([&] { cirrt::readOctomap(cutOt); }).find("truncated or corrupt data: the file ends after"),
+        EXPECT_NE(errorOf([&] { cirrt::readOctomap(cutOt); }).find("truncated or corrupt data: the file ends before the header's"),
                   std::string::npos)
             << errorOf([&] { cirrt::readOctomap(cutOt); });
     }
@@ -332,6 +332,49 @@ TEST(Octomap, TheGeneratorsRoomIsTheSameOccupiedSpaceInEveryTreeTypeAndFile)
     EXPECT_GT(cirrt::readOctomap((scratch() / "room.ot").string()).nodes, reference.nodes);  // unpruned
 }
 #endif
+
+TEST(Octomap, NodeStreamsAreReadToOctomapsDepthAndNoDeeper)
+{
+    // a chain of inner nodes down to one occupied cell: at the deepest level octomap has (16) it is read, one level
+    // deeper it is refused before octomap reads it (its readers would follow the chain)
+    const auto chain = [](bool binary, int depth, const std::string &id)
+    {
+        // binary: a record of 2 bytes per inner node, child 0's code 11 (inner) or, in the last, 10 (occupied leaf);
+        // full: per node its log-odds (1.0f, little endian), a ColorOcTree's 3 colour bytes, and its child bits
+        const std::string payload = std::string("\x00\x00\x80\x3f", 4) + (id == "ColorOcTree" ? "abc" : "");
+        std::string data;
+        for (int d = 0; d < depth; ++d)
+            data += binary ? std::string("\x03\x00", 2) : payload + std::string("\x01", 1);
+        data += binary ? std::string("\x02\x00", 2) : payload + std::string("\x00", 1);
+        // the nodes: binary, the root, the inner ones and the leaf (the leaf has no record); full, one a record
+        const std::size_t nodes = static_cast<std::size_t>(depth) + (binary ? 2 : 1);
+        return (binary ? "# Octomap OcTree binary file\nid " : "# Octomap OcTree file\nid ") + id + "\nsize " +
+               std::to_string(nodes) + "\nres 0.1\ndata\n" + data;
+    };
+    for (const std::string id : {"OcTree", "ColorOcTree"})
+    {
+        // the leaf at depth 16: .bt, 15 records of inner nodes and the record that holds the leaf; .ot, 16 records
+        // of inner nodes and the leaf's
+        const std::string okBt = writeText("ok.bt", chain(true, 15, id));
+        const std::string okOt = writeText("ok.ot", chain(false, 16, id));
+        for (const std::string &path : {okBt, okOt})
+        {
+            const cirrt::OctomapObstacles map = cirrt::readOctomap(path);
+            EXPECT_EQ(map.cells, 1u) << path << " " << id;
+            EXPECT_EQ(map.occupiedLeaves, 1u) << path << " " << id;
+        }
+        const std::string deepBt = writeText("deeper.bt", chain(true, 16, id));
+        const std::string deepOt = writeText("deeper.ot", chain(false, 17, id));
+        for (const std::string &path : {deepBt, deepOt})
+            EXPECT_NE(errorOf([&] { cirrt::readOctomap(path); }).find("deeper than octomap's 16 levels"),
+                      std::string::npos)
+                << path << " " << id << ": " << errorOf([&] { cirrt::readOctomap(path); });
+    }
+    // a header of no nodes: an empty map, whatever follows (octomap's own reader would read a root from it)
+    const std::string empty =
+        writeText("empty.ot", "# Octomap OcTree file\nid OcTree\nsize 0\nres 0.1\ndata\n" + std::string(100, '\xff'));
+    EXPECT_EQ(cirrt::readOctomap(empty).cells, 0u);
+}
 
 namespace
 {

@@ -152,7 +152,7 @@ if(CIRRT_BUILD_TESTS)
             "negative_unsigned_parameter|${data}/bad_unsigned.cfg|line 14: .*'neighbour_index_min_nodes' = '-1': the planner would read it as 4294967295: CIRRTstar: neighbour_index_min_nodes must be in \\[0, 1000000000\\]"
             "fractional_integer_parameter|${data}/bad_integer.cfg|line 14: .*'neighbour_index_min_nodes' = '1.5': the planner would read it as 1 \\(expected an integer\\)"
             "directory|${data}|is a directory"
-            "corrupt_map|${data}/corrupt_map.cfg|corrupt_map.ot: truncated or corrupt data: the file ends after 575 nodes, the header says 975"
+            "corrupt_map|${data}/corrupt_map.cfg|corrupt_map.ot: truncated or corrupt data: the file ends before the header.s 975 nodes"
             "too_many_threads|${configs}/tunnel.cfg|--threads|2000|parameter 'threads' = '2000': CIRRTstar: threads must be in \\[0, 1024\\]"
             "bad_threads|${configs}/tunnel.cfg|--threads|two|--threads"
             "threads_for_a_stock_planner|${configs}/tunnel.cfg|--planner|geometric_rrt|--threads|2|--threads: only cirrtstar and cerrtstar")

@@ -52,6 +52,9 @@ def locate(file, plan_path=None):
     if differing:
         raise WorldFileError(f"world.file: the plan was made in {file['name']} of {file['bytes']} bytes, CRC-32 "
                              f"{file['crc32']}, not in " + " or ".join(differing) + " (another or a changed map)")
+    if not candidates:
+        raise WorldFileError(f"world.file: the plan's world file {file['name']} has no recorded path, and the plan "
+                             "is not a file to look beside")
     raise WorldFileError(f"world.file: the plan's world file {file['name']} is neither at "
                          + " nor at ".join(f"'{c}'" for c in candidates))
 
@@ -94,6 +97,9 @@ def occupied_leaves(path):
     with open(path, "rb") as f:
         binary, kind, res, size = _header(f, path)
         data = f.read()
+    if not binary and kind not in ("OcTree", "ColorOcTree", "OcTreeStamped"):
+        raise WorldFileError(f"'{path}': header key 'id': .ot files of type '{kind}' are not read (OcTree, "
+                             "ColorOcTree and OcTreeStamped are)")
     payload = 7 if kind == "ColorOcTree" else 4
     lows, edges = [], []
     at = 0
@@ -108,7 +114,8 @@ def occupied_leaves(path):
         half = edge >> 1
         if binary:
             if at + 2 > len(data):
-                raise WorldFileError(f"'{path}': truncated or corrupt data after {nodes} nodes")
+                raise WorldFileError(f"'{path}': truncated or corrupt data: the file ends before the header's {size} "
+                                     "nodes")
             codes = data[at] | data[at + 1] << 8
             at += 2
             inner = []
@@ -128,7 +135,8 @@ def occupied_leaves(path):
             stack.extend(reversed(inner))  # the first inner child is read first
         else:
             if at + payload + 1 > len(data):
-                raise WorldFileError(f"'{path}': truncated or corrupt data after {nodes} nodes")
+                raise WorldFileError(f"'{path}': truncated or corrupt data: the file ends before the header's {size} "
+                                     "nodes")
             (log_odds,) = struct.unpack_from("<f", data, at)
             children = data[at + payload]
             at += payload + 1

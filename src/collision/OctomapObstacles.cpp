@@ -216,8 +216,8 @@ namespace
         {
             const std::size_t n = payload + (h.binary ? 2 : 1);
             if (!in.read(bytes, static_cast<std::streamsize>(n)))
-                fail(path, "truncated or corrupt data: the file ends after " + std::to_string(nodes) +
-                               " nodes, the header says " + std::to_string(h.size));
+                fail(path, "truncated or corrupt data: the file ends before the header's " + std::to_string(h.size) +
+                               " nodes");
             if (h.binary)
                 return static_cast<unsigned char>(bytes[0]) | static_cast<unsigned>(static_cast<unsigned char>(bytes[1])) << 8;
             return static_cast<unsigned char>(bytes[payload]);
@@ -278,13 +278,16 @@ namespace
         }
         else
         {
-            in.close();
-            std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::read(path));
+            // the tree of the header's type, reading the data just walked (octomap's AbstractOcTree::read() would
+            // parse the header again its own way, and read a root node even at size 0)
+            std::unique_ptr<octomap::AbstractOcTree> any(octomap::AbstractOcTree::createTree(h.id, h.resolution));
             auto *occupancy = dynamic_cast<octomap::AbstractOccupancyOcTree *>(any.get());
             if (occupancy == nullptr)
-                fail(path, "octomap could not read the tree");
+                fail(path, "octomap could not make a tree of type '" + h.id + "'");
             any.release();
             tree.reset(occupancy);
+            if (h.size > 0)
+                tree->readData(in);
         }
         nodes = tree->size();
         if (nodes != h.size)

@@ -153,6 +153,9 @@ void cirrt::checkPlanWorldFile(const nlohmann::json &plan, const std::string &wo
     if (!plan.is_object() || !plan.contains("world") || !plan["world"].is_object() || !plan["world"].contains("file"))
         return;
     const Json &named = plan["world"]["file"];
+    if (worldPath.empty())
+        throw ompl::Exception(planPath + ": key 'world.file': the plan names the world file " +
+                              named.value("name", Json("?")).dump() + ", but the problem's world is not read from a file");
     const Json actual = worldFileToJson(worldPath);
     for (const char *key : {"bytes", "crc32"})
     {

@@ -167,3 +167,35 @@ def test_the_standalone_map_reader_refuses_a_corrupt_map(tmp_path):
     (tmp_path / "cut.bt").write_bytes(header + b"\xff\x00")
     with pytest.raises(worldfile.WorldFileError, match="truncated or corrupt data"):
         worldfile.occupied_leaves(str(tmp_path / "cut.bt"))
+
+
+def _chain(binary, depth, kind="OcTree", log_odds=1.0):
+    """A map of one cell at the end of a chain of inner nodes (as tests/test_octomap.cpp's): .bt, `depth` records
+    of child 0 inner and one of child 0 an occupied leaf; .ot, `depth` records with child 0 and a leaf's."""
+    import struct
+    payload = struct.pack("<f", log_odds) + (b"abc" if kind == "ColorOcTree" else b"")
+    data = (b"\x03\x00" * depth + b"\x02\x00") if binary else (payload + b"\x01") * depth + payload + b"\x00"
+    nodes = depth + (2 if binary else 1)
+    first = b"# Octomap OcTree binary file\n" if binary else b"# Octomap OcTree file\n"
+    return first + b"id " + kind.encode() + b"\nsize %d\nres 0.1\ndata\n" % nodes + data
+
+
+def test_the_standalone_map_reader_decodes_to_octomaps_depth_and_no_deeper(tmp_path):
+    from cirrt import worldfile
+    for kind in ("OcTree", "ColorOcTree", "OcTreeStamped"):
+        for binary, depth in ((True, 15), (False, 16)):  # the leaf at depth 16, the finest cell: (-32768, ...)
+            path = tmp_path / ("ok.bt" if binary else "ok.ot")
+            path.write_bytes(_chain(binary, depth, kind))
+            lows, edges, res = worldfile.occupied_leaves(str(path))
+            assert lows.tolist() == [[-32768, -32768, -32768]] and edges.tolist() == [1] and res == 0.1, kind
+        for binary, depth in ((True, 16), (False, 17)):
+            path = tmp_path / ("deep.bt" if binary else "deep.ot")
+            path.write_bytes(_chain(binary, depth, kind))
+            with pytest.raises(worldfile.WorldFileError, match="deeper than octomap's 16 levels"):
+                worldfile.occupied_leaves(str(path))
+    # a free leaf (log-odds below octomap's threshold 0) is no obstacle; another tree type's .ot is refused
+    (tmp_path / "free.ot").write_bytes(_chain(False, 16, "ColorOcTree", log_odds=-0.5))
+    assert len(worldfile.occupied_leaves(str(tmp_path / "free.ot"))[0]) == 0
+    (tmp_path / "count.ot").write_bytes(_chain(False, 16, "CountingOcTree"))
+    with pytest.raises(worldfile.WorldFileError, match="files of type 'CountingOcTree' are not read"):
+        worldfile.occupied_leaves(str(tmp_path / "count.ot"))

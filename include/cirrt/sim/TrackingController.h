@@ -46,9 +46,10 @@ namespace cirrt
             tangential velocity has a vertical part), and the projected collective f . R e_3 of the tilted body
             falls to thrustMin, where the rotors near idle have little differential thrust to stop the spin. The
             roll and pitch authority of an X quadrotor grows with the collective up to half of thrustMax (each
-            rotor mid-range). Default 0.35: on the flights of make bench-flights (issue 33) perturbed success
-            rose 690 -> 722 of 800 (corridor3d 85 -> 94 %, hairpin3d 44 -> 69 %) with no problem worse by more
-            than one run; 0.5 lost hairpin flights (out of the plane), 0.25 helped less. */
+            rotor mid-range). Default 0.35: the plans of make bench-flights (issue 33) flown again with and
+            without it, perturbed successes 687 -> 713 of 800 (corridor3d 84 -> 91, hairpin3d 54 -> 68, none
+            worse), on held-out perturbation seeds 690 -> 722; 0.5 lost hairpin flights (out of the plane), 0.25
+            helped less. */
         double boostThrustFraction{0.35};
         /** \brief Largest tilt of the commanded thrust axis from vertical (rad). */
         double maxTilt{1.2};
