@@ -960,5 +960,11 @@ TEST_F(TrajectoryIO, PlanOfALargeWorldNamesItsFileBySizeAndCrc32)
     EXPECT_NE(refusal(other).find("key 'world.file.bytes': expected a non-negative integer, got \"many\""),
               std::string::npos);
     EXPECT_THROW(cirrt::checkPlanWorldFile(plan, digits, "plan.json"), ompl::Exception);
+    // a problem whose world is not a file, even against a malformed "file" key: refused with ompl::Exception
+    EXPECT_NE(cirrt_test::errorOf([&] { cirrt::checkPlanWorldFile(plan, "", "plan.json"); })
+                  .find("names the world file \"tunnel.yaml\", but the problem's world is not read from a file"),
+              std::string::npos);
+    other["world"]["file"] = 5;
+    EXPECT_THROW(cirrt::checkPlanWorldFile(other, "", "plan.json"), ompl::Exception);
     std::filesystem::remove(digits);
 }

@@ -244,21 +244,21 @@ if(CIRRT_BUILD_TESTS)
         # the plan of a map (CirrtPlan.MapPlanNamesItsMapAndIsPlottedFromIt) is flown in the problem's map, checked to
         # be the one planned in, and plotted (plot_simulation.py reads the map); the same plan with another CRC-32 is
         # refused, naming the key
-        add_test(NAME CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap
+        add_test(NAME CirrtSimulate.FliesAMapPlanInItsMap
             COMMAND ${run_and_check} --exit 0,1 --remove ${out}/sim-map.json --remove ${out}/map-plan-other.json
                     --remove ${out}/sim-map.png --output "room: runs=1 " --json ${out}/sim-map.json --png ${out}/sim-map.png
                     -- $<TARGET_FILE:cirrt_simulate> ${configs}/room.cfg ${out}/map-plan.json --json ${out}/sim-map.json
                     --plot ${out}/sim-map.png --quiet
                     --and /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); d['world']['file']['crc32'] ^= 1; json.dump(d, open(sys.argv[2], 'w'))"
                     ${out}/map-plan.json ${out}/map-plan-other.json)
-        set_tests_properties(CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap PROPERTIES FIXTURES_REQUIRED map_plan)
+        set_tests_properties(CirrtSimulate.FliesAMapPlanInItsMap PROPERTIES FIXTURES_REQUIRED map_plan)
         add_test(NAME CirrtSimulate.RefusesAMapPlanOfAnotherMap
             COMMAND ${run_and_check} --exit 2 --remove ${out}/sim-map-other.json --absent ${out}/sim-map-other.json
                     --output "map-plan-other.json: key 'world.file.crc32': the plan was made in a world file of [0-9]+, the problem's .*room.bt' has [0-9]+ \\(another or a changed map\\)"
                     -- $<TARGET_FILE:cirrt_simulate> ${configs}/room.cfg ${out}/map-plan-other.json
                     --json ${out}/sim-map-other.json --quiet)
         set_tests_properties(CirrtSimulate.RefusesAMapPlanOfAnotherMap PROPERTIES
-            DEPENDS CirrtSimulate.FliesAMapPlanAndRefusesItForAnotherMap FIXTURES_REQUIRED map_plan)
+            DEPENDS CirrtSimulate.FliesAMapPlanInItsMap FIXTURES_REQUIRED map_plan)
         # no plan file: plan the gap first, then fly it perturbed with replanning on an iteration budget
         add_test(NAME CirrtSimulate.PlansFirstAndReplans
             COMMAND ${run_and_check} --remove ${out}/sim-replan.json --exit 0,1

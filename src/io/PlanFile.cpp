@@ -12,10 +12,10 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -155,7 +155,8 @@ void cirrt::checkPlanWorldFile(const nlohmann::json &plan, const std::string &wo
     const Json &named = plan["world"]["file"];
     if (worldPath.empty())
         throw ompl::Exception(planPath + ": key 'world.file': the plan names the world file " +
-                              named.value("name", Json("?")).dump() + ", but the problem's world is not read from a file");
+                              (named.is_object() && named.contains("name") ? named["name"].dump() : "(no name)") +
+                              ", but the problem's world is not read from a file");
     const Json actual = worldFileToJson(worldPath);
     for (const char *key : {"bytes", "crc32"})
     {

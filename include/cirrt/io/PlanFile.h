@@ -58,7 +58,8 @@ namespace cirrt
         {"name": "hall.bt", "path": "/abs/path/benchmark_configs/hall.bt", "bytes": 1048576, "crc32": 3735928559}
         \endcode
         "crc32" is the CRC-32 of the file's bytes (zlib's crc32(), as Python's zlib.crc32): it tells a changed or
-        another map from the one planned in (not a security check).
+        another map from the one planned in (not a security check). Of a YAML world it covers the YAML file, not
+        the OctoMap files its entries name.
         \throws ompl::Exception naming \e path if it cannot be read. */
     nlohmann::json worldFileToJson(const std::string &path);
 
